@@ -1,0 +1,435 @@
+//! Exact rational numbers: a newtype over `dashu`'s `RBig`.
+//!
+//! Every decision in `certify` and `check` is made on these (or on an
+//! [`Interval`](super::Interval) that provably encloses them). Parsing accepts
+//! the exact strings of the file formats (`"0.1"`, `"-3/7"`, `"1e-3"`) and
+//! f64 values are converted by their exact binary value.
+
+use dashu::base::{Approximation, BitTest, PowerOfTwo, Sign as DSign, UnsignedAbs};
+use dashu::integer::{IBig, UBig};
+use dashu::rational::RBig;
+use std::fmt;
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use super::interval::Interval;
+use super::predicates::Sign;
+
+/// An exact rational number.
+#[derive(Clone, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub struct Rational(pub(crate) RBig);
+
+/// Why a string is not an exact number.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ParseRationalError {
+    /// The text is empty.
+    #[error("empty number")]
+    Empty,
+    /// The text is not a decimal, a fraction `p/q`, or a number in exponent notation.
+    #[error("'{0}' is not an exact number (write e.g. \"0.1\", \"-3/7\", \"2.5e-3\")")]
+    Malformed(String),
+    /// A fraction with zero denominator.
+    #[error("'{0}' has a zero denominator")]
+    ZeroDenominator(String),
+    /// The exponent is too large to represent sensibly.
+    #[error("'{0}' has an exponent outside ±4000")]
+    ExponentTooLarge(String),
+}
+
+impl Rational {
+    /// Zero.
+    pub const ZERO: Rational = Rational(RBig::ZERO);
+    /// One.
+    pub const ONE: Rational = Rational(RBig::ONE);
+
+    /// The integer `n`.
+    pub fn from_int(n: i64) -> Self {
+        Rational(RBig::from(n))
+    }
+
+    /// `p / q`; `None` when `q == 0`.
+    pub fn from_frac(p: i64, q: i64) -> Option<Self> {
+        if q == 0 {
+            return None;
+        }
+        Some(Rational(RBig::from_parts_signed(IBig::from(p), IBig::from(q))))
+    }
+
+    /// The exact binary value of a finite f64; `None` for NaN or ±∞.
+    pub fn from_f64(x: f64) -> Option<Self> {
+        RBig::try_from(x).ok().map(Rational)
+    }
+
+    /// Build from big-integer parts (`den != 0`).
+    pub fn from_big(num: IBig, den: IBig) -> Option<Self> {
+        if den == IBig::ZERO {
+            return None;
+        }
+        Some(Rational(RBig::from_parts_signed(num, den)))
+    }
+
+    /// `n · 2^e` exactly.
+    pub fn from_dyadic(n: i64, e: i32) -> Self {
+        let two = UBig::from(1u8) << (e.unsigned_abs() as usize);
+        if e >= 0 {
+            Rational(RBig::from_parts(IBig::from(n) * IBig::from(two), UBig::ONE))
+        } else {
+            Rational(RBig::from_parts(IBig::from(n), two))
+        }
+    }
+
+    /// The inner `RBig`.
+    pub fn as_rbig(&self) -> &RBig {
+        &self.0
+    }
+
+    /// The reduced numerator.
+    pub fn numer(&self) -> &IBig {
+        self.0.numerator()
+    }
+
+    /// The reduced (positive) denominator.
+    pub fn denom(&self) -> &UBig {
+        self.0.denominator()
+    }
+
+    /// Sign of the value.
+    pub fn sign(&self) -> Sign {
+        if self.0.is_zero() {
+            Sign::Zero
+        } else if self.0.sign() == DSign::Negative {
+            Sign::Negative
+        } else {
+            Sign::Positive
+        }
+    }
+
+    /// `true` when the value is zero.
+    pub fn is_zero(&self) -> bool {
+        self.0.is_zero()
+    }
+
+    /// Absolute value.
+    pub fn abs(&self) -> Self {
+        if self.sign() == Sign::Negative {
+            -self.clone()
+        } else {
+            self.clone()
+        }
+    }
+
+    /// Largest integer `≤ self`.
+    pub fn floor(&self) -> IBig {
+        self.0.floor()
+    }
+
+    /// The bit length of numerator plus denominator, the size measure the
+    /// input limits use.
+    pub fn bit_size(&self) -> usize {
+        self.0.numerator().clone().unsigned_abs().bit_len() + self.0.denominator().bit_len()
+    }
+
+    /// Nearest f64 (ties to even). For humans and for the fast path only.
+    pub fn to_f64(&self) -> f64 {
+        match self.0.to_f64() {
+            Approximation::Exact(v) => v,
+            Approximation::Inexact(v, _) => v,
+        }
+    }
+
+    /// `Some(v)` when the value is exactly the f64 `v`.
+    pub fn to_f64_exact(&self) -> Option<f64> {
+        match self.0.to_f64() {
+            Approximation::Exact(v) => Some(v),
+            Approximation::Inexact(..) => None,
+        }
+    }
+
+    /// A rigorous f64 enclosure of the value.
+    pub fn enclosure(&self) -> Interval {
+        match self.0.to_f64() {
+            Approximation::Exact(v) => Interval::point(v),
+            Approximation::Inexact(v, _) => {
+                // Round-to-nearest: the true value is within one ulp of `v`.
+                Interval::new_unchecked(v.next_down(), v.next_up())
+            }
+        }
+    }
+
+    /// `self²`.
+    pub fn square(&self) -> Self {
+        self * self
+    }
+
+    /// Reciprocal; `None` for zero.
+    pub fn recip(&self) -> Option<Self> {
+        if self.is_zero() {
+            None
+        } else {
+            Some(Rational(RBig::ONE / &self.0))
+        }
+    }
+
+    /// The smaller of two values.
+    pub fn min(a: &Self, b: &Self) -> Self {
+        if a <= b { a.clone() } else { b.clone() }
+    }
+
+    /// The larger of two values.
+    pub fn max(a: &Self, b: &Self) -> Self {
+        if a >= b { a.clone() } else { b.clone() }
+    }
+
+    /// `2^e` for any integer `e`.
+    pub fn pow2(e: i32) -> Self {
+        Self::from_dyadic(1, e)
+    }
+
+    /// Integer power (`e ≥ 0`).
+    pub fn powi(&self, e: u32) -> Self {
+        let mut acc = Rational::ONE;
+        for _ in 0..e {
+            acc = &acc * self;
+        }
+        acc
+    }
+
+    /// Round down to a multiple of `2^-bits` (a dyadic lower bound).
+    pub fn floor_dyadic(&self, bits: u32) -> Self {
+        let scaled = self * &Rational::pow2(bits as i32);
+        Rational(RBig::from_parts(scaled.floor(), UBig::ONE)) * Rational::pow2(-(bits as i32))
+    }
+
+    /// Round up to a multiple of `2^-bits` (a dyadic upper bound).
+    pub fn ceil_dyadic(&self, bits: u32) -> Self {
+        let scaled = self * &Rational::pow2(bits as i32);
+        Rational(RBig::from_parts(scaled.0.ceil(), UBig::ONE)) * Rational::pow2(-(bits as i32))
+    }
+
+    /// `true` when the denominator is a power of two.
+    pub fn is_dyadic(&self) -> bool {
+        self.0.denominator().is_power_of_two()
+    }
+
+    /// Parse an exact number: integer, decimal, exponent notation, or `p/q`
+    /// (each part an integer or decimal).
+    pub fn parse(text: &str) -> Result<Self, ParseRationalError> {
+        let t = text.trim();
+        if t.is_empty() {
+            return Err(ParseRationalError::Empty);
+        }
+        if let Some((p, q)) = t.split_once('/') {
+            let p = parse_decimal(p.trim(), text)?;
+            let q = parse_decimal(q.trim(), text)?;
+            if q.is_zero() {
+                return Err(ParseRationalError::ZeroDenominator(text.to_string()));
+            }
+            return Ok(&p / &q);
+        }
+        parse_decimal(t, text)
+    }
+
+    /// Exact text: `"p/q"` or an integer.
+    pub fn to_exact_string(&self) -> String {
+        self.0.to_string()
+    }
+}
+
+fn parse_decimal(t: &str, whole: &str) -> Result<Rational, ParseRationalError> {
+    let bad = || ParseRationalError::Malformed(whole.to_string());
+    if t.is_empty() {
+        return Err(bad());
+    }
+    let (mantissa, exp) = match t.find(['e', 'E']) {
+        Some(i) => {
+            let e: i64 = t[i + 1..].parse().map_err(|_| bad())?;
+            (&t[..i], e)
+        }
+        None => (t, 0),
+    };
+    let (neg, digits) = match mantissa.as_bytes().first() {
+        Some(b'-') => (true, &mantissa[1..]),
+        Some(b'+') => (false, &mantissa[1..]),
+        _ => (false, mantissa),
+    };
+    let (int_part, frac_part) = match digits.split_once('.') {
+        Some((a, b)) => (a, b),
+        None => (digits, ""),
+    };
+    if int_part.is_empty() && frac_part.is_empty() {
+        return Err(bad());
+    }
+    if !int_part.bytes().all(|b| b.is_ascii_digit()) || !frac_part.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(bad());
+    }
+    let scale = exp - frac_part.len() as i64;
+    if scale.abs() > 4000 {
+        return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
+    }
+    let all = format!("{int_part}{frac_part}");
+    let all = if all.is_empty() { "0".to_string() } else { all };
+    let n: IBig = all.parse().map_err(|_| bad())?;
+    let n = if neg { -n } else { n };
+    let ten = UBig::from(10u8).pow(scale.unsigned_abs() as usize);
+    let value = if scale >= 0 {
+        RBig::from_parts(n * IBig::from(ten), UBig::ONE)
+    } else {
+        RBig::from_parts(n, ten)
+    };
+    Ok(Rational(value))
+}
+
+impl fmt::Display for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
+impl fmt::Debug for Rational {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
+impl From<i64> for Rational {
+    fn from(n: i64) -> Self {
+        Rational::from_int(n)
+    }
+}
+
+impl From<i32> for Rational {
+    fn from(n: i32) -> Self {
+        Rational::from_int(n as i64)
+    }
+}
+
+macro_rules! binop {
+    ($tr:ident, $m:ident, $op:tt) => {
+        impl $tr<&Rational> for &Rational {
+            type Output = Rational;
+            fn $m(self, rhs: &Rational) -> Rational {
+                Rational(&self.0 $op &rhs.0)
+            }
+        }
+        impl $tr<Rational> for Rational {
+            type Output = Rational;
+            fn $m(self, rhs: Rational) -> Rational {
+                Rational(self.0 $op rhs.0)
+            }
+        }
+        impl $tr<&Rational> for Rational {
+            type Output = Rational;
+            fn $m(self, rhs: &Rational) -> Rational {
+                Rational(self.0 $op &rhs.0)
+            }
+        }
+        impl $tr<Rational> for &Rational {
+            type Output = Rational;
+            fn $m(self, rhs: Rational) -> Rational {
+                Rational(&self.0 $op rhs.0)
+            }
+        }
+    };
+}
+binop!(Add, add, +);
+binop!(Sub, sub, -);
+binop!(Mul, mul, *);
+
+impl Div<&Rational> for &Rational {
+    type Output = Rational;
+    /// Panics on division by zero; callers check [`Rational::is_zero`] first.
+    fn div(self, rhs: &Rational) -> Rational {
+        assert!(!rhs.is_zero(), "Rational division by zero (caller must check)");
+        Rational(&self.0 / &rhs.0)
+    }
+}
+impl Div<Rational> for Rational {
+    type Output = Rational;
+    fn div(self, rhs: Rational) -> Rational {
+        &self / &rhs
+    }
+}
+impl Div<&Rational> for Rational {
+    type Output = Rational;
+    fn div(self, rhs: &Rational) -> Rational {
+        &self / rhs
+    }
+}
+
+impl Neg for Rational {
+    type Output = Rational;
+    fn neg(self) -> Rational {
+        Rational(-self.0)
+    }
+}
+impl Neg for &Rational {
+    type Output = Rational;
+    fn neg(self) -> Rational {
+        Rational(-self.0.clone())
+    }
+}
+impl AddAssign<&Rational> for Rational {
+    fn add_assign(&mut self, rhs: &Rational) {
+        self.0 = &self.0 + &rhs.0;
+    }
+}
+impl SubAssign<&Rational> for Rational {
+    fn sub_assign(&mut self, rhs: &Rational) {
+        self.0 = &self.0 - &rhs.0;
+    }
+}
+impl MulAssign<&Rational> for Rational {
+    fn mul_assign(&mut self, rhs: &Rational) {
+        self.0 = &self.0 * &rhs.0;
+    }
+}
+
+impl std::iter::Sum for Rational {
+    fn sum<I: Iterator<Item = Rational>>(iter: I) -> Rational {
+        iter.fold(Rational::ZERO, |a, b| a + b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_decimal_fraction_and_exponent_exactly() {
+        assert_eq!(Rational::parse("0.1").unwrap(), Rational::from_frac(1, 10).unwrap());
+        assert_eq!(Rational::parse("-3/7").unwrap(), Rational::from_frac(-3, 7).unwrap());
+        assert_eq!(Rational::parse("2.5e-3").unwrap(), Rational::from_frac(1, 400).unwrap());
+        assert_eq!(Rational::parse("1.5/0.5").unwrap(), Rational::from_int(3));
+        assert!(Rational::parse("1/0").is_err());
+        assert!(Rational::parse("abc").is_err());
+        assert!(Rational::parse("1e99999").is_err());
+        assert!(Rational::parse(".").is_err());
+        assert!(Rational::parse("--1").is_err());
+    }
+
+    #[test]
+    fn f64_is_taken_as_its_binary_value() {
+        let r = Rational::from_f64(0.1).unwrap();
+        assert_ne!(r, Rational::from_frac(1, 10).unwrap());
+        assert_eq!(r.to_f64_exact(), Some(0.1));
+        assert!(r.is_dyadic());
+        assert!(Rational::from_f64(f64::NAN).is_none());
+    }
+
+    #[test]
+    fn enclosure_contains_value() {
+        let third = Rational::from_frac(1, 3).unwrap();
+        let iv = third.enclosure();
+        assert!(Rational::from_f64(iv.lo).unwrap() < third);
+        assert!(Rational::from_f64(iv.hi).unwrap() > third);
+    }
+
+    #[test]
+    fn dyadic_rounding_brackets() {
+        let third = Rational::from_frac(1, 3).unwrap();
+        let lo = third.floor_dyadic(20);
+        let hi = third.ceil_dyadic(20);
+        assert!(lo < third && third < hi);
+        assert_eq!(&hi - &lo, Rational::pow2(-20));
+    }
+}

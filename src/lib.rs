@@ -1,0 +1,7 @@
+//! pushproof: sensorless orienting plans for planar parts, certified with
+//! exact arithmetic. See `DESIGN.md`-derived `ARCHITECTURE.md` for the map.
+#![forbid(unsafe_code)]
+#![deny(rustdoc::broken_intra_doc_links)]
+#![warn(missing_docs)]
+
+pub mod exact;
