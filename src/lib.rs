@@ -4,4 +4,12 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 #![warn(missing_docs)]
 
+pub mod certify;
+pub mod check;
 pub mod exact;
+pub mod geom;
+pub mod io;
+pub mod mech;
+pub mod plan;
+pub mod claims;
+pub mod report;

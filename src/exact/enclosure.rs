@@ -1,0 +1,977 @@
+//! Certified enclosures of π, atan, angles, sin and cos; no libm result is
+//! trusted.
+//!
+//! Exact path: series summed in interval arithmetic on dyadic rationals,
+//! every intermediate rounded *outward* to a multiple of `2^-w`
+//! ([`RInterval::round_out`]), truncation error added explicitly (integral
+//! bound for atan, Lagrange bound for sin/cos). Public functions retry with
+//! more guard bits until the enclosure is at most `2^-bits` wide.
+//! * π: Machin, `π = 16·atan(1/5) − 4·atan(1/239)`, cached.
+//! * atan: odd symmetry, `atan(x) = π/2 − atan(1/x)` for `x > 1`, halving
+//!   `atan(x) = 2·atan(x / (1 + √(1+x²)))` (the map is increasing, so each end
+//!   is bounded with a directed integer square root) down to `x ≤ 1/8`, Taylor.
+//! * sin/cos: `θ = k·π/2 + r` (π precise enough for `k`), Taylor at the
+//!   midpoint of `r` plus its radius (both functions are 1-Lipschitz).
+//!
+//! The f64 fast path ([`sin_cos_interval`], [`angle_interval`]) uses only
+//! outward-rounded [`Interval`] operations; raw f64 comparisons there only
+//! pick between formulas that are all valid, or screen input.
+
+use std::sync::{Mutex, OnceLock};
+
+use dashu::base::{BitTest, SquareRoot};
+use dashu::integer::{IBig, UBig};
+use dashu::rational::RBig;
+
+use super::dir::Dir;
+use super::interval::Interval;
+use super::predicates::Sign;
+use super::rational::Rational;
+
+/// Precision requests above this many bits are clamped to it.
+pub const MAX_BITS: u32 = 1 << 20;
+
+/// A closed interval `[lo, hi]` with exact rational ends (`lo ≤ hi`).
+///
+/// The fields are public for convenience; the constructors keep `lo ≤ hi`,
+/// and every method stays panic-free (though meaningless) if it is broken.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct RInterval {
+    /// Lower end.
+    pub lo: Rational,
+    /// Upper end.
+    pub hi: Rational,
+}
+
+/// `[lo, hi]` without a check (internal).
+fn ri(lo: Rational, hi: Rational) -> RInterval {
+    RInterval { lo, hi }
+}
+
+impl RInterval {
+    /// `[lo, hi]`, or `None` when `lo > hi`.
+    pub fn new(lo: Rational, hi: Rational) -> Option<Self> {
+        (lo <= hi).then_some(RInterval { lo, hi })
+    }
+
+    /// `[x, x]`.
+    pub fn point(x: Rational) -> Self {
+        ri(x.clone(), x)
+    }
+
+    /// The smallest interval containing `a` and `b` (given in any order).
+    pub fn spanning(a: Rational, b: Rational) -> Self {
+        if a <= b { ri(a, b) } else { ri(b, a) }
+    }
+
+    /// `hi − lo`.
+    pub fn width(&self) -> Rational {
+        &self.hi - &self.lo
+    }
+
+    /// `lo ≤ x ≤ hi`.
+    pub fn contains(&self, x: &Rational) -> bool {
+        &self.lo <= x && x <= &self.hi
+    }
+
+    /// `other ⊆ self`.
+    pub fn contains_interval(&self, other: &RInterval) -> bool {
+        self.lo <= other.lo && other.hi <= self.hi
+    }
+
+    /// `(lo + hi) / 2`, exactly.
+    pub fn mid(&self) -> Rational {
+        (&self.lo + &self.hi) * half()
+    }
+
+    /// `max(|lo|, |hi|)`: an upper bound of `|x|` over the interval.
+    pub fn mag(&self) -> Rational {
+        Rational::max(&self.lo.abs(), &self.hi.abs())
+    }
+
+    /// The interval shifted by `r`.
+    pub fn add_rational(&self, r: &Rational) -> Self {
+        ri(&self.lo + r, &self.hi + r)
+    }
+
+    /// The interval multiplied by the rational `r` (ends swap when `r < 0`).
+    pub fn scale(&self, r: &Rational) -> Self {
+        RInterval::spanning(&self.lo * r, &self.hi * r)
+    }
+
+    /// `{x²}` over the interval (tight: `[0, …]` when it straddles zero).
+    pub fn square(&self) -> Self {
+        let a = self.lo.square();
+        let b = self.hi.square();
+        if self.lo.sign() != Sign::Positive && self.hi.sign() != Sign::Negative {
+            ri(Rational::ZERO, Rational::max(&a, &b))
+        } else {
+            RInterval::spanning(a, b)
+        }
+    }
+
+    /// `[lo − r, hi + r]` (for `r ≥ 0`).
+    pub fn widen(&self, r: &Rational) -> Self {
+        ri(&self.lo - r, &self.hi + r)
+    }
+
+    /// Convex hull.
+    pub fn hull(&self, other: &RInterval) -> Self {
+        ri(
+            Rational::min(&self.lo, &other.lo),
+            Rational::max(&self.hi, &other.hi),
+        )
+    }
+
+    /// Intersection, `None` when disjoint.
+    pub fn intersect(&self, other: &RInterval) -> Option<Self> {
+        RInterval::new(
+            Rational::max(&self.lo, &other.lo),
+            Rational::min(&self.hi, &other.hi),
+        )
+    }
+
+    /// The ends rounded outward to multiples of `2^-bits` (keeps the numbers
+    /// small; the result contains `self`).
+    pub fn round_out(&self, bits: u32) -> Self {
+        let b = bits.min(MAX_BITS + 256);
+        ri(self.lo.floor_dyadic(b), self.hi.ceil_dyadic(b))
+    }
+
+    /// An outward-rounded f64 pair `(lo', hi')` with `lo' ≤ lo` and `hi ≤ hi'`.
+    pub fn to_f64_pair(&self) -> (f64, f64) {
+        (self.lo.enclosure().lo, self.hi.enclosure().hi)
+    }
+
+    /// The outward-rounded f64 [`Interval`] containing `self`.
+    pub fn to_interval(&self) -> Interval {
+        let (lo, hi) = self.to_f64_pair();
+        Interval::new(lo, hi).unwrap_or(Interval::ENTIRE)
+    }
+
+    /// Every point is `> 0`.
+    pub fn strictly_positive(&self) -> bool {
+        self.lo.sign() == Sign::Positive
+    }
+
+    /// Every point is `< 0`.
+    pub fn strictly_negative(&self) -> bool {
+        self.hi.sign() == Sign::Negative
+    }
+
+    /// The common sign of every point, when there is one.
+    pub fn sign(&self) -> Option<Sign> {
+        if self.strictly_positive() {
+            Some(Sign::Positive)
+        } else if self.strictly_negative() {
+            Some(Sign::Negative)
+        } else if self.lo.is_zero() && self.hi.is_zero() {
+            Some(Sign::Zero)
+        } else {
+            None
+        }
+    }
+}
+
+impl std::ops::Add<&RInterval> for &RInterval {
+    type Output = RInterval;
+    fn add(self, r: &RInterval) -> RInterval {
+        ri(&self.lo + &r.lo, &self.hi + &r.hi)
+    }
+}
+
+impl std::ops::Sub<&RInterval> for &RInterval {
+    type Output = RInterval;
+    fn sub(self, r: &RInterval) -> RInterval {
+        ri(&self.lo - &r.hi, &self.hi - &r.lo)
+    }
+}
+
+impl std::ops::Neg for &RInterval {
+    type Output = RInterval;
+    fn neg(self) -> RInterval {
+        ri(-&self.hi, -&self.lo)
+    }
+}
+
+impl std::ops::Mul<&RInterval> for &RInterval {
+    type Output = RInterval;
+    fn mul(self, r: &RInterval) -> RInterval {
+        let c = [
+            &self.lo * &r.lo,
+            &self.lo * &r.hi,
+            &self.hi * &r.lo,
+            &self.hi * &r.hi,
+        ];
+        let mut lo = c[0].clone();
+        let mut hi = c[0].clone();
+        for v in &c[1..] {
+            lo = Rational::min(&lo, v);
+            hi = Rational::max(&hi, v);
+        }
+        RInterval { lo, hi }
+    }
+}
+
+fn half() -> Rational {
+    Rational::pow2(-1)
+}
+
+/// `2^-bits` (bits already clamped).
+fn ulp(bits: u32) -> Rational {
+    Rational::pow2(-(bits.min(MAX_BITS + 1024) as i32))
+}
+
+/// `1/n` for `n ≥ 1`.
+fn inv(n: u64) -> Rational {
+    Rational(RBig::from_parts(IBig::ONE, UBig::from(n.max(1))))
+}
+
+fn from_ibig(n: IBig) -> Rational {
+    Rational(RBig::from_parts(n, UBig::ONE))
+}
+
+/// Guard bits for a first attempt at `bits`.
+fn guard(bits: u32) -> u32 {
+    16 + 2 * (32 - bits.leading_zeros())
+}
+
+/// Runs `f(w)` with growing working precision `w` until `width` of the
+/// result is at most `2^-bits` (the last attempt, still a valid enclosure, is
+/// returned in any case).
+fn certified<T>(bits: u32, f: impl Fn(u32) -> T, width: impl Fn(&T) -> Rational) -> T {
+    let bits = bits.min(MAX_BITS + 8);
+    let mut g = guard(bits);
+    let mut best = f(bits + g);
+    for _ in 0..6 {
+        if width(&best) <= ulp(bits) {
+            break;
+        }
+        g *= 2;
+        best = f(bits + g);
+    }
+    best
+}
+
+/// `⌊√r · 2^w⌋ / 2^w ≤ √r` for `r ≥ 0` (0 for negative `r`).
+fn sqrt_down(r: &Rational, w: u32) -> Rational {
+    let s = (r * &Rational::pow2(2 * w as i32)).floor();
+    if s < IBig::ZERO {
+        return Rational::ZERO;
+    }
+    let t = UBig::try_from(s).unwrap_or(UBig::ZERO).sqrt();
+    from_ibig(IBig::from(t)) * ulp(w)
+}
+
+/// An upper bound of `√r` (`r ≥ 0`), within `2^-w`.
+fn sqrt_up(r: &Rational, w: u32) -> Rational {
+    let c = -(-(r * &Rational::pow2(2 * w as i32))).floor();
+    let c = UBig::try_from(c).unwrap_or(UBig::ZERO);
+    from_ibig(IBig::from(c.sqrt() + UBig::ONE)) * ulp(w)
+}
+
+/// An enclosure of `√x` at most `2^-bits` wide (exact when `x` is the square
+/// of a rational); `None` for `x < 0`.
+pub fn sqrt(x: &Rational, bits: u32) -> Option<RInterval> {
+    if x.sign() == Sign::Negative {
+        return None;
+    }
+    let (n, d) = (UBig::try_from(x.numer().clone()).ok()?, x.denom().clone());
+    let (rn, rd) = (n.sqrt(), d.sqrt());
+    if &rn * &rn == n && &rd * &rd == d {
+        return Some(RInterval::point(Rational::from_big(
+            IBig::from(rn),
+            IBig::from(rd),
+        )?));
+    }
+    // Both directed roots are within 2·2^-w of √x.
+    let w = bits.min(MAX_BITS) + 2;
+    Some(ri(sqrt_down(x, w), sqrt_up(x, w)))
+}
+
+/// Encloses `{atan(x) : x ∈ u}` by the Taylor series, rounding to `2^-w`.
+/// The remainder after `N` terms is at most `|x|^(2N+1)/(2N+1)` for every
+/// real `x` (integral form), so the result is valid for any `u`; it is
+/// efficient for `|u| ≤ 1/2`.
+fn atan_series(u: &RInterval, w: u32) -> RInterval {
+    // Round 8 bits below the stopping threshold so that rounded powers can
+    // actually fall below it.
+    let eps = ulp(w);
+    let w = w + 8;
+    let u2 = u.square().round_out(w);
+    let mut p = u.round_out(w);
+    let mut sum = RInterval::point(Rational::ZERO);
+    let cap = 4 * u64::from(w) + 64;
+    let mut k: u64 = 0;
+    loop {
+        let term = p.scale(&inv(2 * k + 1)).round_out(w);
+        sum = if k.is_multiple_of(2) {
+            &sum + &term
+        } else {
+            &sum - &term
+        };
+        p = (&p * &u2).round_out(w);
+        let tail = p.mag() * inv(2 * k + 3);
+        if tail <= eps || k >= cap {
+            return sum.widen(&tail).round_out(w);
+        }
+        k += 1;
+    }
+}
+
+/// Encloses `atan(x)` for `0 ≤ x ≤ 1`.
+fn atan_unit(x: &Rational, w: u32) -> RInterval {
+    let mut lo = Rational::max(&x.floor_dyadic(w), &Rational::ZERO);
+    let mut hi = x.ceil_dyadic(w);
+    let eighth = Rational::pow2(-3);
+    let mut h = 0;
+    // y = x / (1 + √(1 + x²)) is increasing in x and atan(x) = 2·atan(y).
+    while hi > eighth && h < 4 {
+        let dl = Rational::ONE + sqrt_up(&(Rational::ONE + lo.square()), w);
+        let dh = Rational::ONE + sqrt_down(&(Rational::ONE + hi.square()), w);
+        lo = (&lo / &dl).floor_dyadic(w);
+        hi = (&hi / &dh).ceil_dyadic(w);
+        h += 1;
+    }
+    atan_series(&RInterval { lo, hi }, w).scale(&Rational::pow2(h))
+}
+
+/// Encloses `atan(x)` for any rational `x`, precision about `2^-w`.
+fn atan_raw(x: &Rational, w: u32) -> RInterval {
+    match x.sign() {
+        Sign::Zero => RInterval::point(Rational::ZERO),
+        Sign::Negative => -&atan_raw(&-x, w),
+        Sign::Positive => {
+            if x <= &Rational::ONE {
+                atan_unit(x, w)
+            } else {
+                let r = x.recip().unwrap_or(Rational::ONE);
+                &pi(w).scale(&half()) - &atan_unit(&r, w)
+            }
+        }
+    }
+}
+
+fn pi_raw(w: u32) -> RInterval {
+    let a = atan_series(&RInterval::point(inv(5)).round_out(w), w);
+    let b = atan_series(&RInterval::point(inv(239)).round_out(w), w);
+    &a.scale(&Rational::from_int(16)) - &b.scale(&Rational::from_int(4))
+}
+
+static PI_CACHE: Mutex<Option<(u32, RInterval)>> = Mutex::new(None);
+
+/// An enclosure of π at most `2^-bits` wide (ends are dyadic).
+///
+/// The most precise enclosure computed so far is cached; requests at lower
+/// precision are served from it, rounded outward.
+pub fn pi(bits: u32) -> RInterval {
+    let bits = bits.min(MAX_BITS);
+    let need = bits + 1;
+    let cached = PI_CACHE.lock().ok().and_then(|g| {
+        g.as_ref()
+            .filter(|(b, _)| *b >= need)
+            .map(|(_, v)| v.clone())
+    });
+    let fine = match cached {
+        Some(v) => v,
+        None => {
+            let v = certified(need, pi_raw, RInterval::width);
+            if let Ok(mut g) = PI_CACHE.lock()
+                && g.as_ref().is_none_or(|(b, _)| *b < need)
+            {
+                *g = Some((need, v.clone()));
+            }
+            v
+        }
+    };
+    // Width ≤ 2^-(bits+1) plus at most 2^-(bits+2) per end.
+    fine.round_out(bits + 2)
+}
+
+/// An enclosure of `atan(x)` at most `2^-bits` wide, for any rational `x`.
+/// `atan(0) = [0, 0]` exactly.
+pub fn atan(x: &Rational, bits: u32) -> RInterval {
+    let v = certified(bits, |w| atan_raw(x, w), RInterval::width);
+    // 0 < atan(x) < x for x > 0 (odd for x < 0): valid tightening.
+    match x.sign() {
+        Sign::Zero => RInterval::point(Rational::ZERO),
+        Sign::Positive => ri(
+            Rational::max(&v.lo, &Rational::ZERO),
+            Rational::min(&v.hi, x),
+        ),
+        Sign::Negative => ri(
+            Rational::max(&v.lo, x),
+            Rational::min(&v.hi, &Rational::ZERO),
+        ),
+    }
+}
+
+/// An enclosure, at most `2^-bits` wide, of the angle of the vector `(x, y)`
+/// in `[0, 2π)`; `None` for the zero vector. On the axes the result is exact
+/// (`[0, 0]`) or an enclosure of `π/2`, `π`, `3π/2`.
+pub fn angle_of(x: &Rational, y: &Rational, bits: u32) -> Option<RInterval> {
+    let b = bits.min(MAX_BITS) + 3;
+    let quarter = |k: i64| pi(b).scale(&(Rational::from_int(k) * half()));
+    let v = match (x.sign(), y.sign()) {
+        (Sign::Zero, Sign::Zero) => return None,
+        (Sign::Positive, Sign::Zero) => RInterval::point(Rational::ZERO),
+        (Sign::Zero, Sign::Positive) => quarter(1),
+        (Sign::Negative, Sign::Zero) => quarter(2),
+        (Sign::Zero, Sign::Negative) => quarter(3),
+        (sx, sy) => {
+            // base = atan(|y|/|x|) ∈ (0, π/2); x ≠ 0 here.
+            let base = atan(&(y.abs() / x.abs()), b);
+            match (sx, sy) {
+                (Sign::Positive, Sign::Positive) => base,
+                (Sign::Negative, Sign::Positive) => &quarter(2) - &base,
+                (Sign::Negative, _) => &quarter(2) + &base,
+                _ => &quarter(4) - &base,
+            }
+        }
+    };
+    Some(v)
+}
+
+/// [`angle_of`] for an exact direction (never the zero vector).
+pub fn angle_of_dir(d: &Dir, bits: u32) -> RInterval {
+    // A `Dir` is nonzero by construction; the fallback is the whole range.
+    angle_of(d.x(), d.y(), bits).unwrap_or_else(|| ri(Rational::ZERO, Rational::from_int(7)))
+}
+
+/// Taylor sums of `sin m`, `cos m` at a rational point, rounded to `2^-w`,
+/// with the Lagrange remainder `|m|^n/n!` added to both.
+fn sin_cos_series(m: &Rational, w: u32) -> (RInterval, RInterval) {
+    let zero = RInterval::point(Rational::ZERO);
+    let (mut s, mut c) = (zero.clone(), zero);
+    let mut t = RInterval::point(Rational::ONE);
+    let eps = ulp(w);
+    let w = w + 8;
+    let cap = 8 * u64::from(w) + 64 + m.bit_size() as u64 * 8;
+    let mut n: u64 = 0;
+    loop {
+        match n % 4 {
+            0 => c = &c + &t,
+            1 => s = &s + &t,
+            2 => c = &c - &t,
+            _ => s = &s - &t,
+        }
+        n += 1;
+        t = t.scale(&(m * &inv(n))).round_out(w);
+        let tail = t.mag();
+        if (tail <= eps && n > 2) || n >= cap {
+            return (s.widen(&tail).round_out(w), c.widen(&tail).round_out(w));
+        }
+    }
+}
+
+fn clamp_unit(v: RInterval) -> RInterval {
+    let one = Rational::ONE;
+    let lo = Rational::max(&v.lo, &-&one);
+    let hi = Rational::min(&v.hi, &one);
+    RInterval::new(lo, hi).unwrap_or(v)
+}
+
+fn sin_cos_raw(theta: &Rational, w: u32) -> (RInterval, RInterval) {
+    if theta.is_zero() {
+        return (
+            RInterval::point(Rational::ZERO),
+            RInterval::point(Rational::ONE),
+        );
+    }
+    let mag = theta.abs().floor();
+    let mag_bits = UBig::try_from(mag).map(|u| u.bit_len()).unwrap_or(0) as u32;
+    let hp = pi((w + mag_bits + 4).min(MAX_BITS)).scale(&half());
+    // Any integer k is valid; the nearest one keeps |r| ≤ π/4 (about).
+    let mid = hp.mid();
+    let k = match mid.sign() {
+        Sign::Positive => (theta / &mid + half()).floor(),
+        _ => IBig::ZERO,
+    };
+    let q = i64::try_from(((&k % IBig::from(4)) + IBig::from(4)) % IBig::from(4)).unwrap_or(0);
+    let r = (&RInterval::point(theta.clone()) - &hp.scale(&from_ibig(k))).round_out(w);
+    let m = r.mid();
+    let rad = &r.hi - &m;
+    let (s, c) = sin_cos_series(&m, w);
+    let (s, c) = (s.widen(&rad), c.widen(&rad));
+    // sin(r + qπ/2), cos(r + qπ/2).
+    let (s, c) = match q {
+        0 => (s, c),
+        1 => (c, -&s),
+        2 => (-&s, -&c),
+        _ => (-&c, s),
+    };
+    (clamp_unit(s), clamp_unit(c))
+}
+
+/// Enclosures `(sin θ, cos θ)`, each at most `2^-bits` wide, for any
+/// rational `θ`. `θ = 0` gives the exact `([0, 0], [1, 1])`.
+pub fn sin_cos(theta: &Rational, bits: u32) -> (RInterval, RInterval) {
+    let width = |v: &(RInterval, RInterval)| Rational::max(&v.0.width(), &v.1.width());
+    certified(bits.min(MAX_BITS), |w| sin_cos_raw(theta, w), width)
+}
+
+/// Two exact directions `(lo, hi)` with `angle(lo) < θ < angle(hi)` strictly
+/// (counter-clockwise, modulo 2π), both within `2^-bits` rad of `θ`.
+///
+/// For `θ ≠ 0`, `cos θ` and `sin θ` are irrational (Lindemann), so the point
+/// `(cos θ, sin θ)` lies in the interior of its rational enclosing box, whose
+/// angularly extreme corners therefore bracket `θ` strictly. `θ = 0` is
+/// handled separately: `lo = (1, −ε)`, `hi = (1, ε)` with `ε = 2^-(bits+1)`.
+pub fn dir_enclosure(theta: &Rational, bits: u32) -> (Dir, Dir) {
+    let bits = bits.min(MAX_BITS);
+    if theta.is_zero() {
+        let e = ulp(bits + 1);
+        let lo = Dir::new(Rational::ONE, -&e);
+        let hi = Dir::new(Rational::ONE, e);
+        if let (Some(lo), Some(hi)) = (lo, hi) {
+            return (lo, hi);
+        }
+    }
+    let mut extra = 3;
+    for _ in 0..8 {
+        // Box sides ≤ 2^-(bits+3): the corners are within (π/2)·√2·2^-(bits+3) < 2^-bits rad.
+        let (s, c) = sin_cos(theta, bits + extra);
+        let small = s.width() <= ulp(bits + 3) && c.width() <= ulp(bits + 3);
+        let zero = Rational::ZERO;
+        if small && !(s.contains(&zero) && c.contains(&zero)) {
+            let xy = [
+                (&c.lo, &s.lo),
+                (&c.lo, &s.hi),
+                (&c.hi, &s.lo),
+                (&c.hi, &s.hi),
+            ];
+            let mut corners = xy
+                .iter()
+                .filter_map(|(x, y)| Dir::new((*x).clone(), (*y).clone()));
+            if let Some(first) = corners.next() {
+                // The corners lie in an arc shorter than π: cross signs order them.
+                let (mut lo, mut hi) = (first.clone(), first);
+                for d in corners {
+                    if lo.cross_sign(&d) == Sign::Negative {
+                        lo = d.clone();
+                    }
+                    if hi.cross_sign(&d) == Sign::Positive {
+                        hi = d;
+                    }
+                }
+                return (lo, hi);
+            }
+        }
+        extra *= 2;
+    }
+    // Unreachable in practice (the enclosures converge); keeps the function total.
+    (Dir::zero(), Dir::zero())
+}
+
+// ---------------------------------------------------------------------------
+// f64 fast path.
+
+struct FastConsts {
+    pi: Interval,
+    half_pi: Interval,
+    quarter_pi: Interval,
+    /// π/2 truncated to 30 significant bits (exact as an f64).
+    p1: f64,
+    /// An enclosure of π/2 − p1.
+    p2: Interval,
+}
+
+fn fast() -> Option<&'static FastConsts> {
+    static C: OnceLock<Option<FastConsts>> = OnceLock::new();
+    C.get_or_init(|| {
+        let p = pi(140);
+        let hp = p.scale(&half());
+        let p1r = hp.lo.floor_dyadic(29);
+        let p1 = p1r.to_f64_exact()?;
+        Some(FastConsts {
+            pi: p.to_interval(),
+            half_pi: hp.to_interval(),
+            quarter_pi: p.scale(&Rational::pow2(-2)).to_interval(),
+            p1,
+            p2: hp.add_rational(&-&p1r).to_interval(),
+        })
+    })
+    .as_ref()
+}
+
+fn ipt(x: f64) -> Interval {
+    Interval::point(x)
+}
+
+fn imag(v: &Interval) -> f64 {
+    v.lo.abs().max(v.hi.abs()) // arch: f64-ok (an upper bound of |v| over an enclosure, not a decision)
+}
+
+fn iclamp_unit(v: Interval) -> Interval {
+    Interval::new(v.lo.max(-1.0), v.hi.min(1.0)).unwrap_or(v) // arch: f64-ok (intersects an enclosure with [-1, 1], which holds every sin/cos value)
+}
+
+/// Rigorous f64 enclosures `(sin θ, cos θ)` for finite `|θ| ≤ 10^6`
+/// (`None` otherwise), using only outward-rounded `+ − × ÷`.
+///
+/// Reduction `r = θ − k·p1 − k·p2` where `p1` has 30 significant bits (so
+/// `k·p1` is exact for `|k| < 2^21`) and `p2` encloses `π/2 − p1`; then the
+/// Taylor series to degree 21 with the Lagrange remainder.
+pub fn sin_cos_interval(theta: f64) -> Option<(Interval, Interval)> {
+    let outside = !theta.is_finite() || theta.abs() > 1e6; // arch: f64-ok (domain screen; None is always valid)
+    if outside {
+        return None;
+    }
+    let c = fast()?;
+    let k = (theta / std::f64::consts::FRAC_PI_2).round(); // arch: f64-ok (any integer k is a valid reduction; this one keeps |r| small)
+    let r = (ipt(theta) - ipt(k * c.p1)) - ipt(k) * c.p2;
+    let (mut s, mut co) = (ipt(0.0), ipt(0.0));
+    let mut t = ipt(1.0);
+    for n in 0..22u32 {
+        match n % 4 {
+            0 => co = co + t,
+            1 => s = s + t,
+            2 => co = co - t,
+            _ => s = s - t,
+        }
+        t = (t * r).div(&ipt(f64::from(n + 1)));
+    }
+    let tail = imag(&t).next_up();
+    let e = Interval::new(-tail, tail)?;
+    let (s, co) = (s + e, co + e);
+    let (s, co) = match (k as i64).rem_euclid(4) {
+        0 => (s, co),
+        1 => (co, -s),
+        2 => (-s, -co),
+        _ => (-co, s),
+    };
+    Some((iclamp_unit(s), iclamp_unit(co)))
+}
+
+/// Encloses `atan` over an interval by Taylor (24 terms) plus the bound
+/// `|u|^(2N+1)/(2N+1)` (valid for every real `u`).
+fn atan_series_iv(u: Interval) -> Interval {
+    let u2 = u.square();
+    let mut p = u;
+    let mut sum = ipt(0.0);
+    for k in 0..24u32 {
+        let term = p.div(&ipt(f64::from(2 * k + 1)));
+        sum = if k.is_multiple_of(2) {
+            sum + term
+        } else {
+            sum - term
+        };
+        p = p * u2;
+    }
+    let tail = imag(&p.div(&ipt(49.0))).next_up();
+    match Interval::new(-tail, tail) {
+        Some(e) => sum + e,
+        None => Interval::ENTIRE,
+    }
+}
+
+/// `atan` over `t ⊆ [0, ~1]`: for larger `t`, `π/4 + atan((t−1)/(t+1))`.
+fn atan_unit_iv(t: Interval, c: &FastConsts) -> Interval {
+    let large = t.hi > 0.4; // arch: f64-ok (picks one of two valid formulas)
+    if large {
+        c.quarter_pi + atan_series_iv((t - ipt(1.0)).div(&(t + ipt(1.0))))
+    } else {
+        atan_series_iv(t)
+    }
+}
+
+/// The angle in `[0, 2π)` of the exact f64 point `(a, b)`.
+fn corner_angle(a: f64, b: f64, c: &FastConsts) -> Option<Interval> {
+    let (sa, sb) = (ipt(a).sign()?, ipt(b).sign()?);
+    let v = match (sa, sb) {
+        (Sign::Zero, Sign::Zero) => return None,
+        (Sign::Positive, Sign::Zero) => ipt(0.0),
+        (Sign::Zero, Sign::Positive) => c.half_pi,
+        (Sign::Negative, Sign::Zero) => c.pi,
+        (Sign::Zero, Sign::Negative) => c.pi + c.half_pi,
+        _ => {
+            let (ax, by) = (ipt(a.abs()), ipt(b.abs()));
+            // Either formula is valid; pick the one with the ratio ≤ 1.
+            let flat = b.abs() <= a.abs(); // arch: f64-ok (picks one of two valid formulas)
+            let base = if flat {
+                atan_unit_iv(by.div(&ax), c)
+            } else {
+                c.half_pi - atan_unit_iv(ax.div(&by), c)
+            };
+            match (sa, sb) {
+                (Sign::Positive, Sign::Positive) => base,
+                (Sign::Negative, Sign::Positive) => c.pi - base,
+                (Sign::Negative, _) => c.pi + base,
+                _ => (c.pi + c.pi) - base,
+            }
+        }
+    };
+    Some(v)
+}
+
+/// A rigorous enclosure of the angles in `[0, 2π)` of all points of the box
+/// `x × y`. `None` when an end is not finite, when the box contains the
+/// origin, or when it meets the positive x-axis from below (the angle set
+/// would wrap around 0).
+pub fn angle_interval(x: Interval, y: Interval) -> Option<Interval> {
+    let finite = [x.lo, x.hi, y.lo, y.hi].iter().all(|v| v.is_finite()); // arch: f64-ok (input screen; None is valid)
+    let ordered = x.lo <= x.hi && y.lo <= y.hi; // arch: f64-ok (input screen; None is valid)
+    if !finite || !ordered {
+        return None;
+    }
+    if x.contains_zero() && y.contains_zero() {
+        return None;
+    }
+    let wraps = y.lo < 0.0 && y.hi >= 0.0 && x.hi > 0.0; // arch: f64-ok (refuses wrapping boxes; None is valid)
+    if wraps {
+        return None;
+    }
+    let c = fast()?;
+    // The box is convex, misses the origin and the branch cut: the extreme
+    // angles are attained at corners.
+    let mut acc: Option<Interval> = None;
+    for (a, b) in [(x.lo, y.lo), (x.lo, y.hi), (x.hi, y.lo), (x.hi, y.hi)] {
+        let v = corner_angle(a, b, c)?;
+        acc = Some(match acc {
+            Some(h) => h.hull(&v),
+            None => v,
+        });
+    }
+    acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn q(s: &str) -> Rational {
+        Rational::parse(s).unwrap()
+    }
+    fn r(x: f64) -> Rational {
+        Rational::from_f64(x).unwrap()
+    }
+    fn meets(a: &RInterval, b: &RInterval) -> bool {
+        a.intersect(b).is_some()
+    }
+    fn narrow(a: &RInterval, bits: i32) -> bool {
+        a.width() <= Rational::pow2(-bits)
+    }
+
+    #[test]
+    fn square_roots() {
+        assert_eq!(sqrt(&q("9/4"), 10), Some(RInterval::point(q("3/2"))));
+        assert_eq!(sqrt(&q("0"), 10), Some(RInterval::point(q("0"))));
+        assert_eq!(sqrt(&q("-1"), 10), None);
+        assert_eq!(sqrt(&q("1e-30"), 10), Some(RInterval::point(q("1e-15"))));
+        for (x, bits) in [
+            ("2", 100),
+            ("1e-31", 120),
+            ("12345678901234567890.5", 64),
+            ("2/3", 1),
+        ] {
+            let s = sqrt(&q(x), bits).unwrap();
+            assert!(
+                narrow(&s, bits as i32) && s.lo.square() < q(x) && q(x) < s.hi.square(),
+                "{x}"
+            );
+        }
+    }
+
+    #[test]
+    fn pi_matches_known_digits_and_widths() {
+        let p50 = q("3.14159265358979323846264338327950288419716939937510");
+        let tol = q("1e-50");
+        for bits in [1, 10, 53, 100, 160, 300] {
+            let p = pi(bits);
+            assert!(narrow(&p, bits as i32), "bits {bits}");
+            // π ∈ [p50, p50 + 1e-50]
+            assert!(p.lo <= &p50 + &tol && p50 <= p.hi, "bits {bits}: {p:?}");
+        }
+        let p = pi(200);
+        assert!(p.lo > p50 && p.hi < &p50 + &tol);
+        assert!(meets(&pi(30), &p));
+    }
+
+    #[test]
+    fn atan_identities() {
+        let quarter = pi(120).scale(&Rational::pow2(-2));
+        let a1 = atan(&Rational::ONE, 120);
+        assert!(narrow(&a1, 120) && meets(&a1, &quarter));
+        // atan(1/2) + atan(1/3) = π/4.
+        assert!(meets(
+            &(&atan(&q("1/2"), 120) + &atan(&q("1/3"), 120)),
+            &quarter
+        ));
+        // atan(√3) = π/3 with √3 ∈ (1.7320508, 1.7320509).
+        let third = pi(80).scale(&q("1/3"));
+        assert!(atan(&q("1.7320508"), 80).hi < third.hi && third.lo < atan(&q("1.7320509"), 80).lo);
+        assert_eq!(atan(&Rational::ZERO, 10), RInterval::point(Rational::ZERO));
+        let n = atan(&q("-7/3"), 90);
+        assert!(meets(&n, &-&atan(&q("7/3"), 90)) && n.strictly_negative() && narrow(&n, 90));
+        // Monotone on a grid (enclosures strictly ordered).
+        let xs = [
+            "-1000", "-3", "-1", "-0.2", "1e-9", "0.124", "0.126", "0.99", "1.01", "5", "1e12",
+        ];
+        for w in xs.windows(2) {
+            assert!(atan(&q(w[0]), 60).hi < atan(&q(w[1]), 60).lo, "{w:?}");
+        }
+        let tiny = atan(&q("1e-40"), 200);
+        assert!(tiny.lo > Rational::ZERO && tiny.hi <= q("1e-40") && narrow(&tiny, 200));
+        // atan(10⁴⁰) = π/2 − atan(10⁻⁴⁰) ≈ π/2 − 10⁻⁴⁰.
+        let huge = atan(&q("1e40"), 250);
+        assert!(narrow(&huge, 250));
+        assert!(meets(
+            &huge,
+            &(&pi(300).scale(&half()) - &atan(&q("1e-40"), 300))
+        ));
+        assert!(!meets(&huge, &pi(300).scale(&half())));
+    }
+
+    #[test]
+    fn angles_agree_with_f64_atan2_in_every_quadrant() {
+        let vals = [-7.5, -1.0, -0.3, 0.0, 1e-3, 0.5, 1.0, 2.0, 123.25];
+        let tau = pi(80).scale(&Rational::from_int(2));
+        for &x in &vals {
+            for &y in &vals {
+                let Some(a) = angle_of(&r(x), &r(y), 80) else {
+                    assert!(x == 0.0 && y == 0.0);
+                    continue;
+                };
+                assert!(narrow(&a, 80) && a.lo >= Rational::ZERO && a.hi < tau.hi);
+                let mut f = y.atan2(x);
+                if f < 0.0 {
+                    f += std::f64::consts::TAU;
+                }
+                let slack = r(4.0 * f64::EPSILON * f.max(1.0));
+                assert!(
+                    a.widen(&slack).contains(&r(f)),
+                    "({x},{y}): {f} vs {:?}",
+                    a.to_f64_pair()
+                );
+                let fi = angle_interval(Interval::point(x), Interval::point(y)).unwrap();
+                if y == 0.0 && x > 0.0 {
+                    assert_eq!(fi, Interval::point(0.0));
+                }
+                let (lo, hi) = a.to_f64_pair();
+                assert!(
+                    fi.lo <= hi && lo <= fi.hi && fi.width() < 1e-12,
+                    "({x},{y}) {fi:?}"
+                );
+            }
+        }
+        assert_eq!(angle_of(&Rational::ZERO, &Rational::ZERO, 10), None);
+        let d = Dir::from_ints(-1, -1).unwrap();
+        assert!(meets(&angle_of_dir(&d, 60), &pi(60).scale(&q("5/4"))));
+    }
+
+    #[test]
+    fn sin_cos_identities_and_fast_path() {
+        let one = RInterval::point(Rational::ONE);
+        let cases = [
+            "0",
+            "1",
+            "-1",
+            "0.5",
+            "3",
+            "-3.2",
+            "1.5707963",
+            "100",
+            "-12345.678",
+            "1e20",
+            "1/7",
+        ];
+        for s in cases {
+            let t = q(s);
+            let (sn, cs) = sin_cos(&t, 100);
+            assert!(narrow(&sn, 100) && narrow(&cs, 100), "{s}");
+            assert!(meets(&(&sn.square() + &cs.square()), &one), "{s}");
+            if t.abs() < q("1e6") {
+                let tf = t.to_f64();
+                let e = r(1e-9);
+                assert!(
+                    sn.widen(&e).contains(&r(tf.sin())) && cs.widen(&e).contains(&r(tf.cos())),
+                    "{s}"
+                );
+                let (fs, fc) = sin_cos_interval(tf).unwrap();
+                let ((a, b), (c, d)) = (sn.to_f64_pair(), cs.to_f64_pair());
+                // The f64 argument differs from t by its rounding: allow that.
+                let slack = 1e-15 * tf.abs().max(1.0) + 1e-15;
+                assert!(fs.lo <= b + slack && a - slack <= fs.hi, "{s} {fs:?}");
+                assert!(fc.lo <= d + slack && c - slack <= fc.hi, "{s} {fc:?}");
+                assert!(fs.width() < 1e-9 && fc.width() < 1e-9);
+            }
+        }
+        let (s6, _) = sin_cos(&q("0.5235987755982988"), 60); // ≈ π/6
+        assert!((&s6.mid() - &q("0.5")).abs() < q("1e-15"));
+        assert!(sin_cos(&q("-0.001"), 40).0.strictly_negative());
+        assert!(sin_cos(&q("3.1415"), 40).1.strictly_negative());
+        assert!(
+            sin_cos(&q("-1.6"), 40).1.strictly_negative()
+                && sin_cos(&q("-1.5"), 40).1.strictly_positive()
+        );
+        assert!(sin_cos_interval(f64::NAN).is_none() && sin_cos_interval(2e6).is_none());
+        // On an exact f64 argument the fast path contains the tight enclosure.
+        let (fs, fc) = sin_cos_interval(1e5).unwrap();
+        let (sn, cs) = sin_cos(&r(1e5), 80);
+        assert!(ri(r(fs.lo), r(fs.hi)).contains_interval(&sn));
+        assert!(ri(r(fc.lo), r(fc.hi)).contains_interval(&cs));
+    }
+
+    #[test]
+    fn dir_enclosure_brackets_strictly() {
+        let tau = pi(200).scale(&Rational::from_int(2));
+        let cases = [
+            "0",
+            "1",
+            "-1",
+            "0.001",
+            "1.5707963267948966",
+            "3.14159",
+            "-2.5",
+            "4",
+            "6.283",
+            "1e3",
+            "-1e9",
+        ];
+        for s in cases {
+            let (t, bits) = (q(s), 40);
+            let (lo, hi) = dir_enclosure(&t, bits);
+            assert!(lo.cross_sign(&hi) == Sign::Positive, "{s}");
+            // θ reduced to [0, 2π) with a tight π; compare on the circle.
+            let k = (&t / &tau.mid()).floor();
+            let red = &RInterval::point(t.clone()) - &tau.scale(&from_ibig(k));
+            let norm = |d: RInterval| {
+                if d.hi < Rational::ZERO {
+                    &d + &tau
+                } else if d.lo > Rational::from_int(3) {
+                    &d - &tau
+                } else {
+                    d
+                }
+            };
+            let dl = norm(&red - &angle_of_dir(&lo, 120));
+            let dh = norm(&angle_of_dir(&hi, 120) - &red);
+            let eps = Rational::pow2(-(bits as i32));
+            assert!(dl.strictly_positive() && dl.hi < eps, "{s}: {dl:?}");
+            assert!(dh.strictly_positive() && dh.hi < eps, "{s}: {dh:?}");
+        }
+    }
+
+    #[test]
+    fn angle_interval_boxes_and_rinterval_helpers() {
+        let iv = |a: f64, b: f64| Interval::new(a, b).unwrap();
+        assert!(angle_interval(iv(-1.0, 1.0), iv(-1.0, 1.0)).is_none());
+        assert!(angle_interval(iv(1.0, 2.0), iv(-0.1, 0.1)).is_none());
+        assert!(angle_interval(Interval::ENTIRE, iv(1.0, 2.0)).is_none());
+        let a = angle_interval(iv(-2.0, -1.0), iv(-0.1, 0.1)).unwrap();
+        assert!(a.lo < std::f64::consts::PI && a.hi > std::f64::consts::PI);
+        let b = angle_interval(iv(1.0, 2.0), iv(0.0, 0.1)).unwrap();
+        assert!(b.lo <= 0.0 && b.hi >= 0.1f64.atan());
+        let a = RInterval::new(q("-1"), q("2")).unwrap();
+        assert_eq!(a.square(), RInterval::new(q("0"), q("4")).unwrap());
+        assert_eq!(&a * &a, RInterval::new(q("-2"), q("4")).unwrap());
+        assert_eq!(a.scale(&q("-2")), RInterval::new(q("-4"), q("2")).unwrap());
+        assert!(RInterval::new(q("1"), q("0")).is_none() && a.sign().is_none());
+        let t = RInterval::point(q("1/3"));
+        assert!(
+            t.round_out(10).contains(&q("1/3")) && t.round_out(10).width() == Rational::pow2(-10)
+        );
+        let (lo, hi) = t.to_f64_pair();
+        assert!(r(lo) < q("1/3") && q("1/3") < r(hi));
+    }
+}

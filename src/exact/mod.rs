@@ -14,7 +14,9 @@ mod predicates;
 mod rational;
 
 pub use dir::Dir;
+pub use enclosure::RInterval;
 pub use interval::Interval;
+pub use poly::{Algebraic, Poly};
 pub use predicates::{
     Orientation, Side, Sign, cmp_rational, det2_sign, dot2_sign, exact_fallbacks, filtered_calls, filtered_sign,
     reset_filter_counters,

@@ -30,17 +30,6 @@ impl Sign {
         }
     }
 
-    /// The sign of an f64 (fast path only; NaN counts as zero).
-    pub fn of_f64(x: f64) -> Sign {
-        if x > 0.0 {
-            Sign::Positive
-        } else if x < 0.0 {
-            Sign::Negative
-        } else {
-            Sign::Zero
-        }
-    }
-
     /// Product of signs.
     pub fn times(self, other: Sign) -> Sign {
         match (self, other) {

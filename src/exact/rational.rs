@@ -131,7 +131,7 @@ impl Rational {
 
     /// Nearest f64 (ties to even). For humans and for the fast path only.
     pub fn to_f64(&self) -> f64 {
-        match self.0.to_f64() {
+        match self.0.to_f64() { // arch: f64-ok (matches on exactness of the conversion, not on a value)
             Approximation::Exact(v) => v,
             Approximation::Inexact(v, _) => v,
         }
@@ -139,7 +139,7 @@ impl Rational {
 
     /// `Some(v)` when the value is exactly the f64 `v`.
     pub fn to_f64_exact(&self) -> Option<f64> {
-        match self.0.to_f64() {
+        match self.0.to_f64() { // arch: f64-ok (matches on exactness of the conversion, not on a value)
             Approximation::Exact(v) => Some(v),
             Approximation::Inexact(..) => None,
         }
@@ -147,7 +147,7 @@ impl Rational {
 
     /// A rigorous f64 enclosure of the value.
     pub fn enclosure(&self) -> Interval {
-        match self.0.to_f64() {
+        match self.0.to_f64() { // arch: f64-ok (builds the enclosure from the rounding outcome)
             Approximation::Exact(v) => Interval::point(v),
             Approximation::Inexact(v, _) => {
                 // Round-to-nearest: the true value is within one ulp of `v`.

@@ -1,0 +1,297 @@
+//! Turn a plan (from any source: pushproof's planners or a hand-written plan
+//! file) into a certificate: the exact transfer function is re-derived from
+//! the part (`mech`, exact path), the plan is executed on the exact set of
+//! possible orientations, and every step records the hints that let `check`
+//! verify it locally. Every certificate written is run through `check`
+//! before it is returned.
+
+use serde_json::Value;
+use thiserror::Error;
+
+use crate::check::landing::{Enclosed, Verdict, lands, left_room, position, right_room, rotate_enclosed};
+use crate::check::{CheckReport, check_certificate, dir_text, orientations};
+use crate::exact::Rational;
+use crate::geom::{Part, Point, QPoint, cmp_angle};
+use crate::io::certificate_file::{
+    CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue, Landing, OrientationEnclosure, RestRef,
+};
+use crate::mech::{Action, Location, StepFunction, StepFunctionError, TransferFunction};
+
+/// Enclosure precisions tried, in order, before a landing is declared not robust.
+pub const PRECISIONS: [u32; 4] = [64, 128, 256, 512];
+
+/// How far (radians) a plan's claimed f64 final orientation may be from the
+/// exact one and still count as the same claim.
+pub const CLAIM_TOLERANCE: f64 = 1e-6;
+
+/// Why a plan cannot be certified.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum CertifyError {
+    /// An angle is NaN or infinite.
+    #[error("angles[{0}] is not finite")]
+    NonFinite(usize),
+    /// The plan is empty.
+    #[error("the plan has no actions")]
+    Empty,
+    /// The exact transfer function could not be built.
+    #[error(transparent)]
+    Transfer(#[from] StepFunctionError),
+    /// A landing straddles a break at every precision tried.
+    #[error("NOT ROBUST: step {step}: {reason}")]
+    NotRobust {
+        /// 1-based action.
+        step: usize,
+        /// Explanation.
+        reason: String,
+    },
+    /// A shifted direction lands exactly on an unstable equilibrium.
+    #[error("INVALID: step {step}: {reason}")]
+    OnBreak {
+        /// 1-based action.
+        step: usize,
+        /// Explanation.
+        reason: String,
+    },
+    /// The plan leaves more than one orientation (beyond symmetry).
+    #[error("the plan does not orient the part: after {steps} actions, rests {first}..{last} of {total} remain possible (≈ {approx:?} rad)")]
+    NotOriented {
+        /// Number of actions.
+        steps: usize,
+        /// First rest index.
+        first: usize,
+        /// Last rest index.
+        last: usize,
+        /// Number of rests.
+        total: usize,
+        /// Approximate remaining contact directions.
+        approx: Vec<f64>,
+    },
+    /// The plan's claimed outcome is not the exact outcome.
+    #[error("the plan claims final orientation {claimed} rad, but exact execution gives {exact:?} rad")]
+    ClaimMismatch {
+        /// Claimed value.
+        claimed: f64,
+        /// Exact outcome (approximations).
+        exact: Vec<f64>,
+    },
+    /// certify and check disagree (a bug in pushproof; please report).
+    #[error("internal error: the checker rejects the certificate certify wrote: {0}")]
+    CheckerDisagrees(String),
+}
+
+/// A certificate and the checker's report on it.
+#[derive(Clone, Debug)]
+pub struct Certified {
+    /// The certificate.
+    pub certificate: Certificate,
+    /// The checker's report (always valid).
+    pub report: CheckReport,
+}
+
+fn ev(r: &Rational) -> ExactValue {
+    ExactValue { exact: r.to_exact_string(), approx: r.to_f64() }
+}
+
+fn rest_ref(sf: &StepFunction<Rational>, i: usize) -> RestRef {
+    RestRef { index: i, dir: dir_text(&sf.rests[i]) }
+}
+
+/// Index of the rest after the largest gap (the smallest arc covering all rests starts there).
+fn after_largest_gap(sf: &StepFunction<Rational>) -> usize {
+    let r = &sf.rests;
+    let n = r.len();
+    if n == 1 {
+        return 0;
+    }
+    let k = sf.symmetry;
+    let mut best = 0usize;
+    let mut best_gap = position(&r[1 % n], &r[0], k);
+    for i in 1..n {
+        let g = position(&r[(i + 1) % n], &r[i], k);
+        if cmp_angle(&g, &best_gap) == std::cmp::Ordering::Greater {
+            best_gap = g;
+            best = i;
+        }
+    }
+    (best + 1) % n
+}
+
+/// Find the step containing both ends of the enclosure of `from` rotated by
+/// `delta`, raising the precision until decided.
+fn land(sf: &StepFunction<Rational>, step: usize, from: &QPoint, delta: &Rational) -> Result<(usize, Enclosed, u32), CertifyError> {
+    let n = sf.breaks.len();
+    for bits in PRECISIONS {
+        let Some(e) = rotate_enclosed(from, delta, bits) else { break };
+        let (l1, l2) = (sf.locate(&e.lo), sf.locate(&e.hi));
+        match (l1, l2) {
+            (Location::InStep(a), Location::InStep(b)) if a == b => {
+                let (from_b, to_b) = (&sf.breaks[a], &sf.breaks[(a + 1) % n]);
+                if lands(from_b, to_b, &e, sf.symmetry) == Verdict::Inside {
+                    return Ok((a, e, bits));
+                }
+            }
+            (Location::AtBreak(j), Location::AtBreak(j2)) if j == j2 && delta.is_zero() => {
+                return Err(CertifyError::OnBreak {
+                    step,
+                    reason: format!("the set sits exactly on break {j} ({}) of the transfer function", dir_text(&sf.breaks[j])),
+                });
+            }
+            _ => {}
+        }
+    }
+    Err(CertifyError::NotRobust {
+        step,
+        reason: format!(
+            "the jaw rotation {} rad puts rest {} within 2^-{} rad of a break of the transfer function",
+            delta.to_f64(),
+            dir_text(from),
+            PRECISIONS[PRECISIONS.len() - 1]
+        ),
+    })
+}
+
+/// Execute the plan exactly, starting from the run of all rests that begins
+/// at rest `start`; returns the per-step records and the final run.
+fn execute(sf: &StepFunction<Rational>, exact: &[Rational], start: usize) -> Result<(Vec<CertStep>, usize, usize), CertifyError> {
+    let nr = sf.rests.len();
+    let k = sf.symmetry;
+    let mut first = start;
+    let mut last = (first + nr - 1) % nr;
+    let mut steps = vec![CertStep {
+        step: 1,
+        shift: None,
+        first_lands: None,
+        last_lands: None,
+        state_first: rest_ref(sf, first),
+        state_last: rest_ref(sf, last),
+        margin: None,
+    }];
+    for i in 1..exact.len() {
+        let step = i + 1;
+        let delta = &exact[i] - &exact[i - 1];
+        let (j1, e1, bits1) = land(sf, step, &sf.rests[first].clone(), &delta)?;
+        let (j2, e2, bits2) = if first == last { (j1, e1.clone(), bits1) } else { land(sf, step, &sf.rests[last].clone(), &delta)? };
+        let n = sf.breaks.len();
+        let landing = |j: usize, bits: u32| Landing { step_index: j, from_break: dir_text(&sf.breaks[j]), to_break: dir_text(&sf.breaks[(j + 1) % n]), bits };
+        let room = Rational::min(&left_room(&sf.breaks[j1], &e1, k, crate::check::REPORT_BITS), &right_room(&sf.breaks[(j2 + 1) % n], &e2, k, crate::check::REPORT_BITS));
+        let wraps = j1 == j2 && first != last && {
+            // Both ends in one step: either in order (no wrap) or the shifted
+            // run goes once round the circle (its image is every rest).
+            let a = &sf.breaks[j1];
+            cmp_angle(&position(&e1.hi, a, k), &position(&e2.lo, a, k)) == std::cmp::Ordering::Greater
+        };
+        first = sf.steps[j1].first;
+        last = if wraps { (first + nr - 1) % nr } else { sf.steps[j2].last };
+        steps.push(CertStep {
+            step,
+            shift: Some(ev(&delta)),
+            first_lands: Some(landing(j1, bits1)),
+            last_lands: Some(landing(j2, bits2)),
+            state_first: rest_ref(sf, first),
+            state_last: rest_ref(sf, last),
+            margin: Some(ev(&room.floor_dyadic(64))),
+        });
+    }
+    Ok((steps, first, last))
+}
+
+/// Starting rests to try, best first: the run after the largest gap (the
+/// tightest arc), then the others by decreasing gap. The first action leaves
+/// every rest possible; which rest the covering run starts at is only a
+/// choice of representation, but the monotone (two-endpoint) execution is
+/// tighter for some choices — Chen–Ierardi's Lemma 2 anchors it at the rest
+/// with the longest half-step.
+fn start_order(sf: &StepFunction<Rational>) -> Vec<usize> {
+    let n = sf.rests.len();
+    let best = after_largest_gap(sf);
+    let mut v: Vec<usize> = (0..n).collect();
+    v.sort_by_key(|&i| if i == best { 0 } else { 1 });
+    v.truncate(if n <= 256 { n } else { 64 });
+    v
+}
+
+/// Certify `angles` (world jaw directions, radians) for `action` on `part`.
+/// `part_json` is the part object as given (stored in the certificate);
+/// `claimed` are the plan's claimed final orientations, if any.
+pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], claimed: Option<&[f64]>) -> Result<Certified, CertifyError> {
+    if angles.is_empty() {
+        return Err(CertifyError::Empty);
+    }
+    let exact: Vec<Rational> =
+        angles.iter().enumerate().map(|(i, a)| Rational::from_f64(*a).ok_or(CertifyError::NonFinite(i))).collect::<Result<_, _>>()?;
+    let tf = TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
+    let sf = &tf.steps;
+    let nr = sf.rests.len();
+    let k = sf.symmetry;
+    let mut outcome: Option<Result<(Vec<CertStep>, usize, usize), CertifyError>> = None;
+    for start in start_order(sf) {
+        let r = execute(sf, &exact, start);
+        match &r {
+            Ok((_, f, l)) if f == l => {
+                outcome = Some(r);
+                break;
+            }
+            _ => {
+                if outcome.is_none() {
+                    outcome = Some(r);
+                }
+            }
+        }
+    }
+    let (steps, first, last) = outcome.expect("at least one start")?;
+    if first != last {
+        let mut approx = Vec::new();
+        let mut i = first;
+        loop {
+            approx.push(Point::new(sf.rests[i].x.to_f64(), sf.rests[i].y.to_f64()).y.atan2(sf.rests[i].x.to_f64()));
+            if i == last {
+                break;
+            }
+            i = (i + 1) % nr;
+        }
+        return Err(CertifyError::NotOriented { steps: exact.len(), first, last, total: nr, approx });
+    }
+    let beta = exact.last().expect("non-empty");
+    let orients = orientations(beta, &sf.rests[first], k);
+    if let Some(cl) = claimed {
+        let exact_f: Vec<f64> = orients.iter().map(|(lo, hi)| (lo.to_f64() + hi.to_f64()) / 2.0).collect();
+        for &c in cl {
+            let near = exact_f.iter().any(|&e| {
+                let d = (c - e).rem_euclid(std::f64::consts::TAU);
+                d.min(std::f64::consts::TAU - d) <= CLAIM_TOLERANCE
+            });
+            if !near || cl.len() != exact_f.len() {
+                return Err(CertifyError::ClaimMismatch { claimed: c, exact: exact_f });
+            }
+        }
+    }
+    let outcome = CertOutcome {
+        rest: rest_ref(sf, first),
+        final_orientations: orients
+            .iter()
+            .map(|(lo, hi)| OrientationEnclosure {
+                lo: lo.floor_dyadic(64).to_exact_string(),
+                hi: hi.ceil_dyadic(64).to_exact_string(),
+                approx: (lo.to_f64() + hi.to_f64()) / 2.0,
+            })
+            .collect(),
+    };
+    let certificate = Certificate {
+        format: CERTIFICATE_FORMAT.into(),
+        version: CERTIFICATE_VERSION,
+        kind: "perfect-part-plan".into(),
+        part: part_json,
+        action: action.name().into(),
+        angles: exact.iter().map(ev).collect(),
+        symmetry: k,
+        steps,
+        outcome,
+    };
+    let report = check_certificate(&certificate).map_err(|e| CertifyError::CheckerDisagrees(e.to_string()))?;
+    if !report.is_valid() {
+        let v: Vec<String> = report.violations.iter().map(|v| format!("step {}: {}", v.step, v.reason)).collect();
+        return Err(CertifyError::CheckerDisagrees(v.join("; ")));
+    }
+    Ok(Certified { certificate, report })
+}

@@ -1,0 +1,17 @@
+//! The trusted checker for certificate files.
+//!
+//! **Architecture invariants** (enforced by `tests/architecture.rs`): this
+//! module never imports `plan`, `mech` or `certify`, and no decision in it
+//! reads an `f64` — every comparison is exact or made on a rigorous
+//! enclosure. It does no search: the transfer function is re-derived from the
+//! part once (`rederive`, an implementation independent of `mech`), and each
+//! step of a certificate is a local exact test at the place its hints name.
+
+pub mod landing;
+pub mod rederive;
+mod verify;
+
+pub use verify::{
+    CheckReport, MAX_BITS, REPORT_BITS, UnusableCertificate, Violation, ViolationKind, check_certificate, dir_text, orientations,
+    parse_certificate, parse_dir, transfer_for,
+};

@@ -1,0 +1,170 @@
+//! The convex polygon whose support function gives a transfer function, and
+//! its centre: the part's hull about its centre of mass for pushing, the
+//! difference body `P ⊕ (−P)` about the origin for squeezing (its support
+//! function is the diameter function `d(ψ) = r(ψ) + r(ψ + π)`).
+
+use crate::geom::{Point, Scalar, cmp_angle, convex_hull};
+
+/// A strictly convex polygon (counter-clockwise) and the point its radius
+/// function is measured from. The centre lies strictly inside.
+#[derive(Clone, Debug)]
+pub struct SupportPolygon<T> {
+    /// Vertices, counter-clockwise, strictly convex.
+    pub vertices: Vec<Point<T>>,
+    /// Centre (centre of mass, or the origin for the difference body).
+    pub center: Point<T>,
+}
+
+impl<T: Scalar> SupportPolygon<T> {
+    /// Translate so the centre is the origin: the radius function is then the
+    /// support function of the translated vertices.
+    pub fn centered_vertices(&self) -> Vec<Point<T>> {
+        self.vertices.iter().map(|v| v - &self.center).collect()
+    }
+
+    /// Outward normal of edge `i` (from vertex `i` to `i+1`): `(dy, −dx)`.
+    pub fn edge_normal(&self, i: usize) -> Point<T> {
+        let n = self.vertices.len();
+        let d = &self.vertices[(i + 1) % n] - &self.vertices[i];
+        Point::new(d.y.clone(), -d.x)
+    }
+
+    /// Order of rotational symmetry about the centre: 4, 2 or 1. With
+    /// rational vertices only these orders are possible (a rational rotation
+    /// matrix of finite order has cos ∈ {0, ±1}), so the test is complete
+    /// for exact input.
+    pub fn symmetry_order(&self) -> u32 {
+        let c = self.centered_vertices();
+        let n = c.len();
+        let rotated_by = |shift: usize, f: &dyn Fn(&Point<T>) -> Point<T>| -> bool {
+            (0..n).all(|i| {
+                let w = f(&c[i]);
+                let v = &c[(i + shift) % n];
+                w.x == v.x && w.y == v.y
+            })
+        };
+        let start_matches = |f: &dyn Fn(&Point<T>) -> Point<T>, div: usize| -> bool {
+            if n % div != 0 {
+                return false;
+            }
+            rotated_by(n / div, f)
+        };
+        let quarter = |p: &Point<T>| p.perp();
+        let half = |p: &Point<T>| Point::new(-p.x.clone(), -p.y.clone());
+        if start_matches(&quarter, 4) {
+            4
+        } else if start_matches(&half, 2) {
+            2
+        } else {
+            1
+        }
+    }
+
+    /// The difference body `P ⊕ (−P)` about the origin (Minkowski sum by
+    /// merging the edge sequences of `P` and `−P` by angle; parallel edges
+    /// merge into one).
+    pub fn difference_body(&self) -> SupportPolygon<T> {
+        let p = &self.vertices;
+        let n = p.len();
+        let neg: Vec<Point<T>> = p.iter().map(|v| Point::new(-v.x.clone(), -v.y.clone())).collect();
+        // Start each polygon at its lowest-then-leftmost vertex so edge angles
+        // increase from 0 through 2π.
+        let start = |q: &[Point<T>]| -> usize {
+            let mut best = 0;
+            for i in 1..q.len() {
+                let b = &q[best];
+                let c = &q[i];
+                if c.y < b.y || (c.y == b.y && c.x < b.x) {
+                    best = i;
+                }
+            }
+            best
+        };
+        let (sa, sb) = (start(p), start(&neg));
+        let edge = |q: &[Point<T>], s: usize, i: usize| -> Point<T> { &q[(s + i + 1) % n] - &q[(s + i) % n] };
+        let mut out: Vec<Point<T>> = Vec::with_capacity(2 * n);
+        let mut cur = &p[sa] + &neg[sb];
+        let (mut i, mut j) = (0usize, 0usize);
+        while i < n || j < n {
+            out.push(cur.clone());
+            let step = if i < n && j < n {
+                let ea = edge(p, sa, i);
+                let eb = edge(&neg, sb, j);
+                match cmp_angle(&ea, &eb) {
+                    std::cmp::Ordering::Less => {
+                        i += 1;
+                        ea
+                    }
+                    std::cmp::Ordering::Greater => {
+                        j += 1;
+                        eb
+                    }
+                    std::cmp::Ordering::Equal => {
+                        i += 1;
+                        j += 1;
+                        &ea + &eb
+                    }
+                }
+            } else if i < n {
+                i += 1;
+                edge(p, sa, i - 1)
+            } else {
+                j += 1;
+                edge(&neg, sb, j - 1)
+            };
+            cur = &cur + &step;
+        }
+        // Merging by angle keeps the sum strictly convex; run the hull anyway
+        // to drop any vertex made collinear by the merge.
+        let vertices = convex_hull(&out);
+        SupportPolygon { vertices, center: Point::new(T::zero(), T::zero()) }
+    }
+
+    /// Radius function `r(ψ)` at the f64 direction `(cos ψ, sin ψ)` (plots).
+    pub fn radius_f64(&self, psi: f64) -> f64 {
+        let (s, c) = psi.sin_cos();
+        let cx = self.center.x.approx();
+        let cy = self.center.y.approx();
+        self.vertices.iter().map(|v| (v.x.approx() - cx) * c + (v.y.approx() - cy) * s).fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::QPoint;
+
+    #[test]
+    fn difference_body_of_triangle_is_hexagon_with_doubled_width() {
+        let t = SupportPolygon { vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(2, 0), QPoint::from_ints(0, 1)], center: QPoint::from_ints(0, 0) };
+        let q = t.difference_body();
+        assert_eq!(q.vertices.len(), 6);
+        // width in x: 2·2 = 4 → vertices span x ∈ [−2, 2]
+        let xs: Vec<_> = q.vertices.iter().map(|v| v.x.clone()).collect();
+        assert!(xs.contains(&crate::exact::Rational::from_int(2)));
+        assert!(xs.contains(&crate::exact::Rational::from_int(-2)));
+    }
+
+    #[test]
+    fn difference_body_merges_parallel_edges() {
+        // A rectangle's difference body is the doubled rectangle: 4 vertices.
+        let r = SupportPolygon {
+            vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(3, 0), QPoint::from_ints(3, 1), QPoint::from_ints(0, 1)],
+            center: QPoint::from_ints(0, 0),
+        };
+        let q = r.difference_body();
+        assert_eq!(q.vertices.len(), 4);
+        assert_eq!(q.symmetry_order(), 2);
+    }
+
+    #[test]
+    fn square_has_fourfold_symmetry_rectangle_twofold_triangle_none() {
+        let sq = SupportPolygon {
+            vertices: vec![QPoint::from_ints(-1, -1), QPoint::from_ints(1, -1), QPoint::from_ints(1, 1), QPoint::from_ints(-1, 1)],
+            center: QPoint::from_ints(0, 0),
+        };
+        assert_eq!(sq.symmetry_order(), 4);
+        let shifted = SupportPolygon { center: QPoint::from_ints(0, 0), vertices: sq.vertices.iter().map(|v| v + &QPoint::from_ints(1, 0)).collect() };
+        assert_eq!(shifted.symmetry_order(), 1);
+    }
+}

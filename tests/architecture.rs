@@ -1,0 +1,139 @@
+//! Architecture invariants, enforced by reading the sources (see
+//! ARCHITECTURE.md):
+//!
+//! 1. `check` never imports `plan`, `mech`, `certify`, `claims` or `report`;
+//!    `exact` imports nothing else of the crate.
+//! 2. No decision in `check` or `exact` reads an `f64`: a line that touches an
+//!    f64 (the type, a float literal, or an f64 conversion) and also compares
+//!    or branches is a violation, unless it is in `exact/interval.rs` (the
+//!    outward-rounded enclosure arithmetic itself, whose every result provably
+//!    contains the exact value) or carries the marker `arch: f64-ok (reason)`.
+//!    Unit-test modules (after `#[cfg(test)]`) are not scanned.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+fn rust_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for e in fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.is_dir() {
+            out.extend(rust_files(&p));
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Source lines outside `#[cfg(test)]` modules, comments stripped (markers kept).
+fn code_lines(path: &Path) -> Vec<(usize, String, String)> {
+    let text = fs::read_to_string(path).unwrap();
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if line.trim_start().starts_with("#[cfg(test)]") {
+            break;
+        }
+        let (code, comment) = match line.find("//") {
+            Some(j) => (&line[..j], &line[j..]),
+            None => (line, ""),
+        };
+        out.push((i + 1, code.to_string(), comment.to_string()));
+    }
+    out
+}
+
+fn touches_f64(code: &str) -> bool {
+    let has_float_literal = code.as_bytes().windows(3).any(|w| w[0].is_ascii_digit() && w[1] == b'.' && w[2].is_ascii_digit());
+    code.contains("f64") || has_float_literal
+}
+
+/// Remove generic argument lists (`Option<f64>`, `Vec<(f64, f64)>`) so their
+/// angle brackets are not read as comparisons.
+fn strip_generics(code: &str) -> String {
+    let mut s = code.to_string();
+    loop {
+        let bytes = s.as_bytes();
+        let mut found = None;
+        for i in 0..bytes.len() {
+            if bytes[i] == b'<' && i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_') {
+                if let Some(len) = s[i + 1..].find('>') {
+                    let inner = &s[i + 1..i + 1 + len];
+                    if inner.chars().all(|c| c.is_ascii_alphanumeric() || " _,()&'[];".contains(c)) {
+                        found = Some((i, i + 2 + len));
+                        break;
+                    }
+                }
+            }
+        }
+        match found {
+            Some((a, b)) => s.replace_range(a..b, ""),
+            None => return s,
+        }
+    }
+}
+
+fn decides(code: &str) -> bool {
+    let c = strip_generics(&code.replace("->", "").replace("=>", ""));
+    ["<", ">", "==", "!=", "if ", "match ", ".min(", ".max(", "total_cmp", "partial_cmp", "is_nan", "is_finite"].iter().any(|t| c.contains(t))
+}
+
+#[test]
+fn check_never_imports_plan_mech_or_certify() {
+    let mut bad = Vec::new();
+    for f in rust_files(Path::new("src/check")) {
+        for (n, code, _) in code_lines(&f) {
+            for m in ["crate::plan", "crate::mech", "crate::certify", "crate::claims", "crate::report", "pushproof::plan", "pushproof::mech"] {
+                if code.contains(m) {
+                    bad.push(format!("{}:{n}: imports {m}", f.display()));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "check must stay independent:\n{}", bad.join("\n"));
+}
+
+#[test]
+fn exact_imports_nothing_else_of_the_crate() {
+    let mut bad = Vec::new();
+    for f in rust_files(Path::new("src/exact")) {
+        for (n, code, _) in code_lines(&f) {
+            if code.contains("crate::") && !code.contains("crate::exact") {
+                bad.push(format!("{}:{n}: {}", f.display(), code.trim()));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "exact is the bottom layer:\n{}", bad.join("\n"));
+}
+
+#[test]
+fn no_decision_in_check_or_exact_reads_an_f64() {
+    let mut bad = Vec::new();
+    let mut files = rust_files(Path::new("src/check"));
+    files.extend(rust_files(Path::new("src/exact")));
+    for f in files {
+        if f.ends_with("exact/interval.rs") {
+            continue;
+        }
+        for (n, code, comment) in code_lines(&f) {
+            if touches_f64(&code) && decides(&code) {
+                let marked = comment.contains("arch: f64-ok (") && comment.len() > "// arch: f64-ok ()".len() + 3;
+                if !marked {
+                    bad.push(format!("{}:{n}: {}", f.display(), code.trim()));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "f64 decisions found in trusted code:\n{}", bad.join("\n"));
+}
+
+#[test]
+fn the_scanner_would_catch_a_planted_violation() {
+    // The rules above must fire on code a careless edit could add.
+    assert!(touches_f64("let x = a.to_f64();") && decides("if a.to_f64() < 0.5 {"));
+    assert!(touches_f64("let y = 0.5;"));
+    assert!(!decides("let v: f64 = x.to_f64();"));
+    assert!(!decides("pub fn to_f64_exact(&self) -> Option<f64> {"));
+    assert!(decides("if x.hi > 0.4 {"));
+}
