@@ -1,1 +1,374 @@
-fn main() {}
+//! The `pushproof` command line: parses, validates and calls the library.
+//!
+//! Exit codes: 0 ok / VALID; 1 INVALID, NOT ROBUST, or a plan that cannot be
+//! certified; 2 unusable input (bad file, bad field, bad geometry).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use serde_json::json;
+
+use pushproof::check::{CheckReport, ViolationKind, check_certificate, parse_certificate};
+use pushproof::certify::{CertifyError, certify, plan_and_certify};
+use pushproof::io::plan_file::{PlanFile, parse_plan};
+use pushproof::io::{load_part, parse_part_json, part_to_json};
+use pushproof::mech::Action;
+use pushproof::plan::{PlanOptions, Planner, StepSource};
+
+#[derive(Parser)]
+#[command(name = "pushproof", version, about = "Certified sensorless orienting plans for planar parts")]
+struct Cli {
+    /// Machine-readable JSON output.
+    #[arg(long, global = true)]
+    json: bool,
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Plan, certify and check every built-in example part (the main job on built-in data).
+    Demo {
+        /// Directory for plans, certificates and figures.
+        #[arg(long, default_value = "out/demo")]
+        out: PathBuf,
+    },
+    /// Plan an orienting action sequence for a part (JSON or DXF).
+    Plan {
+        /// Part file.
+        part: PathBuf,
+        /// push, squeeze or push-squeeze.
+        #[arg(long, default_value = "push")]
+        action: String,
+        /// goldberg (shortest) or chen-ierardi.
+        #[arg(long, default_value = "goldberg")]
+        planner: String,
+        /// Write the plan file here.
+        #[arg(short, long)]
+        o: Option<PathBuf>,
+        /// Write an SVG figure (part and transfer function with the plan) here.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+    },
+    /// Certify a plan file with exact arithmetic.
+    Certify {
+        /// Plan file.
+        plan: PathBuf,
+        /// Write the certificate here.
+        #[arg(short, long)]
+        o: Option<PathBuf>,
+    },
+    /// Check a certificate (trusted, exact).
+    Check {
+        /// Certificate file.
+        cert: PathBuf,
+    },
+    /// Draw a part, its radius or diameter function and its transfer function.
+    Show {
+        /// Part file.
+        part: PathBuf,
+        /// SVG output.
+        #[arg(long)]
+        svg: PathBuf,
+        /// Action whose functions to draw.
+        #[arg(long, default_value = "push")]
+        action: String,
+    },
+    /// Check every registered paper claim and write the report.
+    Reproduce {
+        /// Output directory for the report.
+        #[arg(long, default_value = "out/report")]
+        out: PathBuf,
+    },
+}
+
+/// An error carrying its exit code.
+#[derive(Debug)]
+struct Exit(u8, anyhow::Error);
+
+fn bad_input<E: Into<anyhow::Error>>(e: E) -> Exit {
+    Exit(2, e.into())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(code) => ExitCode::from(code),
+        Err(Exit(code, e)) => {
+            if cli.json {
+                println!("{}", json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": format!("{e:#}")}));
+            } else {
+                eprintln!("error: {e:#}");
+            }
+            ExitCode::from(code)
+        }
+    }
+}
+
+fn run(cli: &Cli) -> Result<u8, Exit> {
+    match &cli.cmd {
+        Cmd::Demo { out } => demo(out, cli.json).map_err(bad_input),
+        Cmd::Plan { part, action, planner, o, svg } => cmd_plan(part, action, planner, o.as_deref(), svg.as_deref(), cli.json),
+        Cmd::Certify { plan, o } => cmd_certify(plan, o.as_deref(), cli.json),
+        Cmd::Check { cert } => cmd_check(cert, cli.json),
+        Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
+        Cmd::Reproduce { out } => cmd_reproduce(out, cli.json),
+    }
+}
+
+fn write(path: &Path, text: &str) -> Result<(), Exit> {
+    if let Some(dir) = path.parent()
+        && !dir.as_os_str().is_empty()
+    {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display())).map_err(bad_input)?;
+    }
+    std::fs::write(path, text).with_context(|| format!("writing {}", path.display())).map_err(bad_input)
+}
+
+fn parse_action(a: &str) -> Result<Action, Exit> {
+    a.parse::<Action>().map_err(bad_input)
+}
+
+fn plan_file_of(part: &pushproof::geom::Part, action: Action, planner: Planner, p: &pushproof::plan::Plan) -> PlanFile {
+    PlanFile {
+        part: part_to_json(part),
+        action: action.name().into(),
+        angles: p.angles.clone(),
+        final_orientations: p.final_orientations.clone(),
+        planner: Some(planner.name().into()),
+        symmetry: Some(p.symmetry),
+        margins: Some(p.steps.iter().map(|s| if s.margin.is_finite() { s.margin } else { -1.0 }).collect()),
+    }
+}
+
+/// Plan and certify (fast path, then exact-guided fallback).
+fn make_plan_file(part: &pushproof::geom::Part, action: Action, planner: Planner) -> Result<(PlanFile, pushproof::plan::Plan, pushproof::certify::Certified, StepSource), Exit> {
+    let (p, c, src) = plan_and_certify(part, part_to_json(part), action, planner, &PlanOptions::default()).map_err(|e| Exit(1, e.into()))?;
+    Ok((plan_file_of(part, action, planner, &p), p, c, src))
+}
+
+fn cmd_plan(part: &Path, action: &str, planner: &str, o: Option<&Path>, svg: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
+    let part = load_part(part).map_err(bad_input)?;
+    let action = parse_action(action)?;
+    let planner: Planner = planner.parse().map_err(bad_input)?;
+    let (pf, p, c, src) = make_plan_file(&part, action, planner)?;
+    let text = serde_json::to_string_pretty(&pf).map_err(bad_input)?;
+    if let Some(o) = o {
+        write(o, &text)?;
+    }
+    if let Some(svg) = svg {
+        write(svg, &plan_figure(&part, action, Some(&p)))?;
+    }
+    if as_json {
+        println!("{text}");
+    } else {
+        println!("{}: {} plan, {} action(s) ({}), orients up to {}-fold symmetry", part.label(), action, p.angles.len(), planner.name(), p.symmetry);
+        for (i, (a, s)) in p.angles.iter().zip(&p.steps).enumerate() {
+            let m = if s.margin.is_finite() { format!("margin ±{:.4} rad", s.margin) } else { "any angle".into() };
+            println!("  {:>2}. β = {:>8.5} rad ({:>7.2}°)  {m}", i + 1, a, a.to_degrees());
+        }
+        println!("  final orientation(s): {}", p.final_orientations.iter().map(|f| format!("{f:.6}")).collect::<Vec<_>>().join(", "));
+        let worst = c.report.margins.iter().flatten().map(|m| m.to_f64()).fold(f64::INFINITY, f64::min);
+        println!(
+            "  certified exactly{}{}",
+            if worst.is_finite() { format!("; every jaw angle may err by ±{:.3e} rad (half the smallest certified margin)", worst / 2.0) } else { String::new() },
+            if src == StepSource::ExactGuided { "; the f64 fast path was wrong for this part, planned on the exact transfer function" } else { "" }
+        );
+        if o.is_none() {
+            println!("  (use -o PLAN to save; then `pushproof certify PLAN`)");
+        }
+    }
+    Ok(0)
+}
+
+fn certify_plan_file(pf: &PlanFile, label: &str) -> Result<pushproof::certify::Certified, Exit> {
+    let part = parse_part_json(&pf.part.to_string(), &format!("{label}: part")).map_err(bad_input)?;
+    let action = parse_action(&pf.action)?;
+    certify(&part, pf.part.clone(), action, &pf.angles, Some(&pf.final_orientations)).map_err(|e| match e {
+        CertifyError::NonFinite(_) | CertifyError::Empty => Exit(2, e.into()),
+        other => Exit(1, other.into()),
+    })
+}
+
+fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
+    let text = std::fs::read_to_string(plan).with_context(|| format!("reading {}", plan.display())).map_err(bad_input)?;
+    let pf = parse_plan(&text, &plan.display().to_string()).map_err(bad_input)?;
+    let c = certify_plan_file(&pf, &plan.display().to_string())?;
+    let cert_text = serde_json::to_string_pretty(&c.certificate).map_err(bad_input)?;
+    if let Some(o) = o {
+        write(o, &cert_text)?;
+    }
+    if as_json {
+        println!("{}", report_json(&c.report));
+    } else {
+        print_report(&c.report, "CERTIFIED");
+    }
+    Ok(0)
+}
+
+fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
+    let text = std::fs::read_to_string(cert).with_context(|| format!("reading {}", cert.display())).map_err(bad_input)?;
+    let c = parse_certificate(&text).map_err(bad_input)?;
+    let report = check_certificate(&c).map_err(bad_input)?;
+    if as_json {
+        println!("{}", report_json(&report));
+    } else if report.is_valid() {
+        print_report(&report, "VALID");
+    } else {
+        for v in &report.violations {
+            let tag = if v.kind == ViolationKind::Invalid { "INVALID" } else { "NOT ROBUST" };
+            println!("{tag}: step {}: {}", v.step, v.reason);
+        }
+    }
+    Ok(if report.is_valid() { 0 } else { 1 })
+}
+
+fn report_json(r: &CheckReport) -> serde_json::Value {
+    json!({
+        "status": if r.is_valid() { "valid" } else if r.has_invalid() { "invalid" } else { "not-robust" },
+        "symmetry": r.symmetry,
+        "final_orientations": r.final_orientations.iter().map(|(lo, hi)| json!({"lo": lo.to_exact_string(), "hi": hi.to_exact_string(), "approx": (lo.to_f64() + hi.to_f64()) / 2.0})).collect::<Vec<_>>(),
+        "margins": r.margins.iter().map(|m| m.as_ref().map(|m| json!({"lower_bound": m.to_exact_string(), "approx": m.to_f64()}))).collect::<Vec<_>>(),
+        "violations": r.violations.iter().map(|v| json!({"step": v.step, "kind": if v.kind == ViolationKind::Invalid {"invalid"} else {"not-robust"}, "reason": v.reason})).collect::<Vec<_>>(),
+    })
+}
+
+fn print_report(r: &CheckReport, tag: &str) {
+    let fin: Vec<String> = r.final_orientations.iter().map(|(lo, hi)| format!("{:.9}", (lo.to_f64() + hi.to_f64()) / 2.0)).collect();
+    println!("{tag}: final orientation(s) {} rad (up to {}-fold symmetry)", fin.join(", "), r.symmetry);
+    let ms: Vec<String> = r.margins.iter().enumerate().filter_map(|(i, m)| m.as_ref().map(|m| format!("step {}: ±{:.3e}", i + 1, m.to_f64()))).collect();
+    if !ms.is_empty() {
+        println!("  certified jaw-angle margins (rad): {}", ms.join(", "));
+    }
+}
+
+fn cmd_show(part: &Path, svg: &Path, action: &str) -> Result<u8, Exit> {
+    let part = load_part(part).map_err(bad_input)?;
+    let action = parse_action(action)?;
+    write(svg, &plan_figure(&part, action, None))?;
+    println!("wrote {}", svg.display());
+    Ok(0)
+}
+
+fn cmd_reproduce(out: &Path, as_json: bool) -> Result<u8, Exit> {
+    let results = pushproof::claims::run_all(!as_json);
+    pushproof::report::write_report(out, &results).with_context(|| format!("writing the report to {}", out.display())).map_err(bad_input)?;
+    if as_json {
+        let v: Vec<_> = results.iter().map(|(c, e)| json!({"id": c.id, "status": e.status()})).collect();
+        println!("{}", serde_json::Value::Array(v));
+    } else {
+        for (c, e) in &results {
+            println!("{:<44} {}", c.id, e.status());
+        }
+        println!("report: {}", out.join("report.md").display());
+    }
+    Ok(0)
+}
+
+/// The built-in example parts (embedded, so `demo` works from any directory).
+const EXAMPLES: &[(&str, &str)] = &[
+    ("rectangle", include_str!("../examples/parts/rectangle.json")),
+    ("square", include_str!("../examples/parts/square.json")),
+    ("right_triangle", include_str!("../examples/parts/right_triangle.json")),
+    ("l_bracket_hole", include_str!("../examples/parts/l_bracket_hole.json")),
+    ("near_symmetric_hexagon", include_str!("../examples/parts/near_symmetric_hexagon.json")),
+    ("trapezoid", include_str!("../examples/parts/trapezoid.json")),
+    ("thin_ngon", include_str!("../examples/parts/thin_ngon.json")),
+    ("com_override", include_str!("../examples/parts/com_override.json")),
+];
+
+fn demo(out: &Path, as_json: bool) -> Result<u8> {
+    std::fs::create_dir_all(out)?;
+    let mut rows = Vec::new();
+    let mut failures = 0;
+    for (name, text) in EXAMPLES {
+        let part = parse_part_json(text, name)?;
+        for action in [Action::Push, Action::Squeeze, Action::PushSqueeze] {
+            let outcome = (|| -> Result<(usize, f64, String), String> {
+                let (pf, p, _, _) = make_plan_file(&part, action, Planner::Goldberg).map_err(|e| format!("{:#}", e.1))?;
+                let c = certify_plan_file(&pf, name).map_err(|e| format!("{:#}", e.1))?;
+                let stem = out.join(format!("{name}.{}", action.name()));
+                std::fs::write(stem.with_extension("plan.json"), serde_json::to_string_pretty(&pf).unwrap_or_default()).map_err(|e| e.to_string())?;
+                std::fs::write(stem.with_extension("cert.json"), serde_json::to_string_pretty(&c.certificate).unwrap_or_default()).map_err(|e| e.to_string())?;
+                std::fs::write(stem.with_extension("svg"), plan_figure(&part, action, Some(&p))).map_err(|e| e.to_string())?;
+                let m = c.report.margins.iter().flatten().map(|m| m.to_f64()).fold(f64::INFINITY, f64::min);
+                Ok((pf.angles.len(), m, "VALID".into()))
+            })();
+            match outcome {
+                Ok((n, m, s)) => rows.push(json!({"part": name, "action": action.name(), "actions": n, "min_margin": if m.is_finite() {json!(m)} else {json!(null)}, "status": s})),
+                Err(e) => {
+                    failures += 1;
+                    rows.push(json!({"part": name, "action": action.name(), "status": "FAILED", "error": e}))
+                }
+            }
+        }
+    }
+    if as_json {
+        println!("{}", serde_json::Value::Array(rows));
+    } else {
+        println!("{:<24} {:<13} {:>7}  {:>12}  status", "part", "action", "actions", "min margin");
+        for r in &rows {
+            let margin = r["min_margin"].as_f64().map(|m| format!("{m:.2e}")).unwrap_or_else(|| "-".into());
+            println!(
+                "{:<24} {:<13} {:>7}  {:>12}  {}",
+                r["part"].as_str().unwrap_or(""),
+                r["action"].as_str().unwrap_or(""),
+                r["actions"].as_u64().map(|n| n.to_string()).unwrap_or_else(|| "-".into()),
+                margin,
+                r["status"].as_str().unwrap_or("")
+            );
+            if let Some(e) = r["error"].as_str() {
+                println!("    {e}");
+            }
+        }
+        println!("plans, certificates and figures in {}", out.display());
+    }
+    Ok(if failures == 0 { 0 } else { 1 })
+}
+
+/// One SVG with three panels: the part, its radius (or diameter) function,
+/// and the transfer function with the plan's intervals.
+fn plan_figure(part: &pushproof::geom::Part, action: Action, plan: Option<&pushproof::plan::Plan>) -> String {
+    use pushproof::report::svg::{part_svg, radius_samples, radius_svg, transfer_svg};
+    let panels: Vec<String> = (|| -> Result<Vec<String>, String> {
+        let sf = pushproof::plan::f64_step_function(part, action).map_err(|e| e.to_string())?;
+        let steps = pushproof::plan::AngleSteps::from_step_function(&sf);
+        let samples = radius_samples(part, action, 0.0, std::f64::consts::TAU, 1440);
+        let title = if action == Action::Push { "radius function r(ψ)" } else { "diameter function d(ψ)" };
+        Ok(vec![
+            part_svg(part, plan).map_err(|e| e.to_string())?,
+            radius_svg(&steps, &samples, title, None).map_err(|e| e.to_string())?,
+            transfer_svg(&steps, plan).map_err(|e| e.to_string())?,
+        ])
+    })()
+    .unwrap_or_else(|e| vec![format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"40\"><text x=\"10\" y=\"25\">figure unavailable: {e}</text></svg>")]);
+    stack_svgs(&panels)
+}
+
+/// Stack SVG documents vertically into one (each keeps its own viewport).
+fn stack_svgs(panels: &[String]) -> String {
+    let dims = |s: &str| -> (f64, f64) {
+        let num = |key: &str| -> f64 {
+            s.find(&format!("{key}=\"")).and_then(|i| {
+                let rest = &s[i + key.len() + 2..];
+                rest.split('"').next().and_then(|v| v.trim_end_matches("px").parse().ok())
+            }).unwrap_or(400.0)
+        };
+        (num("width"), num("height"))
+    };
+    let mut y = 0.0;
+    let mut w: f64 = 0.0;
+    let mut body = String::new();
+    for p in panels {
+        let (pw, ph) = dims(p);
+        let inner = p.find("<svg").map(|i| &p[i..]).unwrap_or(p);
+        let inner = inner.replacen("<svg", &format!("<svg y=\"{y}\""), 1);
+        body.push_str(&inner);
+        body.push('\n');
+        y += ph + 10.0;
+        w = w.max(pw);
+    }
+    format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{y}\">\n{body}</svg>\n")
+}

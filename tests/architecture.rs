@@ -57,13 +57,15 @@ fn strip_generics(code: &str) -> String {
         let bytes = s.as_bytes();
         let mut found = None;
         for i in 0..bytes.len() {
-            if bytes[i] == b'<' && i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_') {
-                if let Some(len) = s[i + 1..].find('>') {
-                    let inner = &s[i + 1..i + 1 + len];
-                    if inner.chars().all(|c| c.is_ascii_alphanumeric() || " _,()&'[];".contains(c)) {
-                        found = Some((i, i + 2 + len));
-                        break;
-                    }
+            if bytes[i] == b'<'
+                && i > 0
+                && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_')
+                && let Some(len) = s[i + 1..].find('>')
+            {
+                let inner = &s[i + 1..i + 1 + len];
+                if inner.chars().all(|c| c.is_ascii_alphanumeric() || " _,()&'[];".contains(c)) {
+                    found = Some((i, i + 2 + len));
+                    break;
                 }
             }
         }

@@ -40,7 +40,10 @@ fn ecc_push_function_monotone_step() {
 #[test]
 fn ecc_sec2_settles_at_local_minimum() {
     let ev = expect("ecc.sec2.settles-at-local-minimum", "refuted");
-    assert!(ev.instance().is_some_and(|i| i["contact_direction"] == "0,-1"));
+    assert!(
+        ev.instance()
+            .is_some_and(|i| i["contact_direction"] == "0,-1")
+    );
 }
 
 #[test]
@@ -88,17 +91,36 @@ fn every_claim_names_an_existing_test() {
             panic!("{}: test '{}' is not <file>::<function>", c.id, c.test);
         };
         let path = dir.join(format!("{file}.rs"));
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: cannot read {}: {e}", c.id, path.display()));
-        assert!(text.contains(&format!("fn {func}()")), "{}: no `fn {func}()` in {}", c.id, path.display());
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("{}: cannot read {}: {e}", c.id, path.display()));
+        assert!(
+            text.contains(&format!("fn {func}()")),
+            "{}: no `fn {func}()` in {}",
+            c.id,
+            path.display()
+        );
     }
 }
 
 /// Every eccentricity claim has a test here.
 #[test]
 fn every_eccentricity_claim_is_pinned_in_this_file() {
-    for c in all_claims().iter().filter(|c| c.paper == "eccentricity-manipulation-plans.md") {
-        assert!(c.test.starts_with("claims_eccentricity::"), "{}: {}", c.id, c.test);
-        assert_eq!(c.test.trim_start_matches("claims_eccentricity::"), c.id.replace(['.', '-'], "_"), "{}", c.id);
+    for c in all_claims()
+        .iter()
+        .filter(|c| c.paper == "eccentricity-manipulation-plans.md")
+    {
+        assert!(
+            c.test.starts_with("claims_eccentricity::"),
+            "{}: {}",
+            c.id,
+            c.test
+        );
+        assert_eq!(
+            c.test.trim_start_matches("claims_eccentricity::"),
+            c.id.replace(['.', '-'], "_"),
+            "{}",
+            c.id
+        );
     }
 }
 
@@ -108,7 +130,9 @@ fn every_eccentricity_claim_is_pinned_in_this_file() {
 #[ignore]
 fn write_full_report() {
     let results = pushproof::claims::run_all(false);
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target").join("claims-report");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("target")
+        .join("claims-report");
     pushproof::report::write_report(&dir, &results).unwrap();
     eprintln!("report written to {}", dir.display());
 }

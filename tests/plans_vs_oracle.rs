@@ -58,7 +58,10 @@ fn star(radii: &[i64], jitter: &[i64]) -> Vec<(i64, i64)> {
         .collect()
 }
 
-fn build(family: Family, radii: &[i64], jitter: &[i64], eps_exp: u32) -> Option<(Part, Vec<(f64, f64)>, Vec<Vec<(f64, f64)>>)> {
+/// A generated part with its f64 outline and holes for the oracle.
+type Built = (Part, Vec<(f64, f64)>, Vec<Vec<(f64, f64)>>);
+
+fn build(family: Family, radii: &[i64], jitter: &[i64], eps_exp: u32) -> Option<Built> {
     let (outline, holes): (Vec<QPoint>, Vec<Vec<QPoint>>) = match family {
         Family::Convex => {
             let pts = star(&radii.iter().map(|_| 1000).collect::<Vec<_>>(), jitter);

@@ -53,7 +53,8 @@ fn part_from(pts: &[(i64, i64)], com: Option<(i64, i64)>) -> Option<Part> {
 
 #[test]
 fn agree_on_hand_made_degenerate_parts() {
-    let cases: Vec<(Vec<(i64, i64)>, Option<(i64, i64)>)> = vec![
+    type Case = (Vec<(i64, i64)>, Option<(i64, i64)>);
+    let cases: Vec<Case> = vec![
         (vec![(0, 0), (4, 0), (4, 2), (0, 2)], None),
         (vec![(-1, -1), (1, -1), (1, 1), (-1, 1)], None),
         (vec![(0, 0), (4, 0), (-1, 4)], Some((0, 1))),
@@ -73,11 +74,11 @@ proptest! {
     fn agree_on_random_convex_parts(pts in prop::collection::vec((-50i64..50, -50i64..50), 3..12)) {
         let q: Vec<QPoint> = pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect();
         let hull = pushproof::geom::convex_hull(&q);
-        if hull.len() >= 3 {
-            if let Ok(p) = Part::new(QRegion::simple(hull), None, None, None) {
-                let r = compare(&p);
-                prop_assert!(r.is_ok(), "{:?}", r);
-            }
+        if hull.len() >= 3
+            && let Ok(p) = Part::new(QRegion::simple(hull), None, None, None)
+        {
+            let r = compare(&p);
+            prop_assert!(r.is_ok(), "{:?}", r);
         }
     }
 }

@@ -151,9 +151,12 @@ fn land(sf: &StepFunction<Rational>, step: usize, from: &QPoint, delta: &Rationa
     })
 }
 
+/// Per-step records and the final run `(first, last)` of an exact execution.
+type Execution = (Vec<CertStep>, usize, usize);
+
 /// Execute the plan exactly, starting from the run of all rests that begins
 /// at rest `start`; returns the per-step records and the final run.
-fn execute(sf: &StepFunction<Rational>, exact: &[Rational], start: usize) -> Result<(Vec<CertStep>, usize, usize), CertifyError> {
+fn execute(sf: &StepFunction<Rational>, exact: &[Rational], start: usize) -> Result<Execution, CertifyError> {
     let nr = sf.rests.len();
     let k = sf.symmetry;
     let mut first = start;
@@ -224,7 +227,7 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
     let sf = &tf.steps;
     let nr = sf.rests.len();
     let k = sf.symmetry;
-    let mut outcome: Option<Result<(Vec<CertStep>, usize, usize), CertifyError>> = None;
+    let mut outcome: Option<Result<Execution, CertifyError>> = None;
     for start in start_order(sf) {
         let r = execute(sf, &exact, start);
         match &r {
@@ -294,4 +297,45 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
         return Err(CertifyError::CheckerDisagrees(v.join("; ")));
     }
     Ok(Certified { certificate, report })
+}
+
+/// Plan and certify: the fast f64 plan first; if exact execution refutes it
+/// or finds it not robust, plan again on the exact transfer function (rounded
+/// to f64) and certify that. Returns the plan, its certificate, and whether
+/// the fallback was needed.
+pub fn plan_and_certify(
+    part: &Part,
+    part_json: Value,
+    action: Action,
+    planner: crate::plan::Planner,
+    opts: &crate::plan::PlanOptions,
+) -> Result<(crate::plan::Plan, Certified, crate::plan::StepSource), PlanAndCertifyError> {
+    use crate::plan::{StepSource, plan, plan_with};
+    let fast = plan(part, action, planner, opts);
+    let first_err = match &fast {
+        Ok(p) => match certify(part, part_json.clone(), action, &p.angles, Some(&p.final_orientations)) {
+            Ok(c) => return Ok((p.clone(), c, StepSource::Fast)),
+            Err(e) => Some(e.to_string()),
+        },
+        Err(e) => Some(e.to_string()),
+    };
+    let p = plan_with(part, action, planner, opts, StepSource::ExactGuided).map_err(|e| PlanAndCertifyError::Plan(e, first_err.clone()))?;
+    let c = certify(part, part_json, action, &p.angles, Some(&p.final_orientations)).map_err(|e| PlanAndCertifyError::Certify(e, first_err))?;
+    Ok((p, c, StepSource::ExactGuided))
+}
+
+/// Why [`plan_and_certify`] failed (both the fast and the exact-guided attempt).
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum PlanAndCertifyError {
+    /// The planner found no plan.
+    #[error("{0}{fast}", fast = fast_note(.1))]
+    Plan(crate::plan::PlanError, Option<String>),
+    /// The exact-guided plan did not certify.
+    #[error("{0}{fast}", fast = fast_note(.1))]
+    Certify(CertifyError, Option<String>),
+}
+
+fn fast_note(e: &Option<String>) -> String {
+    e.as_ref().map(|e| format!(" (fast path: {e})")).unwrap_or_default()
 }

@@ -54,12 +54,18 @@ pub(crate) fn angle(v: &QPoint, bits: u32) -> RInterval {
 
 /// `b · conj(a)`: a vector whose angle is `angle(b) − angle(a)`.
 pub(crate) fn rel(a: &QPoint, b: &QPoint) -> QPoint {
-    QPoint::new(&(&a.x * &b.x) + &(&a.y * &b.y), &(&a.x * &b.y) - &(&a.y * &b.x))
+    QPoint::new(
+        &(&a.x * &b.x) + &(&a.y * &b.y),
+        &(&a.x * &b.y) - &(&a.y * &b.x),
+    )
 }
 
 /// `p` rotated by the direction `d` (complex product).
 pub(crate) fn rotate(p: &QPoint, d: &Dir) -> QPoint {
-    QPoint::new(&(&p.x * d.x()) - &(&p.y * d.y()), &(&p.x * d.y()) + &(&p.y * d.x()))
+    QPoint::new(
+        &(&p.x * d.x()) - &(&p.y * d.y()),
+        &(&p.x * d.y()) + &(&p.y * d.x()),
+    )
 }
 
 /// `⌈x⌉` of a rational as `i64` (saturating).
@@ -92,7 +98,11 @@ impl HalfSteps {
     /// Build from an exact step function.
     pub fn new(sf: &StepFunction<Rational>) -> Option<HalfSteps> {
         let k = sf.symmetry;
-        let mut eq: Vec<(QPoint, bool)> = sf.rests.iter().map(|r| (canonical_mod(r, k), true)).collect();
+        let mut eq: Vec<(QPoint, bool)> = sf
+            .rests
+            .iter()
+            .map(|r| (canonical_mod(r, k), true))
+            .collect();
         for b in &sf.breaks {
             let b = canonical_mod(b, k);
             if !eq.iter().any(|(e, _)| same_direction(e, &b)) {
@@ -104,23 +114,36 @@ impl HalfSteps {
         if m < 2 {
             return None;
         }
-        let gaps: Vec<QPoint> = (0..m).map(|i| canonical_mod(&rel(&eq[i].0, &eq[(i + 1) % m].0), k)).collect();
+        let gaps: Vec<QPoint> = (0..m)
+            .map(|i| canonical_mod(&rel(&eq[i].0, &eq[(i + 1) % m].0), k))
+            .collect();
         let mut alpha = 0usize;
         for i in 1..m {
             if cmp_angle(&gaps[i], &gaps[alpha]) == std::cmp::Ordering::Greater {
                 alpha = i;
             }
         }
-        let alpha_ties = gaps.iter().filter(|g| same_direction(g, &gaps[alpha])).count();
+        let alpha_ties = gaps
+            .iter()
+            .filter(|g| same_direction(g, &gaps[alpha]))
+            .count();
         let mut second: Option<usize> = None;
         for i in 0..m {
             if cmp_angle(&gaps[i], &gaps[alpha]) == std::cmp::Ordering::Less
-                && second.is_none_or(|s| cmp_angle(&gaps[i], &gaps[s]) == std::cmp::Ordering::Greater)
+                && second
+                    .is_none_or(|s| cmp_angle(&gaps[i], &gaps[s]) == std::cmp::Ordering::Greater)
             {
                 second = Some(i);
             }
         }
-        Some(HalfSteps { k, equilibria: eq, gaps, alpha, alpha_ties, second })
+        Some(HalfSteps {
+            k,
+            equilibria: eq,
+            gaps,
+            alpha,
+            alpha_ties,
+            second,
+        })
     }
 
     /// The longest gap's vector.
@@ -148,7 +171,7 @@ impl HalfSteps {
             let r = Rational::from_frac(8, (self.k * j) as i64)?;
             return Some((ceil_i64(&r), 0));
         }
-        ceil_ratio(&period(self.k, max_bits), a, max_bits).map(|(c, b)| (c, b))
+        ceil_ratio(&period(self.k, max_bits), a, max_bits)
     }
 }
 
@@ -209,7 +232,10 @@ pub(crate) struct Executor<'a> {
 impl<'a> Executor<'a> {
     /// An executor with precision up to `max_bits`.
     pub fn new(sf: &'a StepFunction<Rational>, max_bits: u32) -> Self {
-        Executor { sf, max_bits: max_bits.max(64) }
+        Executor {
+            sf,
+            max_bits: max_bits.max(64),
+        }
     }
 
     fn outcome_set(&self, o: Outcome, out: &mut BTreeSet<usize>) {
@@ -244,7 +270,12 @@ impl<'a> Executor<'a> {
         (0..n).find(|&j| arc_contains(&self.sf.breaks[j], &self.sf.breaks[(j + 1) % n], p, k))
     }
 
-    fn image_at(&self, state: &BTreeSet<usize>, delta: &Rational, bits: u32) -> Option<BTreeSet<usize>> {
+    fn image_at(
+        &self,
+        state: &BTreeSet<usize>,
+        delta: &Rational,
+        bits: u32,
+    ) -> Option<BTreeSet<usize>> {
         let (lo, hi) = enclosure::dir_enclosure(delta, bits);
         let k = self.sf.symmetry;
         let mut out = BTreeSet::new();
@@ -255,7 +286,12 @@ impl<'a> Executor<'a> {
             if self.locate_strict(&phi)? != j {
                 return None;
             }
-            if self.sf.breaks.iter().any(|b| arc_contains(&plo, &phi, b, k)) {
+            if self
+                .sf
+                .breaks
+                .iter()
+                .any(|b| arc_contains(&plo, &phi, b, k))
+            {
                 return None;
             }
             self.outcome_set(self.sf.steps[j], &mut out);
@@ -309,9 +345,13 @@ impl<'a> Executor<'a> {
         let mut n = 1usize;
         while state.len() > 1 {
             if n >= cap {
-                return Err(PlanVerdict::NotOriented { remaining: state.into_iter().collect() });
+                return Err(PlanVerdict::NotOriented {
+                    remaining: state.into_iter().collect(),
+                });
             }
-            state = self.apply(&state, delta).ok_or(PlanVerdict::Undecided { action: n })?;
+            state = self
+                .apply(&state, delta)
+                .ok_or(PlanVerdict::Undecided { action: n })?;
             n += 1;
         }
         Ok(n)
@@ -320,9 +360,13 @@ impl<'a> Executor<'a> {
 
 fn verdict(state: BTreeSet<usize>) -> PlanVerdict {
     if state.len() == 1 {
-        PlanVerdict::Oriented { rest: state.into_iter().next().unwrap_or(0) }
+        PlanVerdict::Oriented {
+            rest: state.into_iter().next().unwrap_or(0),
+        }
     } else {
-        PlanVerdict::NotOriented { remaining: state.into_iter().collect() }
+        PlanVerdict::NotOriented {
+            remaining: state.into_iter().collect(),
+        }
     }
 }
 
@@ -338,7 +382,9 @@ mod tests {
 
     fn tf(pts: &[(i64, i64)], c: (i64, i64), action: Action) -> StepFunction<Rational> {
         let hull = pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect();
-        TransferFunction::new(action, hull, QPoint::from_ints(c.0, c.1)).unwrap().steps
+        TransferFunction::new(action, hull, QPoint::from_ints(c.0, c.1))
+            .unwrap()
+            .steps
     }
 
     #[test]

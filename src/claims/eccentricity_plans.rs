@@ -19,7 +19,8 @@ use crate::plan::{PlanOptions, Planner, plan};
 
 use super::ClaimsError;
 use super::circle::{Executor, HalfSteps, PlanVerdict, angle, ceil_i64, period};
-use super::eccentricity::{FIG6_NS, exact_sf, not_checkable};
+use super::eccentricity::{exact_sf, not_checkable};
+use super::eccentricity_shape::FIG6_NS;
 use super::generate::{ThinCom, generate_parts, part_json, thin_ngon, thin_ngon_part};
 use super::registry::{ClaimContext, Evidence};
 
@@ -45,7 +46,13 @@ impl Certified {
     }
 }
 
-fn certified_plan(part: &Part, action: Action, planner: Planner, sf: &StepFunction<Rational>, bits: u32) -> Certified {
+fn certified_plan(
+    part: &Part,
+    action: Action,
+    planner: Planner,
+    sf: &StepFunction<Rational>,
+    bits: u32,
+) -> Certified {
     match plan(part, action, planner, &PlanOptions::default()) {
         Err(e) => Certified::PlannerFailed(e.to_string()),
         Ok(p) => match Executor::new(sf, bits).run_plan(&p.angles) {
@@ -74,7 +81,12 @@ fn alpha_info(sf: &StepFunction<Rational>, max_bits: u32) -> Option<AlphaInfo> {
         let separated = s.as_ref().is_none_or(|s| a.lo > s.hi);
         if separated {
             let period = period(hs.k, b);
-            return Some(AlphaInfo { hs, alpha: a, second: s, period });
+            return Some(AlphaInfo {
+                hs,
+                alpha: a,
+                second: s,
+                period,
+            });
         }
         if b >= max_bits {
             return None;
@@ -105,7 +117,9 @@ impl AlphaInfo {
 
     /// `2⌈L/α⌉ + 1`.
     fn bound(&self, max_bits: u32) -> Option<i64> {
-        self.hs.ceil_period_over_alpha(max_bits).map(|(c, _)| 2 * c + 1)
+        self.hs
+            .ceil_period_over_alpha(max_bits)
+            .map(|(c, _)| 2 * c + 1)
     }
 }
 
@@ -116,7 +130,10 @@ impl AlphaInfo {
 /// skewed one has a unique longest half-step and many rests, the case
 /// Lemma 2 is about).
 fn survey_parts(ctx: &ClaimContext, with_fig6: bool) -> Result<Vec<Part>, ClaimsError> {
-    let mut out: Vec<Part> = generate_parts(ctx.seed, ctx.parts).into_iter().map(|g| g.part).collect();
+    let mut out: Vec<Part> = generate_parts(ctx.seed, ctx.parts)
+        .into_iter()
+        .map(|g| g.part)
+        .collect();
     if with_fig6 {
         for &n in &FIG6_NS {
             let ng = thin_ngon(n)?;
@@ -126,6 +143,10 @@ fn survey_parts(ctx: &ClaimContext, with_fig6: bool) -> Result<Vec<Part>, Claims
         }
     }
     Ok(out)
+}
+
+fn opt(n: Option<usize>) -> String {
+    n.map_or_else(|| "none".to_string(), |n| n.to_string())
 }
 
 fn instance(part: &Part, extra: serde_json::Value) -> serde_json::Value {
@@ -163,9 +184,21 @@ fn ci_survey(ctx: &ClaimContext) -> Result<CiSurvey, ClaimsError> {
         let basic = alpha_info(&sf, ctx.bits)
             .filter(|a| a.hs.alpha_ties == 1)
             .and_then(|a| a.rotation(true))
-            .and_then(|d| Executor::new(&sf, ctx.bits).run_basic(&d, 4 * sf.rests.len() + 8).ok());
+            .and_then(|d| {
+                Executor::new(&sf, ctx.bits)
+                    .run_basic(&d, 4 * sf.rests.len() + 8)
+                    .ok()
+            });
         let equilibria = HalfSteps::new(&sf).map(|h| h.equilibria.len()).unwrap_or(0);
-        rows.push(CiRow { n_hull: part.hull.len(), rests: sf.rests.len(), equilibria, ci, goldberg, basic, part });
+        rows.push(CiRow {
+            n_hull: part.hull.len(),
+            rests: sf.rests.len(),
+            equilibria,
+            ci,
+            goldberg,
+            basic,
+            part,
+        });
     }
     Ok(CiSurvey { rows, degenerate })
 }
@@ -181,7 +214,9 @@ fn failures_summary(rows: &[CiRow]) -> String {
     });
     format!(
         "Chen–Ierardi planner: {pf} planner errors{}, {no} plans that the certified executor found not to orient the part (planner defects), {un} undecided; these are excluded",
-        sample.map(|s| format!(" (e.g. \"{s}\")")).unwrap_or_default()
+        sample
+            .map(|s| format!(" (e.g. \"{s}\")"))
+            .unwrap_or_default()
     )
 }
 
@@ -192,7 +227,10 @@ pub(crate) fn check_ci_m_plus_1(ctx: &ClaimContext) -> Evidence {
     };
     let ok: Vec<&CiRow> = s.rows.iter().filter(|r| r.ci.len().is_some()).collect();
     if ok.is_empty() {
-        return not_checkable(format!("no certified Chen–Ierardi plan. {}", failures_summary(&s.rows)));
+        return not_checkable(format!(
+            "no certified Chen–Ierardi plan. {}",
+            failures_summary(&s.rows)
+        ));
     }
     let mut worst = (0.0f64, 0usize);
     let mut worst_rest = 0.0f64;
@@ -201,8 +239,15 @@ pub(crate) fn check_ci_m_plus_1(ctx: &ClaimContext) -> Evidence {
         let n = r.ci.len().unwrap_or(0);
         if n > r.equilibria + 1 || n + 1 > 2 * r.n_hull {
             return Evidence::Refuted {
-                detail: format!("certified Chen–Ierardi plan of length {n} > m + 1 = {} or > 2n − 1 = {}", r.equilibria + 1, 2 * r.n_hull - 1),
-                instance: instance(&r.part, json!({"N": n, "m_equilibria": r.equilibria, "stable_rests": r.rests, "hull_vertices": r.n_hull})),
+                detail: format!(
+                    "certified Chen–Ierardi plan of length {n} > m + 1 = {} or > 2n − 1 = {}",
+                    r.equilibria + 1,
+                    2 * r.n_hull - 1
+                ),
+                instance: instance(
+                    &r.part,
+                    json!({"N": n, "m_equilibria": r.equilibria, "stable_rests": r.rests, "hull_vertices": r.n_hull}),
+                ),
             };
         }
         let ratio = n as f64 / (r.equilibria + 1) as f64;
@@ -214,7 +259,11 @@ pub(crate) fn check_ci_m_plus_1(ctx: &ClaimContext) -> Evidence {
     }
     let w = ok[worst.1];
     let basic_ok = s.rows.iter().filter(|r| r.basic.is_some()).count();
-    let basic_max = s.rows.iter().filter_map(|r| r.basic.map(|b| b as f64 / (r.rests as f64))).fold(0.0, f64::max);
+    let basic_max = s
+        .rows
+        .iter()
+        .filter_map(|r| r.basic.map(|b| b as f64 / (r.rests as f64)))
+        .fold(0.0, f64::max);
     Evidence::ConfirmedCertified {
         detail: format!(
             "m read as the paper's count of all equilibrium orientations in one period (the m/2 + 1 remark counts stable ones as m/2; for a generic polygon m = 2 × #rests). On {} generated parts with a certified Chen–Ierardi push plan (each plan run on the exact step function from all rests; certified enclosures of the jaw rotations): N ≤ m + 1 and N ≤ 2n − 1 (n = hull vertices) for all. Worst N/(m + 1) = {:.3} (N = {}, m = {}, n = {}). With m read as the number of stable rests instead, N ≤ m + 1 still holds in {} of {} (worst N/(#rests + 1) = {:.3}). Exact basic actions with a unique longest half-step (built here, μ small) orient after N ≤ #rests applications in {} parts (worst N/#rests = {:.3}), as the elimination argument predicts. {}; {} parts with a semi-stable degeneracy were skipped.",
@@ -241,7 +290,11 @@ pub(crate) fn check_ci_m_half_plus_1(ctx: &ClaimContext) -> Evidence {
     };
     // Paper reading: m = all equilibria, bound m/2 + 1, i.e. 2N ≤ m + 2.
     let over = |n: usize, m: usize| 2 * n > m + 2;
-    let g_ok: Vec<&CiRow> = s.rows.iter().filter(|r| r.goldberg.len().is_some()).collect();
+    let g_ok: Vec<&CiRow> = s
+        .rows
+        .iter()
+        .filter(|r| r.goldberg.len().is_some())
+        .collect();
     if g_ok.is_empty() {
         return not_checkable("no certified shortest plan");
     }
@@ -254,34 +307,67 @@ pub(crate) fn check_ci_m_half_plus_1(ctx: &ClaimContext) -> Evidence {
                     r.equilibria as f64 / 2.0 + 1.0,
                     r.equilibria
                 ),
-                instance: instance(&r.part, json!({"N_goldberg": n, "N_chen_ierardi": r.ci.len(), "m_equilibria": r.equilibria, "stable_rests": r.rests})),
+                instance: instance(
+                    &r.part,
+                    json!({"N_goldberg": n, "N_chen_ierardi": r.ci.len(), "m_equilibria": r.equilibria, "stable_rests": r.rests}),
+                ),
             };
         }
     }
     let ci_ok: Vec<&CiRow> = s.rows.iter().filter(|r| r.ci.len().is_some()).collect();
-    let ci_over: Vec<&&CiRow> = ci_ok.iter().filter(|r| over(r.ci.len().unwrap_or(0), r.equilibria)).collect();
+    let ci_over: Vec<&&CiRow> = ci_ok
+        .iter()
+        .filter(|r| over(r.ci.len().unwrap_or(0), r.equilibria))
+        .collect();
     let basic: Vec<&CiRow> = s.rows.iter().filter(|r| r.basic.is_some()).collect();
-    let basic_over = basic.iter().filter(|r| over(r.basic.unwrap_or(0), r.equilibria)).count();
+    let basic_over = basic
+        .iter()
+        .filter(|r| over(r.basic.unwrap_or(0), r.equilibria))
+        .count();
     let ci_example = ci_over
         .first()
-        .map(|r| format!(" (e.g. {}: N = {:?} with m = {} equilibria, bound {}; its longest half-step is {}, Goldberg N = {:?})", r.part.label(), r.ci.len(), r.equilibria, r.equilibria / 2 + 1, if r.basic.is_some() { "unique" } else { "tied, so the planner used stretching actions" }, r.goldberg.len()))
+        .map(|r| format!(" (e.g. {}: N = {} with m = {} equilibria, bound {}; its longest half-step is {}, Goldberg N = {})", r.part.label(), opt(r.ci.len()), r.equilibria, r.equilibria / 2 + 1, if r.basic.is_some() { "unique" } else { "tied, so the planner used stretching actions" }, opt(r.goldberg.len())))
         .unwrap_or_default();
+    let ci_note = if ci_over.is_empty() {
+        format!(
+            "Our Chen–Ierardi planner's {} certified plans meet it too.",
+            ci_ok.len()
+        )
+    } else {
+        format!(
+            "Our Chen–Ierardi planner (the paper's §3 description; our own search for the stretching actions) exceeds m/2 + 1 in {} of {} certified plans{} — a finding about that planner, which is not Chen and Ierardi's algorithm, not a refutation of their bound.",
+            ci_over.len(),
+            ci_ok.len(),
+            ci_example
+        )
+    };
     // Alternative reading: m = stable rests, bound #rests/2 + 1.
-    let g_alt: Vec<&&CiRow> = g_ok.iter().filter(|r| over(r.goldberg.len().unwrap_or(0), r.rests)).collect();
-    let ci_alt = ci_ok.iter().filter(|r| over(r.ci.len().unwrap_or(0), r.rests)).count();
+    let g_alt: Vec<&&CiRow> = g_ok
+        .iter()
+        .filter(|r| over(r.goldberg.len().unwrap_or(0), r.rests))
+        .collect();
+    let ci_alt = ci_ok
+        .iter()
+        .filter(|r| over(r.ci.len().unwrap_or(0), r.rests))
+        .count();
     let alt_example = g_alt
         .first()
-        .map(|r| format!(" (e.g. {}: {} rests, Goldberg's shortest N = {:?})", r.part.label(), r.rests, r.goldberg.len()))
+        .map(|r| {
+            format!(
+                " (e.g. {}: {} rests, Goldberg's shortest N = {})",
+                r.part.label(),
+                r.rests,
+                opt(r.goldberg.len())
+            )
+        })
         .unwrap_or_default();
     Evidence::ConfirmedCertified {
         detail: format!(
-            "Reading: m = all equilibrium orientations (stable and unstable; m/2 = the stable rests, matching 'reduces the number of possible stable orientations by one'); sufficiency of m/2 + 1 actions is witnessed by a certified plan of at most that length. On {} generated parts with a certified Goldberg shortest push plan, N ≤ m/2 + 1 for all; exact basic actions (unique longest half-step, built here) meet it in {} of {} parts. Our Chen–Ierardi planner (the paper's §3 description; our own search for the stretching actions) exceeds m/2 + 1 in {} of {} certified plans{} — a finding about that planner, which is not Chen and Ierardi's algorithm, not a refutation of their bound. Under the other reading (m = number of stable rests, bound #rests/2 + 1), {} of {} Goldberg shortest plans and {} of {} Chen–Ierardi plans exceed it{}; if the shortest-plan search is optimal, no plan meets that reading, so it cannot be what is meant. {}; {} degenerate parts skipped.",
+            "Reading: m = all equilibrium orientations (stable and unstable; m/2 = the stable rests, matching 'reduces the number of possible stable orientations by one'); sufficiency of m/2 + 1 actions is witnessed by a certified plan of at most that length. On {} generated parts with a certified Goldberg shortest push plan, N ≤ m/2 + 1 for all; exact basic actions (unique longest half-step, built here) meet it in {} of {} parts. {} Under the other reading (m = number of stable rests, bound #rests/2 + 1), {} of {} Goldberg shortest plans and {} of {} Chen–Ierardi plans exceed it{}; if the shortest-plan search is optimal, no plan meets that reading, so it cannot be what is meant. {}; {} degenerate parts skipped.",
             g_ok.len(),
             basic.len() - basic_over,
             basic.len(),
-            ci_over.len(),
-            ci_ok.len(),
-            ci_example,
+            ci_note,
             g_alt.len(),
             g_ok.len(),
             ci_alt,
@@ -347,7 +433,15 @@ fn lemma_survey(ctx: &ClaimContext) -> Result<(Vec<LemmaRow>, usize, usize, usiz
                 let c = ceil_i64(&lo);
                 (c == ceil_i64(&hi)).then_some((c, (bound - 1) / 2))
             });
-            rows.push(LemmaRow { part: part.clone(), action, bound, n_small, n_big, ceil_printed_big, rests: sf.rests.len() });
+            rows.push(LemmaRow {
+                part: part.clone(),
+                action,
+                bound,
+                n_small,
+                n_big,
+                ceil_printed_big,
+                rests: sf.rests.len(),
+            });
         }
     }
     Ok((rows, ties, degenerate, undecided))
@@ -365,8 +459,17 @@ pub(crate) fn check_lemma2(ctx: &ClaimContext) -> Evidence {
     for (i, r) in rows.iter().enumerate() {
         if r.n_small as i64 > r.bound {
             return Evidence::Refuted {
-                detail: format!("{} of {}: exact basic actions (μ ≤ α²/(2L)) need N = {} > 2⌈L/α⌉ + 1 = {}", r.action, r.part.label(), r.n_small, r.bound),
-                instance: instance(&r.part, json!({"action": r.action.name(), "N": r.n_small, "bound": r.bound})),
+                detail: format!(
+                    "{} of {}: exact basic actions (μ ≤ α²/(2L)) need N = {} > 2⌈L/α⌉ + 1 = {}",
+                    r.action,
+                    r.part.label(),
+                    r.n_small,
+                    r.bound
+                ),
+                instance: instance(
+                    &r.part,
+                    json!({"action": r.action.name(), "N": r.n_small, "bound": r.bound}),
+                ),
             };
         }
         let ratio = r.n_small as f64 / r.bound as f64;
@@ -397,10 +500,19 @@ pub(crate) fn check_lemma2_proof_step(ctx: &ClaimContext) -> Evidence {
         Ok(x) => x,
         Err(e) => return not_checkable(e),
     };
-    let failing: Vec<&LemmaRow> = rows.iter().filter(|r| r.ceil_printed_big.is_some_and(|(a, b)| a > b)).collect();
-    let longer: Vec<&LemmaRow> = rows.iter().filter(|r| r.n_big.is_some_and(|n| n as i64 > r.bound)).collect();
+    let failing: Vec<&LemmaRow> = rows
+        .iter()
+        .filter(|r| r.ceil_printed_big.is_some_and(|(a, b)| a > b))
+        .collect();
+    let longer: Vec<&LemmaRow> = rows
+        .iter()
+        .filter(|r| r.n_big.is_some_and(|n| n as i64 > r.bound))
+        .collect();
     let Some(first) = longer.first().or(failing.first()) else {
-        return not_checkable(format!("no instance among {} where an admissible μ breaks the inequality (it holds whenever μ ≤ α²/L)", rows.len()));
+        return not_checkable(format!(
+            "no instance among {} where an admissible μ breaks the inequality (it holds whenever μ ≤ α²/L)",
+            rows.len()
+        ));
     };
     let (c_big, c_alpha) = first.ceil_printed_big.unwrap_or((0, 0));
     Evidence::Refuted {
@@ -411,16 +523,28 @@ pub(crate) fn check_lemma2_proof_step(ctx: &ClaimContext) -> Evidence {
             first.action,
             first.part.label(),
             longer.len(),
-            longer.first().map(|r| format!(" (e.g. {} of {}: N = {:?} vs bound {})", r.action, r.part.label(), r.n_big, r.bound)).unwrap_or_default()
+            longer
+                .first()
+                .map(|r| format!(
+                    " (e.g. {} of {}: N = {} vs bound {})",
+                    r.action,
+                    r.part.label(),
+                    opt(r.n_big),
+                    r.bound
+                ))
+                .unwrap_or_default()
         ),
-        instance: instance(&first.part, json!({
-            "action": first.action.name(),
-            "bound_2ceil_L_over_alpha_plus_1": first.bound,
-            "ceil_(L-alpha)/(alpha-mu)": c_big,
-            "ceil_L_over_alpha": c_alpha,
-            "N_basic_actions_large_mu": first.n_big,
-            "N_basic_actions_small_mu": first.n_small,
-        })),
+        instance: instance(
+            &first.part,
+            json!({
+                "action": first.action.name(),
+                "bound_2ceil_L_over_alpha_plus_1": first.bound,
+                "ceil_(L-alpha)/(alpha-mu)": c_big,
+                "ceil_L_over_alpha": c_alpha,
+                "N_basic_actions_large_mu": first.n_big,
+                "N_basic_actions_small_mu": first.n_small,
+            }),
+        ),
     }
 }
 
@@ -431,7 +555,8 @@ pub(crate) fn check_thm3(ctx: &ClaimContext) -> Evidence {
         Ok(p) => p,
         Err(e) => return not_checkable(e),
     };
-    let (mut checked, mut undecided, mut degenerate, mut g_fail, mut ci_over, mut ci_ok) = (0usize, 0usize, 0usize, 0usize, 0usize, 0usize);
+    let (mut checked, mut undecided, mut degenerate, mut g_fail, mut ci_over, mut ci_ok) =
+        (0usize, 0usize, 0usize, 0usize, 0usize, 0usize);
     let mut worst = (0.0f64, String::new());
     let mut per_action = [0usize; 2];
     for part in &parts {
@@ -444,7 +569,10 @@ pub(crate) fn check_thm3(ctx: &ClaimContext) -> Evidence {
                 degenerate += 1;
                 continue;
             }
-            let Some(bound) = HalfSteps::new(&sf).and_then(|h| h.ceil_period_over_alpha(ctx.bits)).map(|(c, _)| 2 * c + 1) else {
+            let Some(bound) = HalfSteps::new(&sf)
+                .and_then(|h| h.ceil_period_over_alpha(ctx.bits))
+                .map(|(c, _)| 2 * c + 1)
+            else {
                 undecided += 1;
                 continue;
             };
@@ -455,17 +583,28 @@ pub(crate) fn check_thm3(ctx: &ClaimContext) -> Evidence {
             };
             if n as i64 > bound {
                 return Evidence::Refuted {
-                    detail: format!("{action} of {}: Goldberg's certified shortest plan has N = {n} > 2⌈L/α⌉ + 1 = {bound}", part.label()),
-                    instance: instance(part, json!({"action": action.name(), "N": n, "bound": bound})),
+                    detail: format!(
+                        "{action} of {}: Goldberg's certified shortest plan has N = {n} > 2⌈L/α⌉ + 1 = {bound}",
+                        part.label()
+                    ),
+                    instance: instance(
+                        part,
+                        json!({"action": action.name(), "N": n, "bound": bound}),
+                    ),
                 };
             }
             checked += 1;
             per_action[ai] += 1;
             let ratio = n as f64 / bound as f64;
             if ratio > worst.0 {
-                worst = (ratio, format!("{action} of {}: N = {n}, bound {bound}", part.label()));
+                worst = (
+                    ratio,
+                    format!("{action} of {}: N = {n}, bound {bound}", part.label()),
+                );
             }
-            if let Some(nc) = certified_plan(part, action, Planner::ChenIerardi, &sf, ctx.bits).len() {
+            if let Some(nc) =
+                certified_plan(part, action, Planner::ChenIerardi, &sf, ctx.bits).len()
+            {
                 ci_ok += 1;
                 ci_over += usize::from(nc as i64 > bound);
             }
@@ -477,12 +616,7 @@ pub(crate) fn check_thm3(ctx: &ClaimContext) -> Evidence {
     Evidence::ConfirmedCertified {
         detail: format!(
             "Read as an upper bound (printed with '=': 'oriented after N = 2⌈L/α⌉ + 1 applications'; a part oriented earlier stays oriented, so a shorter plan suffices). {checked} instances ({} push with L = 2π/k, {} squeeze with L = 2π/k′ (π, or π/2 for a 4-fold symmetric diameter function), k and k′ the exact symmetry orders; generated parts plus the thin n-gons of Fig. 6, also skewed): α = the longest gap between consecutive equilibria, an exact gap direction; ⌈L/α⌉ decided exactly (α a multiple of π/4) or by certified enclosures of π and atan up to {} bits; Goldberg's shortest plan, certified on the exact step function, has N ≤ 2⌈L/α⌉ + 1 in all. Worst N/bound = {:.3} ({}). Chen–Ierardi plans (basic actions with stretching), certified in {ci_ok} instances, exceed the bound in {ci_over}. Skipped: {degenerate} degenerate transfer functions, {undecided} undecided, {g_fail} without a certified Goldberg plan.",
-            per_action[0],
-            per_action[1],
-            ctx.bits,
-            worst.0,
-            worst.1
+            per_action[0], per_action[1], ctx.bits, worst.0, worst.1
         ),
     }
 }
-

@@ -24,7 +24,11 @@ pub(crate) fn support_value(ws: &[QPoint], u: &QPoint) -> Rational {
 pub(crate) fn radius_sq(ws: &[QPoint], u: &QPoint) -> Rational {
     let s = support_value(ws, u);
     let n = u.norm2();
-    if n.is_zero() { Rational::ZERO } else { &s.square() / &n }
+    if n.is_zero() {
+        Rational::ZERO
+    } else {
+        &s.square() / &n
+    }
 }
 
 /// The local shape of `r` at a direction `u`.
@@ -145,7 +149,11 @@ pub(crate) struct WidthBox {
 impl WidthBox {
     /// Squared aspect ratio `a² = length² / width²` (exact).
     pub fn aspect_sq(&self) -> Rational {
-        if self.width_sq.is_zero() { Rational::ZERO } else { &self.length_sq / &self.width_sq }
+        if self.width_sq.is_zero() {
+            Rational::ZERO
+        } else {
+            &self.length_sq / &self.width_sq
+        }
     }
 }
 
@@ -229,10 +237,18 @@ pub(crate) fn min_width_box(h: &[QPoint]) -> Option<WidthBox> {
             best = i;
         }
     }
-    let tied: Vec<usize> = (0..widths.len()).filter(|&i| widths[i] == widths[best]).collect();
+    let tied: Vec<usize> = (0..widths.len())
+        .filter(|&i| widths[i] == widths[best])
+        .collect();
     let lengths: Vec<Rational> = tied.iter().map(|&i| length_sq_along(h, i)).collect();
     let ambiguous = lengths.iter().any(|l| l != &lengths[0]);
-    Some(WidthBox { width_sq: widths[best].clone(), length_sq: lengths[0].clone(), edge: best, ties: tied.len(), ambiguous })
+    Some(WidthBox {
+        width_sq: widths[best].clone(),
+        length_sq: lengths[0].clone(),
+        edge: best,
+        ties: tied.len(),
+        ambiguous,
+    })
 }
 
 #[cfg(test)]
@@ -270,6 +286,9 @@ mod tests {
         let h = pts(&[(-3, 3), (0, 0), (3, 0)]);
         let c = QPoint::from_ints(0, 1);
         let ws: Vec<QPoint> = h.iter().map(|p| p - &c).collect();
-        assert_eq!(classify(&ws, &QPoint::from_ints(0, -1)), LocalShape::OneSidedFlat);
+        assert_eq!(
+            classify(&ws, &QPoint::from_ints(0, -1)),
+            LocalShape::OneSidedFlat
+        );
     }
 }

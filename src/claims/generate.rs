@@ -123,7 +123,10 @@ fn random_points(rng: &mut SplitMix64, count: usize, max_den: i64) -> Vec<QPoint
 pub fn circle_point(t: &Rational) -> QPoint {
     let t2 = t.square();
     let den = &Rational::ONE + &t2;
-    QPoint::new(&(&Rational::ONE - &t2) / &den, &(t * &Rational::from_int(2)) / &den)
+    QPoint::new(
+        &(&Rational::ONE - &t2) / &den,
+        &(t * &Rational::from_int(2)) / &den,
+    )
 }
 
 fn near_circle_points(rng: &mut SplitMix64, count: usize) -> Vec<QPoint> {
@@ -180,7 +183,10 @@ fn build(points: Vec<QPoint>, holes: Vec<Vec<QPoint>>, name: String) -> Option<P
     if points.len() < 3 {
         return None;
     }
-    let region = QRegion { outline: points, holes };
+    let region = QRegion {
+        outline: points,
+        holes,
+    };
     Part::new(region, None, Some(name), None).ok()
 }
 
@@ -223,9 +229,21 @@ pub fn generate_parts(seed: u64, count: usize) -> Vec<GeneratedPart> {
         let family = PartFamily::of_index(index);
         let mut rng = SplitMix64::new(seed ^ (index as u64).wrapping_mul(0xA076_1D64_78BD_642F));
         for attempt in 0..64 {
-            let name = format!("gen-{seed:x}-{index}-{}{}", family.name(), if attempt > 0 { format!("-r{attempt}") } else { String::new() });
+            let name = format!(
+                "gen-{seed:x}-{index}-{}{}",
+                family.name(),
+                if attempt > 0 {
+                    format!("-r{attempt}")
+                } else {
+                    String::new()
+                }
+            );
             if let Some(part) = draw(&mut rng, family, name) {
-                out.push(GeneratedPart { index, family, part });
+                out.push(GeneratedPart {
+                    index,
+                    family,
+                    part,
+                });
                 break;
             }
         }
@@ -306,7 +324,9 @@ fn upper_left_lattice_points(max_y: i64) -> Vec<(f64, i64, i64)> {
 /// `2·atan(half_beta_tan)`.
 pub fn thin_ngon(n: usize) -> Result<ThinNgon, ClaimsError> {
     if n < 4 {
-        return Err(ClaimsError::Construction(format!("thin n-gon needs n ≥ 4 (got {n})")));
+        return Err(ClaimsError::Construction(format!(
+            "thin n-gon needs n ≥ 4 (got {n})"
+        )));
     }
     let beta = std::f64::consts::FRAC_PI_3;
     let pi = std::f64::consts::PI;
@@ -315,13 +335,13 @@ pub fn thin_ngon(n: usize) -> Result<ThinNgon, ClaimsError> {
     let m = n - 1;
     let mut arc: Vec<Option<QPoint>> = vec![None; m];
     let mut used: Vec<usize> = Vec::new();
-    for i in 0..m {
+    for (i, slot) in arc.iter_mut().enumerate() {
         let target = pi - beta / 2.0 + (i as f64) * beta / steps;
         if target > pi + 1e-12 {
             continue;
         }
         if 2 * i + 1 == m {
-            arc[i] = Some(QPoint::from_ints(-THIN_RADIUS, 0));
+            *slot = Some(QPoint::from_ints(-THIN_RADIUS, 0));
             continue;
         }
         let mut best: Option<usize> = None;
@@ -333,28 +353,43 @@ pub fn thin_ngon(n: usize) -> Result<ThinNgon, ClaimsError> {
                 best = Some(j);
             }
         }
-        let b = best.ok_or_else(|| ClaimsError::Construction("not enough lattice points on the arc".into()))?;
+        let b = best.ok_or_else(|| {
+            ClaimsError::Construction("not enough lattice points on the arc".into())
+        })?;
         used.push(b);
-        arc[i] = Some(QPoint::from_ints(pts[b].1, pts[b].2));
+        *slot = Some(QPoint::from_ints(pts[b].1, pts[b].2));
     }
-    for i in 0..m {
-        if arc[i].is_none() {
-            let partner = arc[m - 1 - i].clone().ok_or_else(|| ClaimsError::Construction("arc mirror missing".into()))?;
-            arc[i] = Some(QPoint::new(partner.x.clone(), -partner.y.clone()));
-        }
+    let missing: Vec<usize> = (0..m).filter(|&i| arc[i].is_none()).collect();
+    for i in missing {
+        let partner = arc[m - 1 - i]
+            .clone()
+            .ok_or_else(|| ClaimsError::Construction("arc mirror missing".into()))?;
+        arc[i] = Some(QPoint::new(partner.x.clone(), -partner.y.clone()));
     }
     let arc: Vec<QPoint> = arc.into_iter().flatten().collect();
     for w in arc.windows(2) {
         if cmp_angle(&w[0], &w[1]) != std::cmp::Ordering::Less || same_direction(&w[0], &w[1]) {
-            return Err(ClaimsError::Construction(format!("thin {n}-gon: arc vertices not strictly increasing in angle")));
+            return Err(ClaimsError::Construction(format!(
+                "thin {n}-gon: arc vertices not strictly increasing in angle"
+            )));
         }
     }
-    let v1 = arc.first().cloned().ok_or_else(|| ClaimsError::Construction("empty arc".into()))?;
+    let v1 = arc
+        .first()
+        .cloned()
+        .ok_or_else(|| ClaimsError::Construction("empty arc".into()))?;
     let half_beta_tan = &v1.y / &(-&v1.x);
     let radius = Rational::from_int(THIN_RADIUS);
     let far = Rational::from_int(12 * THIN_RADIUS);
     let v0 = QPoint::new(far.clone(), Rational::ZERO);
-    Ok(ThinNgon { n, radius, far, half_beta_tan, arc, v0 })
+    Ok(ThinNgon {
+        n,
+        radius,
+        far,
+        half_beta_tan,
+        arc,
+        v0,
+    })
 }
 
 /// Which centre of mass the thin n-gon gets.
@@ -388,10 +423,25 @@ impl ThinCom {
 pub fn thin_ngon_part(ng: &ThinNgon, com: ThinCom) -> Result<Part, ClaimsError> {
     let skew = if ng.v0.y.is_zero() { "" } else { "-skewed" };
     let name = format!("fig6-thin-{}-gon{skew}-{}", ng.n, com.name());
-    let err = |source| ClaimsError::Part { name: name.clone(), source };
+    let err = |source| ClaimsError::Part {
+        name: name.clone(),
+        source: Box::new(source),
+    };
     match com {
-        ThinCom::ArcCentreOverride => Part::new(QRegion::simple(ng.vertices()), Some(QPoint::from_ints(0, 0)), Some(name.clone()), None).map_err(err),
-        ThinCom::TrueCentroid => Part::new(QRegion::simple(ng.vertices()), None, Some(name.clone()), None).map_err(err),
+        ThinCom::ArcCentreOverride => Part::new(
+            QRegion::simple(ng.vertices()),
+            Some(QPoint::from_ints(0, 0)),
+            Some(name.clone()),
+            None,
+        )
+        .map_err(err),
+        ThinCom::TrueCentroid => Part::new(
+            QRegion::simple(ng.vertices()),
+            None,
+            Some(name.clone()),
+            None,
+        )
+        .map_err(err),
         ThinCom::Counterweighted => {
             let (first, last) = match (ng.arc.first(), ng.arc.last()) {
                 (Some(f), Some(l)) => (f.clone(), l.clone()),
@@ -407,14 +457,21 @@ pub fn thin_ngon_part(ng: &ThinNgon, com: ThinCom) -> Result<Part, ClaimsError> 
             let denom = &(d - &a) * &(&(&a * &Rational::from_int(2)) + d);
             let w = &(&(&area * &cen.x) * &Rational::from_int(-3)) / &denom;
             if w.sign() != crate::exact::Sign::Positive || w >= first.y {
-                return Err(ClaimsError::Construction(format!("counterweight half-width {w} outside (0, {})", first.y)));
+                return Err(ClaimsError::Construction(format!(
+                    "counterweight half-width {w} outside (0, {})",
+                    first.y
+                )));
             }
             let mut outline = vec![ng.v0.clone(), QPoint::new(a.clone(), w.clone())];
             outline.extend(ng.arc.iter().cloned());
             outline.push(QPoint::new(last.x.clone(), -&w));
-            let part = Part::new(QRegion::simple(outline), None, Some(name.clone()), None).map_err(err)?;
+            let part =
+                Part::new(QRegion::simple(outline), None, Some(name.clone()), None).map_err(err)?;
             if !(part.com.x.is_zero() && part.com.y.is_zero()) {
-                return Err(ClaimsError::Construction(format!("counterweighted centroid is ({}, {}), not the arc centre", part.com.x, part.com.y)));
+                return Err(ClaimsError::Construction(format!(
+                    "counterweighted centroid is ({}, {}), not the arc centre",
+                    part.com.x, part.com.y
+                )));
             }
             Ok(part)
         }
@@ -451,7 +508,10 @@ mod tests {
         for (x, y) in a.iter().zip(&b) {
             assert_eq!(x.part.region, y.part.region);
         }
-        assert!(a.iter().any(|p| p.family == PartFamily::StarWithHole && !p.part.region.holes.is_empty()));
+        assert!(
+            a.iter()
+                .any(|p| p.family == PartFamily::StarWithHole && !p.part.region.holes.is_empty())
+        );
         assert!(a.iter().any(|p| p.family == PartFamily::StarShaped));
     }
 

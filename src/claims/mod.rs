@@ -31,6 +31,7 @@
 mod circle;
 mod eccentricity;
 mod eccentricity_plans;
+mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
 pub mod registry;
@@ -59,7 +60,7 @@ pub enum ClaimsError {
         /// Name of the generated part.
         name: String,
         /// The validation error.
-        source: PartError,
+        source: Box<PartError>,
     },
     /// A transfer function could not be built.
     #[error(transparent)]

@@ -231,7 +231,9 @@ pub fn run_all_with(ctx: &ClaimContext, progress: bool) -> Vec<(Claim, Evidence)
     let claims = all_claims();
     let bar = if progress {
         let b = indicatif::ProgressBar::new(claims.len() as u64);
-        if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} claims {msg}") {
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} claims {msg}")
+        {
             b.set_style(style);
         }
         Some(b)
@@ -276,7 +278,10 @@ mod tests {
 
     #[test]
     fn unknown_claim_is_an_error() {
-        assert!(matches!(run_claim("no.such.claim"), Err(ClaimsError::UnknownClaim(_))));
+        assert!(matches!(
+            run_claim("no.such.claim"),
+            Err(ClaimsError::UnknownClaim(_))
+        ));
     }
 
     #[test]

@@ -229,7 +229,7 @@ mod tests {
 
     #[test]
     fn angular_order_is_total_on_the_circle() {
-        let mut v = vec![d(1, -1), d(0, 1), d(-1, 0), d(1, 0), d(-1, -1), d(1, 1), d(0, -1), d(-1, 1)];
+        let mut v = [d(1, -1), d(0, 1), d(-1, 0), d(1, 0), d(-1, -1), d(1, 1), d(0, -1), d(-1, 1)];
         v.sort();
         let want = [d(1, 0), d(1, 1), d(0, 1), d(-1, 1), d(-1, 0), d(-1, -1), d(0, -1), d(1, -1)];
         for (a, b) in v.iter().zip(want.iter()) {

@@ -262,6 +262,9 @@ fn parse_decimal(t: &str, whole: &str) -> Result<Rational, ParseRationalError> {
     if !int_part.bytes().all(|b| b.is_ascii_digit()) || !frac_part.bytes().all(|b| b.is_ascii_digit()) {
         return Err(bad());
     }
+    if exp.unsigned_abs() > 100_000 || frac_part.len() > 100_000 {
+        return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
+    }
     let scale = exp - frac_part.len() as i64;
     if scale.abs() > 4000 {
         return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
@@ -405,6 +408,9 @@ mod tests {
         assert!(Rational::parse("1e99999").is_err());
         assert!(Rational::parse(".").is_err());
         assert!(Rational::parse("--1").is_err());
+        // exponent arithmetic must not overflow
+        assert!(Rational::parse("1.5e-9223372036854775808").is_err());
+        assert!(Rational::parse("1e9223372036854775807").is_err());
     }
 
     #[test]

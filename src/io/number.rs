@@ -428,10 +428,7 @@ mod tests {
         ));
         assert!(read_number(&json!(1e-300), "a").is_ok());
         assert!(read_number(&json!(1e300), "a").is_ok());
-        assert!(matches!(
-            read_number(&json!(f64::MIN_POSITIVE / 4.0), "a"),
-            Ok(_)
-        ));
+        assert!(read_number(&json!(f64::MIN_POSITIVE / 4.0), "a").is_ok());
     }
 
     #[test]

@@ -289,11 +289,16 @@ impl<T: Scalar> StepFunction<T> {
     }
 
     /// The push-squeeze function `s∘p` from the push function `p` and the
-    /// squeeze function `s` of the same part (`p.symmetry` divides
-    /// `s.symmetry`). Consecutive push steps with the same single image merge;
+    /// difference body `body` of the same part (whose radius function is the
+    /// diameter function). Consecutive push steps with the same single image merge;
     /// a push rest lying exactly on an unstable squeeze equilibrium maps to the
     /// rests on both sides (recorded as a [`Degeneracy`]).
-    pub fn compose_push_squeeze(p: &StepFunction<T>, s: &StepFunction<T>) -> StepFunction<T> {
+    pub fn compose_push_squeeze(p: &StepFunction<T>, body: &SupportPolygon<T>) -> Result<StepFunction<T>, StepFunctionError> {
+        // The squeeze function on the full circle (no symmetry reduction): a
+        // run of squeeze outcomes (through semi-stable points) can cross the
+        // squeeze period, so reduced representatives would need lifting; on
+        // the full circle every reached rest is the actual direction.
+        let s = &StepFunction::from_radius_with_symmetry(body, Some(1))?;
         let k = p.symmetry;
         let ns = s.breaks.len();
         let mut degeneracies = Vec::new();
@@ -311,7 +316,8 @@ impl<T: Scalar> StepFunction<T> {
             for (step, oc) in runs {
                 let mut i = oc.first;
                 loop {
-                    out.push(lift_rest(rest, &s.rests[i], s, step));
+                    let _ = step;
+                    out.push(s.rests[i].clone());
                     if i == oc.last {
                         break;
                     }
@@ -378,7 +384,7 @@ impl<T: Scalar> StepFunction<T> {
             }
         }
         let rest_kinds = vec![RestKind::Stable; rests.len()];
-        StepFunction { symmetry: k, rests, rest_kinds, breaks, break_kinds, steps, at_breaks, degeneracies }
+        Ok(StepFunction { symmetry: k, rests, rest_kinds, breaks, break_kinds, steps, at_breaks, degeneracies })
     }
 }
 
@@ -393,56 +399,6 @@ pub fn arc_contains<T: Scalar>(a: &Point<T>, b: &Point<T>, p: &Point<T>, k: u32)
         Ordering::Less => ap == Ordering::Less && pb == Ordering::Less,
         Ordering::Greater => ap == Ordering::Less || pb == Ordering::Less,
         Ordering::Equal => ap != Ordering::Equal,
-    }
-}
-
-/// Lift a squeeze rest (representative mod the squeeze period) to the copy
-/// reached from the push rest `from` (any representative mod the push
-/// period) through squeeze step `step`.
-fn lift_rest<T: Scalar>(from: &Point<T>, rest: &Point<T>, s: &StepFunction<T>, step: usize) -> Point<T> {
-    let ks = s.symmetry;
-    let f_can = canonical_mod(from, ks);
-    let rot = div_vec(from, &f_can);
-    let lifted = mul_vec(rest, &rot);
-    let n = s.breaks.len();
-    if step != n - 1 {
-        return lifted;
-    }
-    // The last step wraps from breaks[n−1] past the period boundary to breaks[0].
-    let last = &s.breaks[n - 1];
-    let first = &s.breaks[0];
-    let r_can = canonical_mod(rest, ks);
-    // f is in the upper part [last, T) or the lower part [0, first]; rests lie
-    // strictly inside the step, so r is either above `last` or below `first`.
-    let f_upper = cmp_angle(&f_can, last) != Ordering::Less;
-    let r_upper = cmp_angle(&r_can, last) == Ordering::Greater;
-    let r_lower = cmp_angle(&r_can, first) == Ordering::Less;
-    let omega = quarter_turns(4 / ks);
-    if f_upper && r_lower {
-        mul_vec(&lifted, &omega)
-    } else if !f_upper && r_upper {
-        div_vec(&lifted, &omega)
-    } else {
-        lifted
-    }
-}
-
-fn mul_vec<T: Scalar>(a: &Point<T>, b: &Point<T>) -> Point<T> {
-    Point::new(a.x.clone() * b.x.clone() - a.y.clone() * b.y.clone(), a.x.clone() * b.y.clone() + a.y.clone() * b.x.clone())
-}
-
-fn div_vec<T: Scalar>(a: &Point<T>, b: &Point<T>) -> Point<T> {
-    // a · conj(b): same angle as a / b (scaled by |b|²).
-    Point::new(a.x.clone() * b.x.clone() + a.y.clone() * b.y.clone(), a.y.clone() * b.x.clone() - a.x.clone() * b.y.clone())
-}
-
-fn quarter_turns<T: Scalar>(q: u32) -> Point<T> {
-    let (one, zero) = (T::from_i64(1), T::zero());
-    match q % 4 {
-        0 => Point::new(one, zero),
-        1 => Point::new(zero, one),
-        2 => Point::new(-one, zero),
-        _ => Point::new(zero, -one),
     }
 }
 
@@ -519,7 +475,7 @@ mod tests {
         };
         let pf = StepFunction::from_radius(&p).unwrap();
         let sf = StepFunction::from_radius(&p.difference_body()).unwrap();
-        let ps = StepFunction::compose_push_squeeze(&pf, &sf);
+        let ps = StepFunction::compose_push_squeeze(&pf, &p.difference_body()).unwrap();
         assert_eq!(ps.symmetry, 1);
         assert!(!ps.steps.is_empty());
         // every composite rest is a squeeze rest (mod π)

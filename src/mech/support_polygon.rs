@@ -44,7 +44,7 @@ impl<T: Scalar> SupportPolygon<T> {
             })
         };
         let start_matches = |f: &dyn Fn(&Point<T>) -> Point<T>, div: usize| -> bool {
-            if n % div != 0 {
+            if !n.is_multiple_of(div) {
                 return false;
             }
             rotated_by(n / div, f)

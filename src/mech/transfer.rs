@@ -75,8 +75,7 @@ impl<T: Scalar> TransferFunction<T> {
             Action::Squeeze => StepFunction::from_radius(&hull.difference_body())?,
             Action::PushSqueeze => {
                 let p = StepFunction::from_radius(&hull)?;
-                let s = StepFunction::from_radius(&hull.difference_body())?;
-                StepFunction::compose_push_squeeze(&p, &s)
+                StepFunction::compose_push_squeeze(&p, &hull.difference_body())?
             }
         };
         Ok(TransferFunction { action, steps, hull })

@@ -77,12 +77,12 @@ pub fn levels(sf: &AngleSteps, tol: f64) -> Result<Vec<Level>, PlanError> {
         let lvl = widest_run(sf, bound, tol).ok_or(PlanError::NoPlan {
             reason: "no interval of the transfer function has a single outcome".into(),
         })?;
-        if let Some(prev) = out.last() {
-            if lvl.width <= prev.width + tol {
-                return Err(PlanError::NoPlan {
-                    reason: format!("the widest interval stopped growing at {:.6} rad after {} levels", prev.width, out.len()),
-                });
-            }
+        if let Some(prev) = out.last()
+            && lvl.width <= prev.width + tol
+        {
+            return Err(PlanError::NoPlan {
+                reason: format!("the widest interval stopped growing at {:.6} rad after {} levels", prev.width, out.len()),
+            });
         }
         let done = initial_span < lvl.width - 3.0 * tol;
         out.push(lvl);

@@ -23,6 +23,7 @@ use crate::mech::{Action, StepFunction, StepFunctionError, SupportPolygon};
 pub use angle_steps::{AngleSteps, mod_period};
 pub use chen_ierardi::{basic_rotation, half_steps};
 pub use goldberg::{Level, levels};
+pub use chen_ierardi::anchor;
 
 /// Which planner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -147,17 +148,57 @@ pub fn f64_step_function(part: &Part, action: Action) -> Result<StepFunction<f64
         Action::Squeeze => StepFunction::from_radius_with_symmetry(&sp.difference_body(), Some(ks))?,
         Action::PushSqueeze => {
             let p = StepFunction::from_radius_with_symmetry(&sp, Some(kp))?;
-            let s = StepFunction::from_radius_with_symmetry(&sp.difference_body(), Some(ks))?;
-            StepFunction::compose_push_squeeze(&p, &s)
+            StepFunction::compose_push_squeeze(&p, &sp.difference_body())?
         }
     })
 }
 
-/// Plan `action` for `part`.
+/// The exact step function of `action` on `part` (via `mech`, exact path)
+/// rounded to f64: the planners' fallback when the f64 classification of a
+/// nearly degenerate part is inconsistent or wrong. Slower, never wrong about
+/// the structure (only its angles are rounded).
+pub fn exact_guided_step_function(part: &Part, action: Action) -> Result<StepFunction<f64>, PlanError> {
+    let tf = crate::mech::TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
+    let sf = tf.steps;
+    let f = |v: &[Point<crate::exact::Rational>]| v.iter().map(|p| p.approx()).collect::<Vec<_>>();
+    Ok(StepFunction {
+        symmetry: sf.symmetry,
+        rests: f(&sf.rests),
+        rest_kinds: sf.rest_kinds,
+        breaks: f(&sf.breaks),
+        break_kinds: sf.break_kinds,
+        steps: sf.steps,
+        at_breaks: sf.at_breaks,
+        degeneracies: sf.degeneracies,
+    })
+}
+
+/// Which transfer function the planner searched.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepSource {
+    /// Built in f64 from the f64 hull (parry) and COM.
+    Fast,
+    /// The exact transfer function rounded to f64.
+    ExactGuided,
+}
+
+/// Plan `action` for `part` on the f64 transfer function; if the f64
+/// classification is inconsistent (nearly degenerate part), on the exact one.
 pub fn plan(part: &Part, action: Action, planner: Planner, opts: &PlanOptions) -> Result<Plan, PlanError> {
-    let sf = f64_step_function(part, action)?;
-    let asf = AngleSteps::from_step_function(&sf);
-    plan_on(&asf, action, planner, opts)
+    match f64_step_function(part, action) {
+        Ok(sf) => plan_on(&AngleSteps::from_step_function(&sf), action, planner, opts),
+        Err(PlanError::StepFunction(StepFunctionError::Inconsistent(_))) => plan_with(part, action, planner, opts, StepSource::ExactGuided),
+        Err(e) => Err(e),
+    }
+}
+
+/// Plan on the chosen transfer function.
+pub fn plan_with(part: &Part, action: Action, planner: Planner, opts: &PlanOptions, source: StepSource) -> Result<Plan, PlanError> {
+    let sf = match source {
+        StepSource::Fast => f64_step_function(part, action)?,
+        StepSource::ExactGuided => exact_guided_step_function(part, action)?,
+    };
+    plan_on(&AngleSteps::from_step_function(&sf), action, planner, opts)
 }
 
 /// Plan on a prepared f64 step function.
