@@ -76,11 +76,15 @@ enum Cmd {
         #[arg(long, default_value = "push")]
         action: String,
     },
-    /// Check every registered paper claim and write the report.
+    /// Check every registered paper claim, write the report, and regenerate
+    /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
         /// Output directory for the report.
         #[arg(long, default_value = "out/report")]
         out: PathBuf,
+        /// Repository root whose `proofs/`, `counterexamples/`, `docs/claims.md` are rewritten.
+        #[arg(long, default_value = ".")]
+        root: PathBuf,
     },
 }
 
@@ -114,7 +118,7 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Certify { plan, o } => cmd_certify(plan, o.as_deref(), cli.json),
         Cmd::Check { cert } => cmd_check(cert, cli.json),
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
-        Cmd::Reproduce { out } => cmd_reproduce(out, cli.json),
+        Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
     }
 }
 
@@ -210,6 +214,11 @@ fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit>
 
 fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
     let text = std::fs::read_to_string(cert).with_context(|| format!("reading {}", cert.display())).map_err(bad_input)?;
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
+        && v["format"] == pushproof::claims::artifacts::PROOF_FORMAT
+    {
+        return check_bundle(&v, as_json);
+    }
     let c = parse_certificate(&text).map_err(bad_input)?;
     let report = check_certificate(&c).map_err(bad_input)?;
     if as_json {
@@ -223,6 +232,36 @@ fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
         }
     }
     Ok(if report.is_valid() { 0 } else { 1 })
+}
+
+/// Check every plan certificate inside a claim proof bundle (`proofs/*.json`).
+fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
+    let certs = pushproof::claims::artifacts::proof_certificates(v);
+    let mut all_valid = true;
+    let mut rows = Vec::new();
+    for (witness, c) in &certs {
+        let cert: pushproof::io::certificate_file::Certificate = serde_json::from_value(c.clone()).map_err(bad_input)?;
+        let r = check_certificate(&cert).map_err(bad_input)?;
+        all_valid &= r.is_valid();
+        rows.push((witness.clone(), r));
+    }
+    let id = v["claim"]["id"].as_str().unwrap_or("?");
+    if as_json {
+        let list: Vec<_> = rows.iter().map(|(w, r)| json!({"witness": w, "report": report_json(r)})).collect();
+        println!("{}", json!({"claim": id, "status": if all_valid {"valid"} else {"invalid"}, "evidence": v["evidence"]["status"], "certificates": list}));
+    } else {
+        for (w, r) in &rows {
+            if r.is_valid() {
+                println!("VALID: {id}: witness {w}");
+            } else {
+                for x in &r.violations {
+                    println!("INVALID: {id}: witness {w}: step {}: {}", x.step, x.reason);
+                }
+            }
+        }
+        println!("{}: {} certificate(s) checked; claim evidence: {}", id, rows.len(), v["evidence"]["status"].as_str().unwrap_or("?"));
+    }
+    Ok(if all_valid { 0 } else { 1 })
 }
 
 fn report_json(r: &CheckReport) -> serde_json::Value {
@@ -252,9 +291,12 @@ fn cmd_show(part: &Path, svg: &Path, action: &str) -> Result<u8, Exit> {
     Ok(0)
 }
 
-fn cmd_reproduce(out: &Path, as_json: bool) -> Result<u8, Exit> {
-    let results = pushproof::claims::run_all(!as_json);
+fn cmd_reproduce(out: &Path, root: &Path, as_json: bool) -> Result<u8, Exit> {
+    let ctx = pushproof::claims::ClaimContext::default();
+    let results = pushproof::claims::run_all_with(&ctx, !as_json);
     pushproof::report::write_report(out, &results).with_context(|| format!("writing the report to {}", out.display())).map_err(bad_input)?;
+    let files = pushproof::claims::artifacts::build_artifacts(&results, &ctx);
+    pushproof::claims::artifacts::write_artifacts(root, &files).with_context(|| format!("writing proofs under {}", root.display())).map_err(bad_input)?;
     if as_json {
         let v: Vec<_> = results.iter().map(|(c, e)| json!({"id": c.id, "status": e.status()})).collect();
         println!("{}", serde_json::Value::Array(v));
@@ -262,7 +304,7 @@ fn cmd_reproduce(out: &Path, as_json: bool) -> Result<u8, Exit> {
         for (c, e) in &results {
             println!("{:<44} {}", c.id, e.status());
         }
-        println!("report: {}", out.join("report.md").display());
+        println!("report: {}; {} proof/counterexample files under {}", out.join("report.md").display(), files.len(), root.display());
     }
     Ok(0)
 }

@@ -33,7 +33,9 @@ use pushproof::plan::{PlanOptions, Planner, plan};
 const ACTIONS: [Action; 3] = [Action::Push, Action::Squeeze, Action::PushSqueeze];
 
 fn example(name: &str) -> Part {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/parts").join(name);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/parts")
+        .join(name);
     load_part(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -66,8 +68,14 @@ fn semi_stable_triangle() -> Part {
 fn certificate(part: &Part, action: Action) -> Certificate {
     let p = plan(part, action, Planner::Goldberg, &PlanOptions::default())
         .unwrap_or_else(|e| panic!("{:?} {action}: no plan: {e}", part.hull));
-    let c = certify(part, part_to_json(part), action, &p.angles, Some(&p.final_orientations))
-        .unwrap_or_else(|e| panic!("{:?} {action} {:?}: {e}", part.hull, p.angles));
+    let c = certify(
+        part,
+        part_to_json(part),
+        action,
+        &p.angles,
+        Some(&p.final_orientations),
+    )
+    .unwrap_or_else(|e| panic!("{:?} {action} {:?}: {e}", part.hull, p.angles));
     assert!(c.report.is_valid());
     c.certificate
 }
@@ -199,7 +207,17 @@ fn digit_variants(s: &str) -> Vec<String> {
 
 /// Mutations of one leaf: (description, new value).
 fn leaf_mutations(path: &[Seg], leaf: &Value) -> Vec<(String, Value)> {
-    let key = path.iter().rev().find_map(|s| if let Seg::Key(k) = s { Some(k.as_str()) } else { None }).unwrap_or("");
+    let key = path
+        .iter()
+        .rev()
+        .find_map(|s| {
+            if let Seg::Key(k) = s {
+                Some(k.as_str())
+            } else {
+                None
+            }
+        })
+        .unwrap_or("");
     let mut out: Vec<(String, Value)> = Vec::new();
     match leaf {
         Value::Number(n) => {
@@ -222,18 +240,35 @@ fn leaf_mutations(path: &[Seg], leaf: &Value) -> Vec<(String, Value)> {
         }
         Value::String(s) => {
             if let Some(r) = rat(s) {
-                out.push(("+1/1000".into(), Value::from((&r + &frac(1, 1000)).to_exact_string())));
-                out.push(("-1/1000".into(), Value::from((&r - &frac(1, 1000)).to_exact_string())));
+                out.push((
+                    "+1/1000".into(),
+                    Value::from((&r + &frac(1, 1000)).to_exact_string()),
+                ));
+                out.push((
+                    "-1/1000".into(),
+                    Value::from((&r - &frac(1, 1000)).to_exact_string()),
+                ));
                 for d in digit_variants(s) {
                     out.push((format!("digit -> {d}"), Value::from(d)));
                 }
-            } else if let Some((x, y)) = s.split_once(',').and_then(|(a, b)| Some((rat(a)?, rat(b)?))) {
-                let d = |x: &Rational, y: &Rational| Value::from(format!("{},{}", x.to_exact_string(), y.to_exact_string()));
+            } else if let Some((x, y)) = s
+                .split_once(',')
+                .and_then(|(a, b)| Some((rat(a)?, rat(b)?)))
+            {
+                let d = |x: &Rational, y: &Rational| {
+                    Value::from(format!("{},{}", x.to_exact_string(), y.to_exact_string()))
+                };
                 out.push(("x+1/7".into(), d(&(&x + &frac(1, 7)), &y)));
                 out.push(("y+1/7".into(), d(&x, &(&y + &frac(1, 7)))));
                 out.push(("y-1/1000".into(), d(&x, &(&y - &frac(1, 1000)))));
                 // Same direction, other vector: the claim is unchanged.
-                out.push(("scaled x2".into(), d(&(&x * &Rational::from_int(2)), &(&y * &Rational::from_int(2)))));
+                out.push((
+                    "scaled x2".into(),
+                    d(
+                        &(&x * &Rational::from_int(2)),
+                        &(&y * &Rational::from_int(2)),
+                    ),
+                ));
                 out.push(("negated".into(), d(&-x.clone(), &-y.clone())));
                 for v in digit_variants(s) {
                     out.push((format!("digit -> {v}"), Value::from(v)));
@@ -262,7 +297,9 @@ fn leaf_mutations(path: &[Seg], leaf: &Value) -> Vec<(String, Value)> {
 /// (`None`: anywhere, the field is not step-local).
 fn expected_steps(path: &[Seg], m: usize, removal: bool) -> Option<Vec<usize>> {
     match path {
-        [Seg::Key(s), Seg::Idx(i), rest @ ..] if s == "steps" && !(removal && rest.is_empty()) => Some(vec![i + 1]),
+        [Seg::Key(s), Seg::Idx(i), rest @ ..] if s == "steps" && !(removal && rest.is_empty()) => {
+            Some(vec![i + 1])
+        }
         [Seg::Key(s), Seg::Idx(i), ..] if s == "angles" && !removal => {
             let mut v = Vec::new();
             if *i >= 1 {
@@ -282,7 +319,8 @@ fn expected_steps(path: &[Seg], m: usize, removal: bool) -> Option<Vec<usize>> {
 }
 
 fn is_unread(path: &[Seg]) -> bool {
-    path.iter().any(|s| matches!(s, Seg::Key(k) if k == "approx" || k.ends_with("_f64")))
+    path.iter()
+        .any(|s| matches!(s, Seg::Key(k) if k == "approx" || k.ends_with("_f64")))
 }
 
 enum Verdict {
@@ -298,61 +336,119 @@ fn confirm(cert: &Certificate, report: &CheckReport, cache: &mut Cache) -> Resul
     let mut angles = Vec::new();
     for (i, a) in cert.angles.iter().enumerate() {
         let r = Rational::parse(&a.exact).map_err(|e| format!("angles[{i}]: {e}"))?;
-        angles.push(r.to_f64_exact().ok_or_else(|| format!("angles[{i}].exact = {} is not an f64; cannot re-certify", a.exact))?);
+        angles.push(r.to_f64_exact().ok_or_else(|| {
+            format!(
+                "angles[{i}].exact = {} is not an f64; cannot re-certify",
+                a.exact
+            )
+        })?);
     }
     let part = parse_part_json(&cert.part.to_string(), "mutated").map_err(|e| e.to_string())?;
-    let action: Action = cert.action.parse().map_err(|e: pushproof::mech::ParseActionError| e.to_string())?;
-    let key = format!("{:?}|{}|{:?}", (&part.region, &part.com), action.name(), angles);
+    let action: Action = cert
+        .action
+        .parse()
+        .map_err(|e: pushproof::mech::ParseActionError| e.to_string())?;
+    let key = format!(
+        "{:?}|{}|{:?}",
+        (&part.region, &part.com),
+        action.name(),
+        angles
+    );
     let got = cache
         .entry(key)
         .or_insert_with(|| {
             certify(&part, cert.part.clone(), action, &angles, None)
-                .map(|c| (c.report.final_rest.clone().expect("final rest"), c.certificate.outcome.rest.index, c.report.final_orientations.clone()))
+                .map(|c| {
+                    (
+                        c.report.final_rest.clone().expect("final rest"),
+                        c.certificate.outcome.rest.index,
+                        c.report.final_orientations.clone(),
+                    )
+                })
                 .map_err(|e| e.to_string())
         })
         .clone();
     let (rest, index, orients) = got.map_err(|e| format!("re-certify fails: {e}"))?;
     let claimed = parse_dir(&cert.outcome.rest.dir).ok_or("outcome.rest.dir unparsable")?;
     if !same_direction(&claimed, &rest) || index != cert.outcome.rest.index {
-        return Err(format!("claimed rest {} / {} but re-certify gives {index}", cert.outcome.rest.index, cert.outcome.rest.dir));
+        return Err(format!(
+            "claimed rest {} / {} but re-certify gives {index}",
+            cert.outcome.rest.index, cert.outcome.rest.dir
+        ));
     }
-    if report.final_rest.as_ref().is_none_or(|r| !same_direction(r, &rest)) {
+    if report
+        .final_rest
+        .as_ref()
+        .is_none_or(|r| !same_direction(r, &rest))
+    {
         return Err("the checker's final rest differs from re-certify".into());
     }
     if orients.len() != cert.outcome.final_orientations.len() {
-        return Err(format!("{} orientations claimed, re-certify gives {}", cert.outcome.final_orientations.len(), orients.len()));
+        return Err(format!(
+            "{} orientations claimed, re-certify gives {}",
+            cert.outcome.final_orientations.len(),
+            orients.len()
+        ));
     }
     for (enc, (lo, hi)) in cert.outcome.final_orientations.iter().zip(&orients) {
         let (clo, chi) = (rat(&enc.lo).ok_or("lo")?, rat(&enc.hi).ok_or("hi")?);
         if !(&clo <= lo && hi <= &chi) {
-            return Err(format!("claimed [{}, {}] does not contain the re-certified [{lo}, {hi}]", enc.lo, enc.hi));
+            return Err(format!(
+                "claimed [{}, {}] does not contain the re-certified [{lo}, {hi}]",
+                enc.lo, enc.hi
+            ));
         }
     }
     Ok(())
 }
 
 /// Check a mutated certificate JSON.
-fn judge(v: &Value, expect: Option<&[usize]>, unread: bool, cache: &mut Cache) -> Result<Verdict, String> {
+fn judge(
+    v: &Value,
+    expect: Option<&[usize]>,
+    unread: bool,
+    cache: &mut Cache,
+) -> Result<Verdict, String> {
     let cert: Certificate = match serde_json::from_value(v.clone()) {
         Ok(c) => c,
-        Err(e) => return if unread { Err(format!("an unread field broke parsing: {e}")) } else { Ok(Verdict::Rejected) },
+        Err(e) => {
+            return if unread {
+                Err(format!("an unread field broke parsing: {e}"))
+            } else {
+                Ok(Verdict::Rejected)
+            };
+        }
     };
     let report = match check_certificate(&cert) {
         Ok(r) => r,
-        Err(e) => return if unread { Err(format!("an unread field made it unusable: {e}")) } else { Ok(Verdict::Rejected) },
+        Err(e) => {
+            return if unread {
+                Err(format!("an unread field made it unusable: {e}"))
+            } else {
+                Ok(Verdict::Rejected)
+            };
+        }
     };
     if !report.is_valid() {
         if unread {
-            return Err(format!("an unread field was rejected: {:?}", report.violations));
+            return Err(format!(
+                "an unread field was rejected: {:?}",
+                report.violations
+            ));
         }
         if let Some(steps) = expect {
             if !report.violations.iter().any(|x| steps.contains(&x.step)) {
-                return Err(format!("rejected, but no violation names step {steps:?}: {:?}", report.violations));
+                return Err(format!(
+                    "rejected, but no violation names step {steps:?}: {:?}",
+                    report.violations
+                ));
             }
         }
         return Ok(Verdict::Rejected);
     }
-    confirm(&cert, &report, cache).map(|()| Verdict::AcceptedRightReason).map_err(|e| format!("ACCEPTED WRONGLY: {e}"))
+    confirm(&cert, &report, cache)
+        .map(|()| Verdict::AcceptedRightReason)
+        .map_err(|e| format!("ACCEPTED WRONGLY: {e}"))
 }
 
 #[derive(Default)]
@@ -372,19 +468,26 @@ fn tamper(label: &str, part: &Part, tally: &mut Tally) {
         let name = format!("{label}/{action}");
         let (r0, a0, u0) = (tally.rejected, tally.accepted_right, tally.accepted_unread);
         let verbose = std::env::var_os("PUSHPROOF_TAMPER_VERBOSE").is_some();
-        let record = |what: String, res: Result<Verdict, String>, unread: bool, tally: &mut Tally| match res {
-            Ok(Verdict::Rejected) => tally.rejected += 1,
-            Ok(Verdict::AcceptedRightReason) if unread => tally.accepted_unread += 1,
-            Ok(Verdict::AcceptedRightReason) => {
-                if verbose {
-                    eprintln!("  accepted, claim still true: {name}: {what}");
+        let record =
+            |what: String, res: Result<Verdict, String>, unread: bool, tally: &mut Tally| match res
+            {
+                Ok(Verdict::Rejected) => tally.rejected += 1,
+                Ok(Verdict::AcceptedRightReason) if unread => tally.accepted_unread += 1,
+                Ok(Verdict::AcceptedRightReason) => {
+                    if verbose {
+                        eprintln!("  accepted, claim still true: {name}: {what}");
+                    }
+                    tally.accepted_right += 1
                 }
-                tally.accepted_right += 1
-            }
-            Err(e) => tally.failures.push(format!("{name}: {what}: {e}")),
-        };
+                Err(e) => tally.failures.push(format!("{name}: {what}: {e}")),
+            };
         // Sanity: the unmutated certificate is accepted for the right reason.
-        record("unmutated".into(), judge(&orig, None, false, &mut cache), false, tally);
+        record(
+            "unmutated".into(),
+            judge(&orig, None, false, &mut cache),
+            false,
+            tally,
+        );
 
         let mut ls = Vec::new();
         leaves(&orig, &mut Vec::new(), &mut ls);
@@ -418,9 +521,16 @@ fn tamper(label: &str, part: &Part, tally: &mut Tally) {
                     v["steps"][i].as_object_mut().unwrap().remove(hint);
                     let c: Certificate = serde_json::from_value(v).unwrap();
                     let rep = check_certificate(&c).unwrap();
-                    let named = rep.violations.iter().any(|x| x.step == i + 1 && x.reason.contains(hint));
+                    let named = rep
+                        .violations
+                        .iter()
+                        .any(|x| x.step == i + 1 && x.reason.contains(hint));
                     if !named {
-                        tally.failures.push(format!("{name}: dropping steps[{i}].{hint}: no violation at step {} naming it: {:?}", i + 1, rep.violations));
+                        tally.failures.push(format!(
+                            "{name}: dropping steps[{i}].{hint}: no violation at step {} naming it: {:?}",
+                            i + 1,
+                            rep.violations
+                        ));
                     }
                 }
             }
@@ -447,7 +557,11 @@ fn run(label: &str, part: Part) {
     for f in t.failures.iter().take(40) {
         eprintln!("  {f}");
     }
-    assert!(t.failures.is_empty(), "{label}: {} mutation(s) accepted wrongly or rejected for the wrong step (see stderr)", t.failures.len());
+    assert!(
+        t.failures.is_empty(),
+        "{label}: {} mutation(s) accepted wrongly or rejected for the wrong step (see stderr)",
+        t.failures.len()
+    );
     assert!(t.rejected > 100, "{label}: suspiciously few rejections");
 }
 
@@ -471,7 +585,10 @@ fn every_single_mutation_of_a_semi_stable_part_certificate_is_rejected_or_right(
     let p = semi_stable_triangle();
     let tf = TransferFunction::new(Action::Push, p.hull.clone(), p.com.clone()).unwrap();
     assert!(
-        tf.steps.break_kinds.iter().any(|k| matches!(k, pushproof::mech::BreakKind::SemiStable(_))),
+        tf.steps
+            .break_kinds
+            .iter()
+            .any(|k| matches!(k, pushproof::mech::BreakKind::SemiStable(_))),
         "the test part must have a semi-stable point: {:?}",
         tf.steps.break_kinds
     );
@@ -490,7 +607,12 @@ fn angle_of(p: &QPoint) -> f64 {
 #[test]
 fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
     let mut tried = 0;
-    for (label, part) in [("rectangle", rectangle()), ("scalene", scalene_triangle()), ("l-bracket", l_bracket_hole()), ("semi-stable", semi_stable_triangle())] {
+    for (label, part) in [
+        ("rectangle", rectangle()),
+        ("scalene", scalene_triangle()),
+        ("l-bracket", l_bracket_hole()),
+        ("semi-stable", semi_stable_triangle()),
+    ] {
         for action in ACTIONS {
             let cert = certificate(&part, action);
             let m = cert.steps.len();
@@ -503,9 +625,17 @@ fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
                 continue;
             }
             let period = TAU / sf.symmetry as f64;
-            let breaks: Vec<f64> = sf.breaks.iter().map(|b| angle_of(b).rem_euclid(period)).collect();
+            let breaks: Vec<f64> = sf
+                .breaks
+                .iter()
+                .map(|b| angle_of(b).rem_euclid(period))
+                .collect();
             let nb = breaks.len();
-            let betas: Vec<f64> = cert.angles.iter().map(|a| Rational::parse(&a.exact).unwrap().to_f64_exact().unwrap()).collect();
+            let betas: Vec<f64> = cert
+                .angles
+                .iter()
+                .map(|a| Rational::parse(&a.exact).unwrap().to_f64_exact().unwrap())
+                .collect();
             for k in 2..=m {
                 let prev = &cert.steps[k - 2];
                 let delta = betas[k - 1] - betas[k - 2];
@@ -537,15 +667,18 @@ fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
                 let eps = (width / 4.0).min(1e-3);
                 let moved = betas[k - 1] + sign * (dist + eps);
                 let mut v = serde_json::to_value(&cert).unwrap();
-                v["angles"][k - 1]["exact"] = Value::from(Rational::from_f64(moved).unwrap().to_exact_string());
+                v["angles"][k - 1]["exact"] =
+                    Value::from(Rational::from_f64(moved).unwrap().to_exact_string());
                 v["angles"][k - 1]["approx"] = Value::from(moved);
                 // (a) every hint kept verbatim; (b) shifts updated to the new
                 // angles, so only the landing hints are stale.
                 let mut v2 = v.clone();
                 for s in [k, k + 1] {
                     if s <= m {
-                        let d = Rational::parse(v2["angles"][s - 1]["exact"].as_str().unwrap()).unwrap()
-                            - Rational::parse(v2["angles"][s - 2]["exact"].as_str().unwrap()).unwrap();
+                        let d = Rational::parse(v2["angles"][s - 1]["exact"].as_str().unwrap())
+                            .unwrap()
+                            - Rational::parse(v2["angles"][s - 2]["exact"].as_str().unwrap())
+                                .unwrap();
                         v2["steps"][s - 1]["shift"]["exact"] = Value::from(d.to_exact_string());
                     }
                 }
@@ -554,13 +687,18 @@ fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
                     let rep = check_certificate(&c).unwrap();
                     let at_k: Vec<_> = rep.violations.iter().filter(|x| x.step == k).collect();
                     assert!(
-                        at_k.iter().any(|x| x.reason.contains("lands") && matches!(x.kind, ViolationKind::Invalid | ViolationKind::NotRobust)),
+                        at_k.iter().any(|x| x.reason.contains("lands")
+                            && matches!(x.kind, ViolationKind::Invalid | ViolationKind::NotRobust)),
                         "{label}/{action} step {k} ({variant}): moved β_{k} by {:+e} rad (break {dist:e} rad away): expected a landing violation at step {k}, got {:?}",
                         sign * (dist + eps),
                         rep.violations
                     );
                     if variant == "shifts updated" {
-                        assert!(!rep.violations.iter().any(|x| x.reason.contains("shift")), "{:?}", rep.violations);
+                        assert!(
+                            !rep.violations.iter().any(|x| x.reason.contains("shift")),
+                            "{:?}",
+                            rep.violations
+                        );
                     }
                 }
                 tried += 1;
@@ -569,4 +707,54 @@ fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
     }
     eprintln!("moved {tried} plan angles across a break; every one rejected at its step");
     assert!(tried >= 8, "only {tried} steps tried");
+}
+
+// ------------------------------------------------ targeted (not single-field)
+
+/// BUG (reported to the lead): a certificate whose plan has no actions —
+/// `"angles": []`, `"steps": []` — is reported VALID (no violation, no final
+/// orientation), so `pushproof check` prints `VALID` and exits 0 for a plan
+/// that orients nothing. `certify` refuses an empty plan (`CertifyError::Empty`);
+/// the checker should too.
+#[test]
+#[ignore = "BUG: check_certificate accepts a certificate with no actions (run with --ignored)"]
+fn a_certificate_with_no_actions_is_not_valid() {
+    let cert = certificate(&rectangle(), Action::Push);
+    let mut v = serde_json::to_value(&cert).unwrap();
+    v["angles"] = Value::Array(vec![]);
+    v["steps"] = Value::Array(vec![]);
+    let c: Certificate = serde_json::from_value(v).unwrap();
+    match check_certificate(&c) {
+        Err(_) => {}
+        Ok(r) => assert!(
+            !r.is_valid(),
+            "an empty plan is reported VALID (final orientations {:?})",
+            r.final_orientations
+        ),
+    }
+}
+
+/// BUG (reported to the lead): an exact angle of magnitude ≳ 10^3000 (the
+/// exact-number parser accepts up to 10^4000) makes the checker panic inside
+/// dashu ("internal error: not enough memory allocated", from
+/// `enclosure::pi` at ≳ 10^4 bits, reached via `sin_cos_raw` →
+/// `rotate_enclosed`). DESIGN.md: nothing panics on any input; over-limit
+/// numbers get a clear error. Plan angles are f64, so the checker can bound
+/// |angle| (e.g. by f64::MAX, or a documented limit) and report exit 2.
+#[test]
+#[ignore = "BUG: a huge exact angle panics the checker (run with --ignored)"]
+fn a_huge_exact_angle_is_a_clear_error_not_a_panic() {
+    let cert = certificate(&rectangle(), Action::Push);
+    let mut v = serde_json::to_value(&cert).unwrap();
+    let a0 = Rational::parse(v["angles"][0]["exact"].as_str().unwrap()).unwrap();
+    let big = Rational::parse("1e4000").unwrap();
+    v["angles"][1]["exact"] = Value::from((&a0 + &big).to_exact_string());
+    v["steps"][1]["shift"]["exact"] = Value::from(big.to_exact_string());
+    let c: Certificate = serde_json::from_value(v).unwrap();
+    let r = std::panic::catch_unwind(|| check_certificate(&c).map(|r| r.is_valid()));
+    match r {
+        Err(_) => panic!("check_certificate panicked on an angle of 1e4000 rad"),
+        Ok(Ok(valid)) => assert!(!valid),
+        Ok(Err(_)) => {}
+    }
 }

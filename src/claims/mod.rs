@@ -28,6 +28,7 @@
 //! * `eccentricity`: the claims of *Geometric eccentricity and the
 //!   complexity of manipulation plans* and their checks.
 
+pub mod artifacts;
 mod circle;
 mod eccentricity;
 mod eccentricity_plans;

@@ -1,0 +1,53 @@
+//! `proofs/`, `counterexamples/` and `docs/claims.md` are exactly what
+//! `pushproof reproduce` generates, and every certificate in `proofs/` is
+//! accepted by the checker.
+
+use std::path::Path;
+
+use pushproof::check::check_certificate;
+use pushproof::claims::artifacts::{build_artifacts, proof_certificates};
+use pushproof::claims::{ClaimContext, run_all_with};
+use pushproof::io::certificate_file::Certificate;
+
+#[test]
+fn committed_artifacts_match_regeneration_byte_for_byte() {
+    let ctx = ClaimContext::default();
+    let results = run_all_with(&ctx, false);
+    let files = build_artifacts(&results, &ctx);
+    let mut stale = Vec::new();
+    for (rel, text) in &files {
+        match std::fs::read_to_string(rel) {
+            Ok(committed) if &committed == text => {}
+            Ok(_) => stale.push(format!("{rel} differs")),
+            Err(_) => stale.push(format!("{rel} is missing")),
+        }
+    }
+    for dir in ["proofs", "counterexamples"] {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            let rel = format!("{dir}/{}", p.file_name().unwrap().to_str().unwrap());
+            if !files.contains_key(&rel) && !rel.ends_with("README.md") {
+                stale.push(format!("{rel} is not generated any more"));
+            }
+        }
+    }
+    assert!(stale.is_empty(), "run `cargo run --release -- reproduce` and commit:\n{}", stale.join("\n"));
+}
+
+#[test]
+fn every_certificate_in_proofs_is_valid() {
+    let mut n = 0;
+    for e in std::fs::read_dir(Path::new("proofs")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "json") {
+            let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+            for (witness, c) in proof_certificates(&v) {
+                let cert: Certificate = serde_json::from_value(c).unwrap();
+                let r = check_certificate(&cert).unwrap();
+                assert!(r.is_valid(), "{}: witness {witness}: {:?}", p.display(), r.violations);
+                n += 1;
+            }
+        }
+    }
+    assert!(n >= 20, "only {n} certificates in proofs/");
+}
