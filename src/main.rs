@@ -88,6 +88,22 @@ enum Cmd {
     },
 }
 
+/// The error chain as one line, leaving out a cause whose text the message
+/// before it already contains (library errors print their source).
+fn error_text(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let t = cause.to_string();
+        if !out.contains(&t) {
+            if !out.is_empty() {
+                out.push_str(": ");
+            }
+            out.push_str(&t);
+        }
+    }
+    out
+}
+
 /// An error carrying its exit code.
 #[derive(Debug)]
 struct Exit(u8, anyhow::Error);
@@ -101,10 +117,11 @@ fn main() -> ExitCode {
     match run(&cli) {
         Ok(code) => ExitCode::from(code),
         Err(Exit(code, e)) => {
+            let msg = error_text(&e);
             if cli.json {
-                println!("{}", json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": format!("{e:#}")}));
+                println!("{}", json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": msg}));
             } else {
-                eprintln!("error: {e:#}");
+                eprintln!("error: {msg}");
             }
             ExitCode::from(code)
         }
@@ -219,8 +236,8 @@ fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
     {
         return check_bundle(&v, as_json);
     }
-    let c = parse_certificate(&text).map_err(bad_input)?;
-    let report = check_certificate(&c).map_err(bad_input)?;
+    let c = parse_certificate(&text).with_context(|| format!("{}", cert.display())).map_err(bad_input)?;
+    let report = check_certificate(&c).with_context(|| format!("{}", cert.display())).map_err(bad_input)?;
     if as_json {
         println!("{}", report_json(&report));
     } else if report.is_valid() {
@@ -331,10 +348,10 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
             let outcome = (|| -> Result<(usize, f64, String), String> {
                 let (pf, p, _, _) = make_plan_file(&part, action, Planner::Goldberg).map_err(|e| format!("{:#}", e.1))?;
                 let c = certify_plan_file(&pf, name).map_err(|e| format!("{:#}", e.1))?;
-                let stem = out.join(format!("{name}.{}", action.name()));
-                std::fs::write(stem.with_extension("plan.json"), serde_json::to_string_pretty(&pf).unwrap_or_default()).map_err(|e| e.to_string())?;
-                std::fs::write(stem.with_extension("cert.json"), serde_json::to_string_pretty(&c.certificate).unwrap_or_default()).map_err(|e| e.to_string())?;
-                std::fs::write(stem.with_extension("svg"), plan_figure(&part, action, Some(&p))).map_err(|e| e.to_string())?;
+                let file = |ext: &str| out.join(format!("{name}.{}.{ext}", action.name()));
+                std::fs::write(file("plan.json"), serde_json::to_string_pretty(&pf).unwrap_or_default()).map_err(|e| e.to_string())?;
+                std::fs::write(file("cert.json"), serde_json::to_string_pretty(&c.certificate).unwrap_or_default()).map_err(|e| e.to_string())?;
+                std::fs::write(file("svg"), plan_figure(&part, action, Some(&p))).map_err(|e| e.to_string())?;
                 let m = c.report.margins.iter().flatten().map(|m| m.to_f64()).fold(f64::INFINITY, f64::min);
                 Ok((pf.angles.len(), m, "VALID".into()))
             })();

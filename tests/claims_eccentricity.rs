@@ -124,15 +124,3 @@ fn every_eccentricity_claim_is_pinned_in_this_file() {
     }
 }
 
-/// Writes the full report (every claim, figures) to `target/claims-report/`.
-/// Run with `cargo test --test claims_eccentricity write_full_report -- --ignored`.
-#[test]
-#[ignore]
-fn write_full_report() {
-    let results = pushproof::claims::run_all(false);
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join("claims-report");
-    pushproof::report::write_report(&dir, &results).unwrap();
-    eprintln!("report written to {}", dir.display());
-}

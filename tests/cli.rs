@@ -563,7 +563,6 @@ fn bad_input_exits_2_with_a_message_naming_the_problem() {
 /// BUG: a certificate with no actions (`"angles": []`, `"steps": []`) is
 /// reported `VALID: final orientation(s)  rad` with exit 0.
 #[test]
-#[ignore = "BUG: check accepts a certificate with no actions (run with --ignored)"]
 fn check_rejects_a_certificate_with_no_actions() {
     let dir = TempDir::new("bug-empty");
     let cert = plan_and_certify(&dir, "examples/parts/rectangle.json", "push", "rect");
@@ -579,7 +578,6 @@ fn check_rejects_a_certificate_with_no_actions() {
 /// "internal error: not enough memory allocated" from `enclosure::pi` at
 /// ≳ 10^4 bits). Over-limit numbers should give exit 2 with a clear message.
 #[test]
-#[ignore = "BUG: a huge exact angle panics check (run with --ignored)"]
 fn check_gives_a_clear_error_for_a_huge_angle() {
     let dir = TempDir::new("bug-huge");
     let cert = plan_and_certify(&dir, "examples/parts/rectangle.json", "push", "rect");
@@ -602,7 +600,6 @@ fn check_gives_a_clear_error_for_a_huge_angle() {
 /// only the last action's (push-squeeze) files survive: 8 certificates for
 /// 24 rows.
 #[test]
-#[ignore = "BUG: demo overwrites each part's push/squeeze outputs (run with --ignored)"]
 fn demo_writes_one_certificate_per_part_and_action() {
     let dir = TempDir::new("bug-demo");
     let out = dir.path("demo");
@@ -627,7 +624,6 @@ fn demo_writes_one_certificate_per_part_and_action() {
 /// certificate: …" without naming the file (DESIGN.md: every input problem
 /// names the file).
 #[test]
-#[ignore = "BUG: check's unusable-certificate message does not name the file (run with --ignored)"]
 fn check_names_the_unusable_certificate_file() {
     let dir = TempDir::new("bug-name");
     let f = dir.write("garbage.cert.json", "garbage");
@@ -641,7 +637,6 @@ fn check_names_the_unusable_certificate_file() {
 /// the file: No such file or directory (os error 2): No such file or
 /// directory (os error 2)", and the center-of-mass message repeated whole.
 #[test]
-#[ignore = "BUG: wrapped error messages are printed twice (run with --ignored)"]
 fn error_messages_are_not_repeated() {
     let dir = TempDir::new("bug-dup");
     let com = dir.write(

@@ -717,7 +717,6 @@ fn moving_one_plan_angle_across_a_breakpoint_is_rejected_naming_the_step() {
 /// that orients nothing. `certify` refuses an empty plan (`CertifyError::Empty`);
 /// the checker should too.
 #[test]
-#[ignore = "BUG: check_certificate accepts a certificate with no actions (run with --ignored)"]
 fn a_certificate_with_no_actions_is_not_valid() {
     let cert = certificate(&rectangle(), Action::Push);
     let mut v = serde_json::to_value(&cert).unwrap();
@@ -742,7 +741,6 @@ fn a_certificate_with_no_actions_is_not_valid() {
 /// numbers get a clear error. Plan angles are f64, so the checker can bound
 /// |angle| (e.g. by f64::MAX, or a documented limit) and report exit 2.
 #[test]
-#[ignore = "BUG: a huge exact angle panics the checker (run with --ignored)"]
 fn a_huge_exact_angle_is_a_clear_error_not_a_panic() {
     let cert = certificate(&rectangle(), Action::Push);
     let mut v = serde_json::to_value(&cert).unwrap();

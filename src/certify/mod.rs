@@ -28,8 +28,8 @@ pub const CLAIM_TOLERANCE: f64 = 1e-6;
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum CertifyError {
-    /// An angle is NaN or infinite.
-    #[error("angles[{0}] is not finite")]
+    /// An angle is NaN, infinite, or beyond ±2^20 rad.
+    #[error("angles[{0}] is not a finite angle within ±2^20 rad")]
     NonFinite(usize),
     /// The plan is empty.
     #[error("the plan has no actions")]
@@ -221,8 +221,12 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
     if angles.is_empty() {
         return Err(CertifyError::Empty);
     }
-    let exact: Vec<Rational> =
-        angles.iter().enumerate().map(|(i, a)| Rational::from_f64(*a).ok_or(CertifyError::NonFinite(i))).collect::<Result<_, _>>()?;
+    let limit = crate::check::MAX_ANGLE as f64;
+    let exact: Vec<Rational> = angles
+        .iter()
+        .enumerate()
+        .map(|(i, a)| if a.abs() <= limit { Rational::from_f64(*a).ok_or(CertifyError::NonFinite(i)) } else { Err(CertifyError::NonFinite(i)) })
+        .collect::<Result<_, _>>()?;
     let tf = TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
     let sf = &tf.steps;
     let nr = sf.rests.len();

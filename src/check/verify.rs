@@ -16,6 +16,13 @@ use super::rederive::{CheckedSteps, push_squeeze_steps, push_steps, squeeze_step
 pub const MAX_BITS: u32 = 1024;
 /// Precision of the margin and orientation enclosures the checker reports.
 pub const REPORT_BITS: u32 = 64;
+/// Largest plan angle magnitude (radians) the checker accepts; plan angles
+/// are f64 jaw directions, so anything larger is a malformed file (and would
+/// make the angle reduction needlessly expensive).
+pub const MAX_ANGLE: i64 = 1 << 20;
+/// Widest claimed final-orientation enclosure accepted (radians, as 2^-k):
+/// a wider one is true but says nothing useful.
+pub const MAX_ENCLOSURE_WIDTH_LOG2: i32 = -32;
 
 /// What is wrong at one place of a certificate.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -154,9 +161,13 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
     let mut angles = Vec::with_capacity(cert.angles.len());
     for (i, a) in cert.angles.iter().enumerate() {
         match Rational::parse(&a.exact) {
-            Ok(r) => angles.push(r),
+            Ok(r) if r.abs() <= Rational::from_int(MAX_ANGLE) => angles.push(r),
+            Ok(_) => return Err(UnusableCertificate::Shape(format!("angles[{i}].exact = {} is outside ±{MAX_ANGLE} rad", a.exact))),
             Err(e) => return Err(UnusableCertificate::Shape(format!("angles[{i}].exact: {e}"))),
         }
+    }
+    if cert.steps.is_empty() || angles.is_empty() {
+        ctx.invalid(0, "the certificate has no actions".into());
     }
     let nr = cs.rests.len();
     let mut margins = Vec::new();
@@ -250,11 +261,14 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
             }
             for (q, (enc, (lo, hi))) in cert.outcome.final_orientations.iter().zip(final_orientations.iter()).enumerate() {
                 let ok = match (Rational::parse(&enc.lo), Rational::parse(&enc.hi)) {
-                    (Ok(clo), Ok(chi)) => &clo <= lo && hi <= &chi,
+                    (Ok(clo), Ok(chi)) => &clo <= lo && hi <= &chi && &chi - &clo <= Rational::pow2(MAX_ENCLOSURE_WIDTH_LOG2),
                     _ => false,
                 };
                 if !ok {
-                    ctx.invalid(0, format!("outcome.final_orientations[{q}] = [{}, {}] does not contain the certified [{}, {}]", enc.lo, enc.hi, lo, hi));
+                    ctx.invalid(0, format!(
+                        "outcome.final_orientations[{q}] = [{}, {}] does not contain the certified [{}, {}] or is wider than 2^{MAX_ENCLOSURE_WIDTH_LOG2} rad",
+                        enc.lo, enc.hi, lo, hi
+                    ));
                 }
             }
             final_rest = Some(rest);
