@@ -6,10 +6,10 @@
 
 pub mod certify;
 pub mod check;
+pub mod claims;
 pub mod exact;
 pub mod geom;
 pub mod io;
 pub mod mech;
 pub mod plan;
-pub mod claims;
 pub mod report;

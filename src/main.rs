@@ -10,15 +10,19 @@ use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use serde_json::json;
 
-use pushproof::check::{CheckReport, ViolationKind, check_certificate, parse_certificate};
 use pushproof::certify::{CertifyError, certify, plan_and_certify};
+use pushproof::check::{CheckReport, ViolationKind, check_certificate, parse_certificate};
 use pushproof::io::plan_file::{PlanFile, parse_plan};
 use pushproof::io::{load_part, parse_part_json, part_to_json};
 use pushproof::mech::Action;
 use pushproof::plan::{PlanOptions, Planner, StepSource};
 
 #[derive(Parser)]
-#[command(name = "pushproof", version, about = "Certified sensorless orienting plans for planar parts")]
+#[command(
+    name = "pushproof",
+    version,
+    about = "Certified sensorless orienting plans for planar parts"
+)]
 struct Cli {
     /// Machine-readable JSON output.
     #[arg(long, global = true)]
@@ -119,7 +123,10 @@ fn main() -> ExitCode {
         Err(Exit(code, e)) => {
             let msg = error_text(&e);
             if cli.json {
-                println!("{}", json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": msg}));
+                println!(
+                    "{}",
+                    json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": msg})
+                );
             } else {
                 eprintln!("error: {msg}");
             }
@@ -131,7 +138,20 @@ fn main() -> ExitCode {
 fn run(cli: &Cli) -> Result<u8, Exit> {
     match &cli.cmd {
         Cmd::Demo { out } => demo(out, cli.json).map_err(bad_input),
-        Cmd::Plan { part, action, planner, o, svg } => cmd_plan(part, action, planner, o.as_deref(), svg.as_deref(), cli.json),
+        Cmd::Plan {
+            part,
+            action,
+            planner,
+            o,
+            svg,
+        } => cmd_plan(
+            part,
+            action,
+            planner,
+            o.as_deref(),
+            svg.as_deref(),
+            cli.json,
+        ),
         Cmd::Certify { plan, o } => cmd_certify(plan, o.as_deref(), cli.json),
         Cmd::Check { cert } => cmd_check(cert, cli.json),
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
@@ -143,16 +163,25 @@ fn write(path: &Path, text: &str) -> Result<(), Exit> {
     if let Some(dir) = path.parent()
         && !dir.as_os_str().is_empty()
     {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display())).map_err(bad_input)?;
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("creating {}", dir.display()))
+            .map_err(bad_input)?;
     }
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display())).map_err(bad_input)
+    std::fs::write(path, text)
+        .with_context(|| format!("writing {}", path.display()))
+        .map_err(bad_input)
 }
 
 fn parse_action(a: &str) -> Result<Action, Exit> {
     a.parse::<Action>().map_err(bad_input)
 }
 
-fn plan_file_of(part: &pushproof::geom::Part, action: Action, planner: Planner, p: &pushproof::plan::Plan) -> PlanFile {
+fn plan_file_of(
+    part: &pushproof::geom::Part,
+    action: Action,
+    planner: Planner,
+    p: &pushproof::plan::Plan,
+) -> PlanFile {
     PlanFile {
         part: part_to_json(part),
         action: action.name().into(),
@@ -160,17 +189,48 @@ fn plan_file_of(part: &pushproof::geom::Part, action: Action, planner: Planner, 
         final_orientations: p.final_orientations.clone(),
         planner: Some(planner.name().into()),
         symmetry: Some(p.symmetry),
-        margins: Some(p.steps.iter().map(|s| if s.margin.is_finite() { s.margin } else { -1.0 }).collect()),
+        margins: Some(
+            p.steps
+                .iter()
+                .map(|s| if s.margin.is_finite() { s.margin } else { -1.0 })
+                .collect(),
+        ),
     }
 }
 
 /// Plan and certify (fast path, then exact-guided fallback).
-fn make_plan_file(part: &pushproof::geom::Part, action: Action, planner: Planner) -> Result<(PlanFile, pushproof::plan::Plan, pushproof::certify::Certified, StepSource), Exit> {
-    let (p, c, src) = plan_and_certify(part, part_to_json(part), action, planner, &PlanOptions::default()).map_err(|e| Exit(1, e.into()))?;
+fn make_plan_file(
+    part: &pushproof::geom::Part,
+    action: Action,
+    planner: Planner,
+) -> Result<
+    (
+        PlanFile,
+        pushproof::plan::Plan,
+        pushproof::certify::Certified,
+        StepSource,
+    ),
+    Exit,
+> {
+    let (p, c, src) = plan_and_certify(
+        part,
+        part_to_json(part),
+        action,
+        planner,
+        &PlanOptions::default(),
+    )
+    .map_err(|e| Exit(1, e.into()))?;
     Ok((plan_file_of(part, action, planner, &p), p, c, src))
 }
 
-fn cmd_plan(part: &Path, action: &str, planner: &str, o: Option<&Path>, svg: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
+fn cmd_plan(
+    part: &Path,
+    action: &str,
+    planner: &str,
+    o: Option<&Path>,
+    svg: Option<&Path>,
+    as_json: bool,
+) -> Result<u8, Exit> {
     let part = load_part(part).map_err(bad_input)?;
     let action = parse_action(action)?;
     let planner: Planner = planner.parse().map_err(bad_input)?;
@@ -185,17 +245,57 @@ fn cmd_plan(part: &Path, action: &str, planner: &str, o: Option<&Path>, svg: Opt
     if as_json {
         println!("{text}");
     } else {
-        println!("{}: {} plan, {} action(s) ({}), orients up to {}-fold symmetry", part.label(), action, p.angles.len(), planner.name(), p.symmetry);
+        println!(
+            "{}: {} plan, {} action(s) ({}), orients up to {}-fold symmetry",
+            part.label(),
+            action,
+            p.angles.len(),
+            planner.name(),
+            p.symmetry
+        );
         for (i, (a, s)) in p.angles.iter().zip(&p.steps).enumerate() {
-            let m = if s.margin.is_finite() { format!("margin ±{:.4} rad", s.margin) } else { "any angle".into() };
-            println!("  {:>2}. β = {:>8.5} rad ({:>7.2}°)  {m}", i + 1, a, a.to_degrees());
+            let m = if s.margin.is_finite() {
+                format!("margin ±{:.4} rad", s.margin)
+            } else {
+                "any angle".into()
+            };
+            println!(
+                "  {:>2}. β = {:>8.5} rad ({:>7.2}°)  {m}",
+                i + 1,
+                a,
+                a.to_degrees()
+            );
         }
-        println!("  final orientation(s): {}", p.final_orientations.iter().map(|f| format!("{f:.6}")).collect::<Vec<_>>().join(", "));
-        let worst = c.report.margins.iter().flatten().map(|m| m.to_f64()).fold(f64::INFINITY, f64::min);
+        println!(
+            "  final orientation(s): {}",
+            p.final_orientations
+                .iter()
+                .map(|f| format!("{f:.6}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let worst = c
+            .report
+            .margins
+            .iter()
+            .flatten()
+            .map(|m| m.to_f64())
+            .fold(f64::INFINITY, f64::min);
         println!(
             "  certified exactly{}{}",
-            if worst.is_finite() { format!("; every jaw angle may err by ±{:.3e} rad (half the smallest certified margin)", worst / 2.0) } else { String::new() },
-            if src == StepSource::ExactGuided { "; the f64 fast path was wrong for this part, planned on the exact transfer function" } else { "" }
+            if worst.is_finite() {
+                format!(
+                    "; every jaw angle may err by ±{:.3e} rad (half the smallest certified margin)",
+                    worst / 2.0
+                )
+            } else {
+                String::new()
+            },
+            if src == StepSource::ExactGuided {
+                "; the f64 fast path was wrong for this part, planned on the exact transfer function"
+            } else {
+                ""
+            }
         );
         if o.is_none() {
             println!("  (use -o PLAN to save; then `pushproof certify PLAN`)");
@@ -205,16 +305,26 @@ fn cmd_plan(part: &Path, action: &str, planner: &str, o: Option<&Path>, svg: Opt
 }
 
 fn certify_plan_file(pf: &PlanFile, label: &str) -> Result<pushproof::certify::Certified, Exit> {
-    let part = parse_part_json(&pf.part.to_string(), &format!("{label}: part")).map_err(bad_input)?;
+    let part =
+        parse_part_json(&pf.part.to_string(), &format!("{label}: part")).map_err(bad_input)?;
     let action = parse_action(&pf.action)?;
-    certify(&part, pf.part.clone(), action, &pf.angles, Some(&pf.final_orientations)).map_err(|e| match e {
+    certify(
+        &part,
+        pf.part.clone(),
+        action,
+        &pf.angles,
+        Some(&pf.final_orientations),
+    )
+    .map_err(|e| match e {
         CertifyError::NonFinite(_) | CertifyError::Empty => Exit(2, e.into()),
         other => Exit(1, other.into()),
     })
 }
 
 fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
-    let text = std::fs::read_to_string(plan).with_context(|| format!("reading {}", plan.display())).map_err(bad_input)?;
+    let text = std::fs::read_to_string(plan)
+        .with_context(|| format!("reading {}", plan.display()))
+        .map_err(bad_input)?;
     let pf = parse_plan(&text, &plan.display().to_string()).map_err(bad_input)?;
     let c = certify_plan_file(&pf, &plan.display().to_string())?;
     let cert_text = serde_json::to_string_pretty(&c.certificate).map_err(bad_input)?;
@@ -230,21 +340,31 @@ fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit>
 }
 
 fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
-    let text = std::fs::read_to_string(cert).with_context(|| format!("reading {}", cert.display())).map_err(bad_input)?;
+    let text = std::fs::read_to_string(cert)
+        .with_context(|| format!("reading {}", cert.display()))
+        .map_err(bad_input)?;
     if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
         && v["format"] == pushproof::claims::artifacts::PROOF_FORMAT
     {
         return check_bundle(&v, as_json);
     }
-    let c = parse_certificate(&text).with_context(|| format!("{}", cert.display())).map_err(bad_input)?;
-    let report = check_certificate(&c).with_context(|| format!("{}", cert.display())).map_err(bad_input)?;
+    let c = parse_certificate(&text)
+        .with_context(|| format!("{}", cert.display()))
+        .map_err(bad_input)?;
+    let report = check_certificate(&c)
+        .with_context(|| format!("{}", cert.display()))
+        .map_err(bad_input)?;
     if as_json {
         println!("{}", report_json(&report));
     } else if report.is_valid() {
         print_report(&report, "VALID");
     } else {
         for v in &report.violations {
-            let tag = if v.kind == ViolationKind::Invalid { "INVALID" } else { "NOT ROBUST" };
+            let tag = if v.kind == ViolationKind::Invalid {
+                "INVALID"
+            } else {
+                "NOT ROBUST"
+            };
             println!("{tag}: step {}: {}", v.step, v.reason);
         }
     }
@@ -257,15 +377,22 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
     let mut all_valid = true;
     let mut rows = Vec::new();
     for (witness, c) in &certs {
-        let cert: pushproof::io::certificate_file::Certificate = serde_json::from_value(c.clone()).map_err(bad_input)?;
+        let cert: pushproof::io::certificate_file::Certificate =
+            serde_json::from_value(c.clone()).map_err(bad_input)?;
         let r = check_certificate(&cert).map_err(bad_input)?;
         all_valid &= r.is_valid();
         rows.push((witness.clone(), r));
     }
     let id = v["claim"]["id"].as_str().unwrap_or("?");
     if as_json {
-        let list: Vec<_> = rows.iter().map(|(w, r)| json!({"witness": w, "report": report_json(r)})).collect();
-        println!("{}", json!({"claim": id, "status": if all_valid {"valid"} else {"invalid"}, "evidence": v["evidence"]["status"], "certificates": list}));
+        let list: Vec<_> = rows
+            .iter()
+            .map(|(w, r)| json!({"witness": w, "report": report_json(r)}))
+            .collect();
+        println!(
+            "{}",
+            json!({"claim": id, "status": if all_valid {"valid"} else {"invalid"}, "evidence": v["evidence"]["status"], "certificates": list})
+        );
     } else {
         for (w, r) in &rows {
             if r.is_valid() {
@@ -276,7 +403,12 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
                 }
             }
         }
-        println!("{}: {} certificate(s) checked; claim evidence: {}", id, rows.len(), v["evidence"]["status"].as_str().unwrap_or("?"));
+        println!(
+            "{}: {} certificate(s) checked; claim evidence: {}",
+            id,
+            rows.len(),
+            v["evidence"]["status"].as_str().unwrap_or("?")
+        );
     }
     Ok(if all_valid { 0 } else { 1 })
 }
@@ -292,9 +424,25 @@ fn report_json(r: &CheckReport) -> serde_json::Value {
 }
 
 fn print_report(r: &CheckReport, tag: &str) {
-    let fin: Vec<String> = r.final_orientations.iter().map(|(lo, hi)| format!("{:.9}", (lo.to_f64() + hi.to_f64()) / 2.0)).collect();
-    println!("{tag}: final orientation(s) {} rad (up to {}-fold symmetry)", fin.join(", "), r.symmetry);
-    let ms: Vec<String> = r.margins.iter().enumerate().filter_map(|(i, m)| m.as_ref().map(|m| format!("step {}: ±{:.3e}", i + 1, m.to_f64()))).collect();
+    let fin: Vec<String> = r
+        .final_orientations
+        .iter()
+        .map(|(lo, hi)| format!("{:.9}", (lo.to_f64() + hi.to_f64()) / 2.0))
+        .collect();
+    println!(
+        "{tag}: final orientation(s) {} rad (up to {}-fold symmetry)",
+        fin.join(", "),
+        r.symmetry
+    );
+    let ms: Vec<String> = r
+        .margins
+        .iter()
+        .enumerate()
+        .filter_map(|(i, m)| {
+            m.as_ref()
+                .map(|m| format!("step {}: ±{:.3e}", i + 1, m.to_f64()))
+        })
+        .collect();
     if !ms.is_empty() {
         println!("  certified jaw-angle margins (rad): {}", ms.join(", "));
     }
@@ -311,31 +459,64 @@ fn cmd_show(part: &Path, svg: &Path, action: &str) -> Result<u8, Exit> {
 fn cmd_reproduce(out: &Path, root: &Path, as_json: bool) -> Result<u8, Exit> {
     let ctx = pushproof::claims::ClaimContext::default();
     let results = pushproof::claims::run_all_with(&ctx, !as_json);
-    pushproof::report::write_report(out, &results).with_context(|| format!("writing the report to {}", out.display())).map_err(bad_input)?;
+    pushproof::report::write_report(out, &results)
+        .with_context(|| format!("writing the report to {}", out.display()))
+        .map_err(bad_input)?;
     let files = pushproof::claims::artifacts::build_artifacts(&results, &ctx);
-    pushproof::claims::artifacts::write_artifacts(root, &files).with_context(|| format!("writing proofs under {}", root.display())).map_err(bad_input)?;
+    pushproof::claims::artifacts::write_artifacts(root, &files)
+        .with_context(|| format!("writing proofs under {}", root.display()))
+        .map_err(bad_input)?;
     if as_json {
-        let v: Vec<_> = results.iter().map(|(c, e)| json!({"id": c.id, "status": e.status()})).collect();
+        let v: Vec<_> = results
+            .iter()
+            .map(|(c, e)| json!({"id": c.id, "status": e.status()}))
+            .collect();
         println!("{}", serde_json::Value::Array(v));
     } else {
         for (c, e) in &results {
             println!("{:<44} {}", c.id, e.status());
         }
-        println!("report: {}; {} proof/counterexample files under {}", out.join("report.md").display(), files.len(), root.display());
+        println!(
+            "report: {}; {} proof/counterexample files under {}",
+            out.join("report.md").display(),
+            files.len(),
+            root.display()
+        );
     }
     Ok(0)
 }
 
 /// The built-in example parts (embedded, so `demo` works from any directory).
 const EXAMPLES: &[(&str, &str)] = &[
-    ("rectangle", include_str!("../examples/parts/rectangle.json")),
+    (
+        "rectangle",
+        include_str!("../examples/parts/rectangle.json"),
+    ),
     ("square", include_str!("../examples/parts/square.json")),
-    ("right_triangle", include_str!("../examples/parts/right_triangle.json")),
-    ("l_bracket_hole", include_str!("../examples/parts/l_bracket_hole.json")),
-    ("near_symmetric_hexagon", include_str!("../examples/parts/near_symmetric_hexagon.json")),
-    ("trapezoid", include_str!("../examples/parts/trapezoid.json")),
-    ("thin_ngon", include_str!("../examples/parts/thin_ngon.json")),
-    ("com_override", include_str!("../examples/parts/com_override.json")),
+    (
+        "right_triangle",
+        include_str!("../examples/parts/right_triangle.json"),
+    ),
+    (
+        "l_bracket_hole",
+        include_str!("../examples/parts/l_bracket_hole.json"),
+    ),
+    (
+        "near_symmetric_hexagon",
+        include_str!("../examples/parts/near_symmetric_hexagon.json"),
+    ),
+    (
+        "trapezoid",
+        include_str!("../examples/parts/trapezoid.json"),
+    ),
+    (
+        "thin_ngon",
+        include_str!("../examples/parts/thin_ngon.json"),
+    ),
+    (
+        "com_override",
+        include_str!("../examples/parts/com_override.json"),
+    ),
 ];
 
 fn demo(out: &Path, as_json: bool) -> Result<u8> {
@@ -346,13 +527,29 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
         let part = parse_part_json(text, name)?;
         for action in [Action::Push, Action::Squeeze, Action::PushSqueeze] {
             let outcome = (|| -> Result<(usize, f64, String), String> {
-                let (pf, p, _, _) = make_plan_file(&part, action, Planner::Goldberg).map_err(|e| format!("{:#}", e.1))?;
+                let (pf, p, _, _) = make_plan_file(&part, action, Planner::Goldberg)
+                    .map_err(|e| format!("{:#}", e.1))?;
                 let c = certify_plan_file(&pf, name).map_err(|e| format!("{:#}", e.1))?;
                 let file = |ext: &str| out.join(format!("{name}.{}.{ext}", action.name()));
-                std::fs::write(file("plan.json"), serde_json::to_string_pretty(&pf).unwrap_or_default()).map_err(|e| e.to_string())?;
-                std::fs::write(file("cert.json"), serde_json::to_string_pretty(&c.certificate).unwrap_or_default()).map_err(|e| e.to_string())?;
-                std::fs::write(file("svg"), plan_figure(&part, action, Some(&p))).map_err(|e| e.to_string())?;
-                let m = c.report.margins.iter().flatten().map(|m| m.to_f64()).fold(f64::INFINITY, f64::min);
+                std::fs::write(
+                    file("plan.json"),
+                    serde_json::to_string_pretty(&pf).unwrap_or_default(),
+                )
+                .map_err(|e| e.to_string())?;
+                std::fs::write(
+                    file("cert.json"),
+                    serde_json::to_string_pretty(&c.certificate).unwrap_or_default(),
+                )
+                .map_err(|e| e.to_string())?;
+                std::fs::write(file("svg"), plan_figure(&part, action, Some(&p)))
+                    .map_err(|e| e.to_string())?;
+                let m = c
+                    .report
+                    .margins
+                    .iter()
+                    .flatten()
+                    .map(|m| m.to_f64())
+                    .fold(f64::INFINITY, f64::min);
                 Ok((pf.angles.len(), m, "VALID".into()))
             })();
             match outcome {
@@ -367,14 +564,23 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
     if as_json {
         println!("{}", serde_json::Value::Array(rows));
     } else {
-        println!("{:<24} {:<13} {:>7}  {:>12}  status", "part", "action", "actions", "min margin");
+        println!(
+            "{:<24} {:<13} {:>7}  {:>12}  status",
+            "part", "action", "actions", "min margin"
+        );
         for r in &rows {
-            let margin = r["min_margin"].as_f64().map(|m| format!("{m:.2e}")).unwrap_or_else(|| "-".into());
+            let margin = r["min_margin"]
+                .as_f64()
+                .map(|m| format!("{m:.2e}"))
+                .unwrap_or_else(|| "-".into());
             println!(
                 "{:<24} {:<13} {:>7}  {:>12}  {}",
                 r["part"].as_str().unwrap_or(""),
                 r["action"].as_str().unwrap_or(""),
-                r["actions"].as_u64().map(|n| n.to_string()).unwrap_or_else(|| "-".into()),
+                r["actions"]
+                    .as_u64()
+                    .map(|n| n.to_string())
+                    .unwrap_or_else(|| "-".into()),
                 margin,
                 r["status"].as_str().unwrap_or("")
             );
@@ -389,7 +595,11 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
 
 /// One SVG with three panels: the part, its radius (or diameter) function,
 /// and the transfer function with the plan's intervals.
-fn plan_figure(part: &pushproof::geom::Part, action: Action, plan: Option<&pushproof::plan::Plan>) -> String {
+fn plan_figure(
+    part: &pushproof::geom::Part,
+    action: Action,
+    plan: Option<&pushproof::plan::Plan>,
+) -> String {
     use pushproof::report::svg::{part_svg, radius_samples, radius_svg, transfer_svg};
     let panels: Vec<String> = (|| -> Result<Vec<String>, String> {
         let sf = pushproof::plan::f64_step_function(part, action).map_err(|e| e.to_string())?;
@@ -410,10 +620,14 @@ fn plan_figure(part: &pushproof::geom::Part, action: Action, plan: Option<&pushp
 fn stack_svgs(panels: &[String]) -> String {
     let dims = |s: &str| -> (f64, f64) {
         let num = |key: &str| -> f64 {
-            s.find(&format!("{key}=\"")).and_then(|i| {
-                let rest = &s[i + key.len() + 2..];
-                rest.split('"').next().and_then(|v| v.trim_end_matches("px").parse().ok())
-            }).unwrap_or(400.0)
+            s.find(&format!("{key}=\""))
+                .and_then(|i| {
+                    let rest = &s[i + key.len() + 2..];
+                    rest.split('"')
+                        .next()
+                        .and_then(|v| v.trim_end_matches("px").parse().ok())
+                })
+                .unwrap_or(400.0)
         };
         (num("width"), num("height"))
     };
@@ -429,5 +643,7 @@ fn stack_svgs(panels: &[String]) -> String {
         y += ph + 10.0;
         w = w.max(pw);
     }
-    format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{y}\">\n{body}</svg>\n")
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{y}\">\n{body}</svg>\n"
+    )
 }

@@ -45,7 +45,10 @@ fn code_lines(path: &Path) -> Vec<(usize, String, String)> {
 }
 
 fn touches_f64(code: &str) -> bool {
-    let has_float_literal = code.as_bytes().windows(3).any(|w| w[0].is_ascii_digit() && w[1] == b'.' && w[2].is_ascii_digit());
+    let has_float_literal = code
+        .as_bytes()
+        .windows(3)
+        .any(|w| w[0].is_ascii_digit() && w[1] == b'.' && w[2].is_ascii_digit());
     code.contains("f64") || has_float_literal
 }
 
@@ -63,7 +66,10 @@ fn strip_generics(code: &str) -> String {
                 && let Some(len) = s[i + 1..].find('>')
             {
                 let inner = &s[i + 1..i + 1 + len];
-                if inner.chars().all(|c| c.is_ascii_alphanumeric() || " _,()&'[];".contains(c)) {
+                if inner
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || " _,()&'[];".contains(c))
+                {
                     found = Some((i, i + 2 + len));
                     break;
                 }
@@ -78,7 +84,22 @@ fn strip_generics(code: &str) -> String {
 
 fn decides(code: &str) -> bool {
     let c = strip_generics(&code.replace("->", "").replace("=>", ""));
-    ["<", ">", "==", "!=", "if ", "match ", ".min(", ".max(", "total_cmp", "partial_cmp", "is_nan", "is_finite"].iter().any(|t| c.contains(t))
+    [
+        "<",
+        ">",
+        "==",
+        "!=",
+        "if ",
+        "match ",
+        ".min(",
+        ".max(",
+        "total_cmp",
+        "partial_cmp",
+        "is_nan",
+        "is_finite",
+    ]
+    .iter()
+    .any(|t| c.contains(t))
 }
 
 #[test]
@@ -86,14 +107,26 @@ fn check_never_imports_plan_mech_or_certify() {
     let mut bad = Vec::new();
     for f in rust_files(Path::new("src/check")) {
         for (n, code, _) in code_lines(&f) {
-            for m in ["crate::plan", "crate::mech", "crate::certify", "crate::claims", "crate::report", "pushproof::plan", "pushproof::mech"] {
+            for m in [
+                "crate::plan",
+                "crate::mech",
+                "crate::certify",
+                "crate::claims",
+                "crate::report",
+                "pushproof::plan",
+                "pushproof::mech",
+            ] {
                 if code.contains(m) {
                     bad.push(format!("{}:{n}: imports {m}", f.display()));
                 }
             }
         }
     }
-    assert!(bad.is_empty(), "check must stay independent:\n{}", bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "check must stay independent:\n{}",
+        bad.join("\n")
+    );
 }
 
 #[test]
@@ -106,7 +139,11 @@ fn exact_imports_nothing_else_of_the_crate() {
             }
         }
     }
-    assert!(bad.is_empty(), "exact is the bottom layer:\n{}", bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "exact is the bottom layer:\n{}",
+        bad.join("\n")
+    );
 }
 
 #[test]
@@ -120,14 +157,19 @@ fn no_decision_in_check_or_exact_reads_an_f64() {
         }
         for (n, code, comment) in code_lines(&f) {
             if touches_f64(&code) && decides(&code) {
-                let marked = comment.contains("arch: f64-ok (") && comment.len() > "// arch: f64-ok ()".len() + 3;
+                let marked = comment.contains("arch: f64-ok (")
+                    && comment.len() > "// arch: f64-ok ()".len() + 3;
                 if !marked {
                     bad.push(format!("{}:{n}: {}", f.display(), code.trim()));
                 }
             }
         }
     }
-    assert!(bad.is_empty(), "f64 decisions found in trusted code:\n{}", bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "f64 decisions found in trusted code:\n{}",
+        bad.join("\n")
+    );
 }
 
 #[test]

@@ -31,7 +31,11 @@ fn committed_artifacts_match_regeneration_byte_for_byte() {
             }
         }
     }
-    assert!(stale.is_empty(), "run `cargo run --release -- reproduce` and commit:\n{}", stale.join("\n"));
+    assert!(
+        stale.is_empty(),
+        "run `cargo run --release -- reproduce` and commit:\n{}",
+        stale.join("\n")
+    );
 }
 
 #[test]
@@ -40,11 +44,17 @@ fn every_certificate_in_proofs_is_valid() {
     for e in std::fs::read_dir(Path::new("proofs")).unwrap() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "json") {
-            let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+            let v: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
             for (witness, c) in proof_certificates(&v) {
                 let cert: Certificate = serde_json::from_value(c).unwrap();
                 let r = check_certificate(&cert).unwrap();
-                assert!(r.is_valid(), "{}: witness {witness}: {:?}", p.display(), r.violations);
+                assert!(
+                    r.is_valid(),
+                    "{}: witness {witness}: {:?}",
+                    p.display(),
+                    r.violations
+                );
                 n += 1;
             }
         }

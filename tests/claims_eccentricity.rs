@@ -123,4 +123,3 @@ fn every_eccentricity_claim_is_pinned_in_this_file() {
         );
     }
 }
-

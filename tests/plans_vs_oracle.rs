@@ -84,10 +84,21 @@ fn build(family: Family, radii: &[i64], jitter: &[i64], eps_exp: u32) -> Option<
             (vec![q(0, 0), mid, q(600, 0), moved, q(0, 300)], vec![])
         }
     };
-    let region = QRegion { outline: outline.clone(), holes: holes.clone() };
+    let region = QRegion {
+        outline: outline.clone(),
+        holes: holes.clone(),
+    };
     let part = Part::new(region, None, None, None).ok()?;
-    let f = |ring: &[QPoint]| ring.iter().map(|p| (p.x.to_f64(), p.y.to_f64())).collect::<Vec<_>>();
-    Some((part.clone(), f(&part.region.outline), part.region.holes.iter().map(|h| f(h)).collect()))
+    let f = |ring: &[QPoint]| {
+        ring.iter()
+            .map(|p| (p.x.to_f64(), p.y.to_f64()))
+            .collect::<Vec<_>>()
+    };
+    Some((
+        part.clone(),
+        f(&part.region.outline),
+        part.region.holes.iter().map(|h| f(h)).collect(),
+    ))
 }
 
 fn oracle_action(a: Action) -> oracle::Action {
@@ -100,8 +111,14 @@ fn oracle_action(a: Action) -> oracle::Action {
 
 /// Plan, certify, check and simulate one part; returns the number of oracle
 /// samples compared.
-fn exercise(part: &Part, outline: Vec<(f64, f64)>, holes: Vec<Vec<(f64, f64)>>, family: Family) -> Result<usize, String> {
-    let oracle_part = oracle::OraclePart::new(outline, holes, None).map_err(|e| format!("oracle rejects part: {}", e.0))?;
+fn exercise(
+    part: &Part,
+    outline: Vec<(f64, f64)>,
+    holes: Vec<Vec<(f64, f64)>>,
+    family: Family,
+) -> Result<usize, String> {
+    let oracle_part = oracle::OraclePart::new(outline, holes, None)
+        .map_err(|e| format!("oracle rejects part: {}", e.0))?;
     let mut compared = 0;
     for planner in [Planner::Goldberg, Planner::ChenIerardi] {
         for action in [Action::Push, Action::Squeeze, Action::PushSqueeze] {
@@ -111,23 +128,50 @@ fn exercise(part: &Part, outline: Vec<(f64, f64)>, holes: Vec<Vec<(f64, f64)>>, 
                 Err(PlanError::NoPlan { .. }) if family == Family::NearDegenerate => {
                     // KNOWN_LIMITS[0]: confirm no short plan exists.
                     if let Some(found) = random_plan_search(part, action) {
-                        return Err(format!("{planner:?} {action:?}: planner says no plan, but shifts {found:?} orient the part"));
+                        return Err(format!(
+                            "{planner:?} {action:?}: planner says no plan, but shifts {found:?} orient the part"
+                        ));
                     }
                     continue;
                 }
-                Err(e) => return Err(format!("{planner:?} {action:?}: plan failed: {e} on {:?}", part.region.outline)),
+                Err(e) => {
+                    return Err(format!(
+                        "{planner:?} {action:?}: plan failed: {e} on {:?}",
+                        part.region.outline
+                    ));
+                }
             };
-            let cert = match certify(part, part_to_json(part), action, &pl.angles, Some(&pl.final_orientations)) {
+            let cert = match certify(
+                part,
+                part_to_json(part),
+                action,
+                &pl.angles,
+                Some(&pl.final_orientations),
+            ) {
                 Ok(c) => c,
                 Err(CertifyError::NotRobust { .. }) if family == Family::NearDegenerate => continue, // KNOWN_LIMITS[3]
-                Err(CertifyError::NotOriented { .. } | CertifyError::ClaimMismatch { .. }) if family == Family::NearDegenerate => continue, // KNOWN_LIMITS[4]
-                Err(e) => return Err(format!("{planner:?} {action:?} {:?} on {:?}: certify failed: {e}", pl.angles, part.region.outline)),
+                Err(CertifyError::NotOriented { .. } | CertifyError::ClaimMismatch { .. })
+                    if family == Family::NearDegenerate =>
+                {
+                    continue;
+                } // KNOWN_LIMITS[4]
+                Err(e) => {
+                    return Err(format!(
+                        "{planner:?} {action:?} {:?} on {:?}: certify failed: {e}",
+                        pl.angles, part.region.outline
+                    ));
+                }
             };
             let rep = check_certificate(&cert.certificate).map_err(|e| e.to_string())?;
             if !rep.is_valid() {
-                return Err(format!("{planner:?} {action:?}: check rejects certify's certificate: {:?}", rep.violations));
+                return Err(format!(
+                    "{planner:?} {action:?}: check rejects certify's certificate: {:?}",
+                    rep.violations
+                ));
             }
-            for (phi0, phi, degenerate) in oracle::sample_outcomes(&oracle_part, oracle_action(action), &pl.angles, SAMPLES) {
+            for (phi0, phi, degenerate) in
+                oracle::sample_outcomes(&oracle_part, oracle_action(action), &pl.angles, SAMPLES)
+            {
                 if degenerate {
                     continue;
                 }
@@ -178,7 +222,12 @@ fn random_plan_search(part: &Part, action: Action) -> Option<Vec<f64>> {
 }
 
 fn family() -> impl Strategy<Value = Family> {
-    prop_oneof![Just(Family::Convex), Just(Family::Star), Just(Family::StarWithHole), Just(Family::NearDegenerate)]
+    prop_oneof![
+        Just(Family::Convex),
+        Just(Family::Star),
+        Just(Family::StarWithHole),
+        Just(Family::NearDegenerate)
+    ]
 }
 
 proptest! {
@@ -211,11 +260,25 @@ fn known_limits_are_documented() {
 fn oracle_comparisons_actually_happen() {
     // Guard against a test that passes by skipping: a plain rectangle and an
     // L-bracket must yield oracle comparisons for every action.
-    for pts in [vec![(0, 0), (600, 0), (600, 300), (0, 300)], vec![(0, 0), (800, 0), (800, 200), (200, 200), (200, 600), (0, 600)]] {
+    for pts in [
+        vec![(0, 0), (600, 0), (600, 300), (0, 300)],
+        vec![
+            (0, 0),
+            (800, 0),
+            (800, 200),
+            (200, 200),
+            (200, 600),
+            (0, 600),
+        ],
+    ] {
         let part = Part::new(QRegion::simple(ipts(&pts)), None, None, None).unwrap();
-        let f: Vec<(f64, f64)> = part.region.outline.iter().map(|p| (p.x.to_f64(), p.y.to_f64())).collect();
+        let f: Vec<(f64, f64)> = part
+            .region
+            .outline
+            .iter()
+            .map(|p| (p.x.to_f64(), p.y.to_f64()))
+            .collect();
         let n = exercise(&part, f, vec![], Family::Star).unwrap();
         assert!(n >= 3 * SAMPLES, "only {n} oracle comparisons");
     }
 }
-

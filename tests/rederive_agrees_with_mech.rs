@@ -12,7 +12,9 @@ fn agree(a: &StepFunction<Rational>, b: &CheckedSteps) -> Result<(), String> {
     if a.symmetry != b.symmetry {
         return Err(format!("symmetry {} vs {}", a.symmetry, b.symmetry));
     }
-    let same = |x: &[QPoint], y: &[QPoint]| x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_direction(p, q));
+    let same = |x: &[QPoint], y: &[QPoint]| {
+        x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same_direction(p, q))
+    };
     if !same(&a.rests, &b.rests) {
         return Err(format!("rests {:?} vs {:?}", a.rests, b.rests));
     }
@@ -34,7 +36,8 @@ fn agree(a: &StepFunction<Rational>, b: &CheckedSteps) -> Result<(), String> {
 
 pub fn compare(part: &Part) -> Result<(), String> {
     for action in [Action::Push, Action::Squeeze, Action::PushSqueeze] {
-        let m = TransferFunction::new(action, part.hull.clone(), part.com.clone()).map_err(|e| e.to_string())?;
+        let m = TransferFunction::new(action, part.hull.clone(), part.com.clone())
+            .map_err(|e| e.to_string())?;
         let c = match action {
             Action::Push => push_steps(part),
             Action::Squeeze => squeeze_steps(part),
@@ -48,7 +51,13 @@ pub fn compare(part: &Part) -> Result<(), String> {
 
 fn part_from(pts: &[(i64, i64)], com: Option<(i64, i64)>) -> Option<Part> {
     let region = QRegion::simple(pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect());
-    Part::new(region, com.map(|(x, y)| QPoint::from_ints(x, y)), None, None).ok()
+    Part::new(
+        region,
+        com.map(|(x, y)| QPoint::from_ints(x, y)),
+        None,
+        None,
+    )
+    .ok()
 }
 
 #[test]

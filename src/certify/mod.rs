@@ -8,12 +8,15 @@
 use serde_json::Value;
 use thiserror::Error;
 
-use crate::check::landing::{Enclosed, Verdict, lands, left_room, position, right_room, rotate_enclosed};
+use crate::check::landing::{
+    Enclosed, Verdict, lands, left_room, position, right_room, rotate_enclosed,
+};
 use crate::check::{CheckReport, check_certificate, dir_text, orientations};
 use crate::exact::Rational;
 use crate::geom::{Part, Point, QPoint, cmp_angle};
 use crate::io::certificate_file::{
-    CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue, Landing, OrientationEnclosure, RestRef,
+    CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue,
+    Landing, OrientationEnclosure, RestRef,
 };
 use crate::mech::{Action, Location, StepFunction, StepFunctionError, TransferFunction};
 
@@ -54,7 +57,9 @@ pub enum CertifyError {
         reason: String,
     },
     /// The plan leaves more than one orientation (beyond symmetry).
-    #[error("the plan does not orient the part: after {steps} actions, rests {first}..{last} of {total} remain possible (≈ {approx:?} rad)")]
+    #[error(
+        "the plan does not orient the part: after {steps} actions, rests {first}..{last} of {total} remain possible (≈ {approx:?} rad)"
+    )]
     NotOriented {
         /// Number of actions.
         steps: usize,
@@ -68,7 +73,9 @@ pub enum CertifyError {
         approx: Vec<f64>,
     },
     /// The plan's claimed outcome is not the exact outcome.
-    #[error("the plan claims final orientation {claimed} rad, but exact execution gives {exact:?} rad")]
+    #[error(
+        "the plan claims final orientation {claimed} rad, but exact execution gives {exact:?} rad"
+    )]
     ClaimMismatch {
         /// Claimed value.
         claimed: f64,
@@ -90,11 +97,17 @@ pub struct Certified {
 }
 
 fn ev(r: &Rational) -> ExactValue {
-    ExactValue { exact: r.to_exact_string(), approx: r.to_f64() }
+    ExactValue {
+        exact: r.to_exact_string(),
+        approx: r.to_f64(),
+    }
 }
 
 fn rest_ref(sf: &StepFunction<Rational>, i: usize) -> RestRef {
-    RestRef { index: i, dir: dir_text(&sf.rests[i]) }
+    RestRef {
+        index: i,
+        dir: dir_text(&sf.rests[i]),
+    }
 }
 
 /// Index of the rest after the largest gap (the smallest arc covering all rests starts there).
@@ -119,10 +132,17 @@ fn after_largest_gap(sf: &StepFunction<Rational>) -> usize {
 
 /// Find the step containing both ends of the enclosure of `from` rotated by
 /// `delta`, raising the precision until decided.
-fn land(sf: &StepFunction<Rational>, step: usize, from: &QPoint, delta: &Rational) -> Result<(usize, Enclosed, u32), CertifyError> {
+fn land(
+    sf: &StepFunction<Rational>,
+    step: usize,
+    from: &QPoint,
+    delta: &Rational,
+) -> Result<(usize, Enclosed, u32), CertifyError> {
     let n = sf.breaks.len();
     for bits in PRECISIONS {
-        let Some(e) = rotate_enclosed(from, delta, bits) else { break };
+        let Some(e) = rotate_enclosed(from, delta, bits) else {
+            break;
+        };
         let (l1, l2) = (sf.locate(&e.lo), sf.locate(&e.hi));
         match (l1, l2) {
             (Location::InStep(a), Location::InStep(b)) if a == b => {
@@ -134,7 +154,10 @@ fn land(sf: &StepFunction<Rational>, step: usize, from: &QPoint, delta: &Rationa
             (Location::AtBreak(j), Location::AtBreak(j2)) if j == j2 && delta.is_zero() => {
                 return Err(CertifyError::OnBreak {
                     step,
-                    reason: format!("the set sits exactly on break {j} ({}) of the transfer function", dir_text(&sf.breaks[j])),
+                    reason: format!(
+                        "the set sits exactly on break {j} ({}) of the transfer function",
+                        dir_text(&sf.breaks[j])
+                    ),
                 });
             }
             _ => {}
@@ -156,7 +179,11 @@ type Execution = (Vec<CertStep>, usize, usize);
 
 /// Execute the plan exactly, starting from the run of all rests that begins
 /// at rest `start`; returns the per-step records and the final run.
-fn execute(sf: &StepFunction<Rational>, exact: &[Rational], start: usize) -> Result<Execution, CertifyError> {
+fn execute(
+    sf: &StepFunction<Rational>,
+    exact: &[Rational],
+    start: usize,
+) -> Result<Execution, CertifyError> {
     let nr = sf.rests.len();
     let k = sf.symmetry;
     let mut first = start;
@@ -174,18 +201,35 @@ fn execute(sf: &StepFunction<Rational>, exact: &[Rational], start: usize) -> Res
         let step = i + 1;
         let delta = &exact[i] - &exact[i - 1];
         let (j1, e1, bits1) = land(sf, step, &sf.rests[first].clone(), &delta)?;
-        let (j2, e2, bits2) = if first == last { (j1, e1.clone(), bits1) } else { land(sf, step, &sf.rests[last].clone(), &delta)? };
+        let (j2, e2, bits2) = if first == last {
+            (j1, e1.clone(), bits1)
+        } else {
+            land(sf, step, &sf.rests[last].clone(), &delta)?
+        };
         let n = sf.breaks.len();
-        let landing = |j: usize, bits: u32| Landing { step_index: j, from_break: dir_text(&sf.breaks[j]), to_break: dir_text(&sf.breaks[(j + 1) % n]), bits };
-        let room = Rational::min(&left_room(&sf.breaks[j1], &e1, k, crate::check::REPORT_BITS), &right_room(&sf.breaks[(j2 + 1) % n], &e2, k, crate::check::REPORT_BITS));
+        let landing = |j: usize, bits: u32| Landing {
+            step_index: j,
+            from_break: dir_text(&sf.breaks[j]),
+            to_break: dir_text(&sf.breaks[(j + 1) % n]),
+            bits,
+        };
+        let room = Rational::min(
+            &left_room(&sf.breaks[j1], &e1, k, crate::check::REPORT_BITS),
+            &right_room(&sf.breaks[(j2 + 1) % n], &e2, k, crate::check::REPORT_BITS),
+        );
         let wraps = j1 == j2 && first != last && {
             // Both ends in one step: either in order (no wrap) or the shifted
             // run goes once round the circle (its image is every rest).
             let a = &sf.breaks[j1];
-            cmp_angle(&position(&e1.hi, a, k), &position(&e2.lo, a, k)) == std::cmp::Ordering::Greater
+            cmp_angle(&position(&e1.hi, a, k), &position(&e2.lo, a, k))
+                == std::cmp::Ordering::Greater
         };
         first = sf.steps[j1].first;
-        last = if wraps { (first + nr - 1) % nr } else { sf.steps[j2].last };
+        last = if wraps {
+            (first + nr - 1) % nr
+        } else {
+            sf.steps[j2].last
+        };
         steps.push(CertStep {
             step,
             shift: Some(ev(&delta)),
@@ -217,7 +261,13 @@ fn start_order(sf: &StepFunction<Rational>) -> Vec<usize> {
 /// Certify `angles` (world jaw directions, radians) for `action` on `part`.
 /// `part_json` is the part object as given (stored in the certificate);
 /// `claimed` are the plan's claimed final orientations, if any.
-pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], claimed: Option<&[f64]>) -> Result<Certified, CertifyError> {
+pub fn certify(
+    part: &Part,
+    part_json: Value,
+    action: Action,
+    angles: &[f64],
+    claimed: Option<&[f64]>,
+) -> Result<Certified, CertifyError> {
     if angles.is_empty() {
         return Err(CertifyError::Empty);
     }
@@ -225,7 +275,13 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
     let exact: Vec<Rational> = angles
         .iter()
         .enumerate()
-        .map(|(i, a)| if a.abs() <= limit { Rational::from_f64(*a).ok_or(CertifyError::NonFinite(i)) } else { Err(CertifyError::NonFinite(i)) })
+        .map(|(i, a)| {
+            if a.abs() <= limit {
+                Rational::from_f64(*a).ok_or(CertifyError::NonFinite(i))
+            } else {
+                Err(CertifyError::NonFinite(i))
+            }
+        })
         .collect::<Result<_, _>>()?;
     let tf = TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
     let sf = &tf.steps;
@@ -251,25 +307,41 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
         let mut approx = Vec::new();
         let mut i = first;
         loop {
-            approx.push(Point::new(sf.rests[i].x.to_f64(), sf.rests[i].y.to_f64()).y.atan2(sf.rests[i].x.to_f64()));
+            approx.push(
+                Point::new(sf.rests[i].x.to_f64(), sf.rests[i].y.to_f64())
+                    .y
+                    .atan2(sf.rests[i].x.to_f64()),
+            );
             if i == last {
                 break;
             }
             i = (i + 1) % nr;
         }
-        return Err(CertifyError::NotOriented { steps: exact.len(), first, last, total: nr, approx });
+        return Err(CertifyError::NotOriented {
+            steps: exact.len(),
+            first,
+            last,
+            total: nr,
+            approx,
+        });
     }
     let beta = exact.last().expect("non-empty");
     let orients = orientations(beta, &sf.rests[first], k);
     if let Some(cl) = claimed {
-        let exact_f: Vec<f64> = orients.iter().map(|(lo, hi)| (lo.to_f64() + hi.to_f64()) / 2.0).collect();
+        let exact_f: Vec<f64> = orients
+            .iter()
+            .map(|(lo, hi)| (lo.to_f64() + hi.to_f64()) / 2.0)
+            .collect();
         for &c in cl {
             let near = exact_f.iter().any(|&e| {
                 let d = (c - e).rem_euclid(std::f64::consts::TAU);
                 d.min(std::f64::consts::TAU - d) <= CLAIM_TOLERANCE
             });
             if !near || cl.len() != exact_f.len() {
-                return Err(CertifyError::ClaimMismatch { claimed: c, exact: exact_f });
+                return Err(CertifyError::ClaimMismatch {
+                    claimed: c,
+                    exact: exact_f,
+                });
             }
         }
     }
@@ -295,12 +367,20 @@ pub fn certify(part: &Part, part_json: Value, action: Action, angles: &[f64], cl
         steps,
         outcome,
     };
-    let report = check_certificate(&certificate).map_err(|e| CertifyError::CheckerDisagrees(e.to_string()))?;
+    let report = check_certificate(&certificate)
+        .map_err(|e| CertifyError::CheckerDisagrees(e.to_string()))?;
     if !report.is_valid() {
-        let v: Vec<String> = report.violations.iter().map(|v| format!("step {}: {}", v.step, v.reason)).collect();
+        let v: Vec<String> = report
+            .violations
+            .iter()
+            .map(|v| format!("step {}: {}", v.step, v.reason))
+            .collect();
         return Err(CertifyError::CheckerDisagrees(v.join("; ")));
     }
-    Ok(Certified { certificate, report })
+    Ok(Certified {
+        certificate,
+        report,
+    })
 }
 
 /// Plan and certify: the fast f64 plan first; if exact execution refutes it
@@ -317,14 +397,28 @@ pub fn plan_and_certify(
     use crate::plan::{StepSource, plan, plan_with};
     let fast = plan(part, action, planner, opts);
     let first_err = match &fast {
-        Ok(p) => match certify(part, part_json.clone(), action, &p.angles, Some(&p.final_orientations)) {
+        Ok(p) => match certify(
+            part,
+            part_json.clone(),
+            action,
+            &p.angles,
+            Some(&p.final_orientations),
+        ) {
             Ok(c) => return Ok((p.clone(), c, StepSource::Fast)),
             Err(e) => Some(e.to_string()),
         },
         Err(e) => Some(e.to_string()),
     };
-    let p = plan_with(part, action, planner, opts, StepSource::ExactGuided).map_err(|e| PlanAndCertifyError::Plan(e, first_err.clone()))?;
-    let c = certify(part, part_json, action, &p.angles, Some(&p.final_orientations)).map_err(|e| PlanAndCertifyError::Certify(e, first_err))?;
+    let p = plan_with(part, action, planner, opts, StepSource::ExactGuided)
+        .map_err(|e| PlanAndCertifyError::Plan(e, first_err.clone()))?;
+    let c = certify(
+        part,
+        part_json,
+        action,
+        &p.angles,
+        Some(&p.final_orientations),
+    )
+    .map_err(|e| PlanAndCertifyError::Certify(e, first_err))?;
     Ok((p, c, StepSource::ExactGuided))
 }
 
@@ -341,5 +435,7 @@ pub enum PlanAndCertifyError {
 }
 
 fn fast_note(e: &Option<String>) -> String {
-    e.as_ref().map(|e| format!(" (fast path: {e})")).unwrap_or_default()
+    e.as_ref()
+        .map(|e| format!(" (fast path: {e})"))
+        .unwrap_or_default()
 }

@@ -32,16 +32,25 @@ fn to_dir(p: &QPoint) -> Option<Dir> {
 pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Enclosed> {
     let d = to_dir(dir)?;
     if delta.is_zero() {
-        return Some(Enclosed { lo: dir.clone(), hi: dir.clone() });
+        return Some(Enclosed {
+            lo: dir.clone(),
+            hi: dir.clone(),
+        });
     }
     let (lo, hi) = dir_enclosure(delta, bits);
-    Some(Enclosed { lo: to_point(&d.rotate(&lo)), hi: to_point(&d.rotate(&hi)) })
+    Some(Enclosed {
+        lo: to_point(&d.rotate(&lo)),
+        hi: to_point(&d.rotate(&hi)),
+    })
 }
 
 /// Position of `x` measured counter-clockwise from `base` on `ℝ / (2π/k)`,
 /// as a direction whose angle is that position.
 pub fn position(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
-    let q = QPoint::new(&x.x * &base.x + &x.y * &base.y, &x.y * &base.x - &x.x * &base.y);
+    let q = QPoint::new(
+        &x.x * &base.x + &x.y * &base.y,
+        &x.y * &base.x - &x.x * &base.y,
+    );
     canonical_mod(&q, k)
 }
 
@@ -76,8 +85,13 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
     let lo_in = strictly_inside(a, b, &e.lo, k);
     let hi_in = strictly_inside(a, b, &e.hi, k);
     if lo_in && hi_in {
-        let ordered = cmp_angle(&position(&e.lo, a, k), &position(&e.hi, a, k)) != Ordering::Greater;
-        if ordered { Verdict::Inside } else { Verdict::Straddles }
+        let ordered =
+            cmp_angle(&position(&e.lo, a, k), &position(&e.hi, a, k)) != Ordering::Greater;
+        if ordered {
+            Verdict::Inside
+        } else {
+            Verdict::Straddles
+        }
     } else if !lo_in && !hi_in {
         // Both outside: outside unless the enclosure wraps over the whole arc,
         // which it cannot when it is shorter than the arc; call it straddling
@@ -85,7 +99,9 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
         let zero = QPoint::from_ints(1, 0);
         let span_e = position(&e.hi, &e.lo, k);
         let span_arc = position(b, a, k);
-        if cmp_angle(&span_arc, &zero) != Ordering::Equal && cmp_angle(&span_e, &span_arc) != Ordering::Less {
+        if cmp_angle(&span_arc, &zero) != Ordering::Equal
+            && cmp_angle(&span_e, &span_arc) != Ordering::Less
+        {
             Verdict::Straddles
         } else {
             Verdict::Outside

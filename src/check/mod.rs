@@ -12,6 +12,7 @@ pub mod rederive;
 mod verify;
 
 pub use verify::{
-    CheckReport, MAX_ANGLE, MAX_BITS, MAX_ENCLOSURE_WIDTH_LOG2, REPORT_BITS, UnusableCertificate, Violation, ViolationKind, check_certificate, dir_text, orientations,
-    parse_certificate, parse_dir, transfer_for,
+    CheckReport, MAX_ANGLE, MAX_BITS, MAX_ENCLOSURE_WIDTH_LOG2, REPORT_BITS, UnusableCertificate,
+    Violation, ViolationKind, check_certificate, dir_text, orientations, parse_certificate,
+    parse_dir, transfer_for,
 };

@@ -6,10 +6,14 @@
 use crate::exact::enclosure::pi;
 use crate::exact::{Dir, Rational};
 use crate::geom::{Part, QPoint, same_direction};
-use crate::io::certificate_file::{CERTIFICATE_FORMAT, CERTIFICATE_VERSION, Certificate, Landing, RestRef};
+use crate::io::certificate_file::{
+    CERTIFICATE_FORMAT, CERTIFICATE_VERSION, Certificate, Landing, RestRef,
+};
 use crate::io::parse_part_json;
 
-use super::landing::{Enclosed, Verdict, angle_enclosure, lands, left_room, right_room, rotate_enclosed};
+use super::landing::{
+    Enclosed, Verdict, angle_enclosure, lands, left_room, right_room, rotate_enclosed,
+};
 use super::rederive::{CheckedSteps, push_squeeze_steps, push_steps, squeeze_steps};
 
 /// Largest rotation-enclosure precision the checker will use.
@@ -68,7 +72,9 @@ impl CheckReport {
 
     /// `true` when some violation is a real invalidity (not only robustness).
     pub fn has_invalid(&self) -> bool {
-        self.violations.iter().any(|v| v.kind == ViolationKind::Invalid)
+        self.violations
+            .iter()
+            .any(|v| v.kind == ViolationKind::Invalid)
     }
 }
 
@@ -91,22 +97,45 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn invalid(&mut self, step: usize, reason: String) {
-        self.violations.push(Violation { step, kind: ViolationKind::Invalid, reason });
+        self.violations.push(Violation {
+            step,
+            kind: ViolationKind::Invalid,
+            reason,
+        });
     }
     fn not_robust(&mut self, step: usize, reason: String) {
-        self.violations.push(Violation { step, kind: ViolationKind::NotRobust, reason });
+        self.violations.push(Violation {
+            step,
+            kind: ViolationKind::NotRobust,
+            reason,
+        });
     }
 
     /// The rest a reference names, if index and direction agree.
     fn rest(&mut self, step: usize, field: &str, r: &RestRef) -> Option<QPoint> {
         let Some(want) = self.cs.rests.get(r.index) else {
-            self.invalid(step, format!("{field}.index = {} but the part has {} rest orientations", r.index, self.cs.rests.len()));
+            self.invalid(
+                step,
+                format!(
+                    "{field}.index = {} but the part has {} rest orientations",
+                    r.index,
+                    self.cs.rests.len()
+                ),
+            );
             return None;
         };
         match parse_dir(&r.dir) {
             Some(d) if same_direction(&d, want) => Some(want.clone()),
             _ => {
-                self.invalid(step, format!("{field}.dir = \"{}\" is not rest {} of the part (which is {})", r.dir, r.index, dir_text(want)));
+                self.invalid(
+                    step,
+                    format!(
+                        "{field}.dir = \"{}\" is not rest {} of the part (which is {})",
+                        r.dir,
+                        r.index,
+                        dir_text(want)
+                    ),
+                );
                 None
             }
         }
@@ -121,7 +150,9 @@ pub fn parse_dir(s: &str) -> Option<QPoint> {
 
 /// Exact text of a direction.
 pub fn dir_text(p: &QPoint) -> String {
-    Dir::new(p.x.clone(), p.y.clone()).map(|d| d.to_exact_string()).unwrap_or_else(|| "0,0".into())
+    Dir::new(p.x.clone(), p.y.clone())
+        .map(|d| d.to_exact_string())
+        .unwrap_or_else(|| "0,0".into())
 }
 
 /// Parse a certificate's JSON text.
@@ -135,35 +166,68 @@ pub fn transfer_for(part: &Part, action: &str) -> Result<CheckedSteps, UnusableC
         "push" => push_steps(part),
         "squeeze" => squeeze_steps(part),
         "push-squeeze" => push_squeeze_steps(part),
-        other => return Err(UnusableCertificate::Shape(format!("action '{other}' (use push, squeeze or push-squeeze)"))),
+        other => {
+            return Err(UnusableCertificate::Shape(format!(
+                "action '{other}' (use push, squeeze or push-squeeze)"
+            )));
+        }
     };
     r.map_err(|e| UnusableCertificate::Part(e.to_string()))
 }
 
 /// Check a certificate.
 pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCertificate> {
-    if cert.format != CERTIFICATE_FORMAT || cert.version != CERTIFICATE_VERSION || cert.kind != "perfect-part-plan" {
+    if cert.format != CERTIFICATE_FORMAT
+        || cert.version != CERTIFICATE_VERSION
+        || cert.kind != "perfect-part-plan"
+    {
         return Err(UnusableCertificate::Shape(format!(
             "format/version/kind = {}/{}/{} (want {CERTIFICATE_FORMAT}/{CERTIFICATE_VERSION}/perfect-part-plan)",
             cert.format, cert.version, cert.kind
         )));
     }
-    let part = parse_part_json(&cert.part.to_string(), "certificate.part").map_err(|e| UnusableCertificate::Part(e.to_string()))?;
+    let part = parse_part_json(&cert.part.to_string(), "certificate.part")
+        .map_err(|e| UnusableCertificate::Part(e.to_string()))?;
     let cs = transfer_for(&part, &cert.action)?;
     let k = cs.symmetry;
-    let mut ctx = Ctx { cs: &cs, violations: Vec::new() };
+    let mut ctx = Ctx {
+        cs: &cs,
+        violations: Vec::new(),
+    };
     if cert.symmetry != k {
-        ctx.invalid(0, format!("symmetry = {} but the part's transfer function has symmetry order {k}", cert.symmetry));
+        ctx.invalid(
+            0,
+            format!(
+                "symmetry = {} but the part's transfer function has symmetry order {k}",
+                cert.symmetry
+            ),
+        );
     }
     if cert.steps.len() != cert.angles.len() {
-        ctx.invalid(0, format!("{} steps for {} angles", cert.steps.len(), cert.angles.len()));
+        ctx.invalid(
+            0,
+            format!(
+                "{} steps for {} angles",
+                cert.steps.len(),
+                cert.angles.len()
+            ),
+        );
     }
     let mut angles = Vec::with_capacity(cert.angles.len());
     for (i, a) in cert.angles.iter().enumerate() {
         match Rational::parse(&a.exact) {
             Ok(r) if r.abs() <= Rational::from_int(MAX_ANGLE) => angles.push(r),
-            Ok(_) => return Err(UnusableCertificate::Shape(format!("angles[{i}].exact = {} is outside ±{MAX_ANGLE} rad", a.exact))),
-            Err(e) => return Err(UnusableCertificate::Shape(format!("angles[{i}].exact: {e}"))),
+            Ok(_) => {
+                return Err(UnusableCertificate::Shape(format!(
+                    "angles[{i}].exact = {} is outside ±{MAX_ANGLE} rad",
+                    a.exact
+                )));
+            }
+            Err(e) => {
+                return Err(UnusableCertificate::Shape(format!(
+                    "angles[{i}].exact: {e}"
+                )));
+            }
         }
     }
     if cert.steps.is_empty() || angles.is_empty() {
@@ -191,14 +255,33 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
                     st.state_first.index, st.state_last.index
                 ));
             }
-        } else if let (Some((pf, pl, pfi, pli)), Some(a1), Some(a0)) = (prev.clone(), angles.get(i), angles.get(i - 1)) {
+        } else if let (Some((pf, pl, pfi, pli)), Some(a1), Some(a0)) =
+            (prev.clone(), angles.get(i), angles.get(i - 1))
+        {
             let delta = a1 - a0;
             match &st.shift {
                 Some(s) if Rational::parse(&s.exact).ok().as_ref() == Some(&delta) => {}
-                _ => ctx.invalid(step, format!("shift must be angles[{i}] − angles[{}] = {delta}", i - 1)),
+                _ => ctx.invalid(
+                    step,
+                    format!("shift must be angles[{i}] − angles[{}] = {delta}", i - 1),
+                ),
             }
-            let got_first = landing(&mut ctx, step, "first_lands", st.first_lands.as_ref(), &pf, &delta);
-            let got_last = landing(&mut ctx, step, "last_lands", st.last_lands.as_ref(), &pl, &delta);
+            let got_first = landing(
+                &mut ctx,
+                step,
+                "first_lands",
+                st.first_lands.as_ref(),
+                &pf,
+                &delta,
+            );
+            let got_last = landing(
+                &mut ctx,
+                step,
+                "last_lands",
+                st.last_lands.as_ref(),
+                &pl,
+                &delta,
+            );
             let mut margin = None;
             if let (Some((j1, e1, a1b, _)), Some((j2, e2, _, b2))) = (&got_first, &got_last) {
                 // Both ends in one step: the shifted run is either in order
@@ -206,8 +289,10 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
                 let mut wraps = false;
                 if j1 == j2 && pfi != pli {
                     let pos = |e: &QPoint| super::landing::position(e, a1b, k);
-                    let ordered = crate::geom::cmp_angle(&pos(&e1.hi), &pos(&e2.lo)) != std::cmp::Ordering::Greater;
-                    let reversed = crate::geom::cmp_angle(&pos(&e2.hi), &pos(&e1.lo)) == std::cmp::Ordering::Less;
+                    let ordered = crate::geom::cmp_angle(&pos(&e1.hi), &pos(&e2.lo))
+                        != std::cmp::Ordering::Greater;
+                    let reversed = crate::geom::cmp_angle(&pos(&e2.hi), &pos(&e1.lo))
+                        == std::cmp::Ordering::Less;
                     if reversed {
                         wraps = true;
                     } else if !ordered {
@@ -215,18 +300,32 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
                     }
                 }
                 let (o1, _) = cs.steps[*j1];
-                let (_, o2) = if wraps { (0, (o1 + nr - 1) % nr) } else { cs.steps[*j2] };
+                let (_, o2) = if wraps {
+                    (0, (o1 + nr - 1) % nr)
+                } else {
+                    cs.steps[*j2]
+                };
                 if o1 != st.state_first.index || o2 != st.state_last.index {
                     ctx.invalid(step, format!(
                         "the set lands in steps {j1}..{j2}, whose outcomes are rests {o1}..{o2}, but the certificate claims {}..{}",
                         st.state_first.index, st.state_last.index
                     ));
                 }
-                let room = Rational::min(&left_room(a1b, e1, k, REPORT_BITS), &right_room(b2, e2, k, REPORT_BITS));
+                let room = Rational::min(
+                    &left_room(a1b, e1, k, REPORT_BITS),
+                    &right_room(b2, e2, k, REPORT_BITS),
+                );
                 match &st.margin {
                     Some(m) => match Rational::parse(&m.exact) {
                         Ok(claimed) if claimed <= room => {}
-                        _ => ctx.invalid(step, format!("margin {} exceeds the certified room {} rad", m.exact, room.to_f64())),
+                        _ => ctx.invalid(
+                            step,
+                            format!(
+                                "margin {} exceeds the certified room {} rad",
+                                m.exact,
+                                room.to_f64()
+                            ),
+                        ),
                     },
                     None => ctx.invalid(step, "margin is missing".into()),
                 }
@@ -246,22 +345,48 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
     let mut final_rest = None;
     if let Some(last_step) = cert.steps.last() {
         if last_step.state_first.index != last_step.state_last.index {
-            ctx.invalid(cert.steps.len(), format!(
-                "the plan ends with rests {}..{} possible: it does not orient the part",
-                last_step.state_first.index, last_step.state_last.index
-            ));
+            ctx.invalid(
+                cert.steps.len(),
+                format!(
+                    "the plan ends with rests {}..{} possible: it does not orient the part",
+                    last_step.state_first.index, last_step.state_last.index
+                ),
+            );
         }
         if cert.outcome.rest != last_step.state_first {
-            ctx.invalid(cert.steps.len(), "outcome.rest differs from the last step's state".into());
+            ctx.invalid(
+                cert.steps.len(),
+                "outcome.rest differs from the last step's state".into(),
+            );
         }
-        if let (Some(rest), Some(beta)) = (ctx.rest(cert.steps.len(), "outcome.rest", &cert.outcome.rest), angles.last()) {
+        if let (Some(rest), Some(beta)) = (
+            ctx.rest(cert.steps.len(), "outcome.rest", &cert.outcome.rest),
+            angles.last(),
+        ) {
             final_orientations = orientations(beta, &rest, k);
             if cert.outcome.final_orientations.len() != final_orientations.len() {
-                ctx.invalid(0, format!("{} final orientations claimed, symmetry order {k} gives {}", cert.outcome.final_orientations.len(), final_orientations.len()));
+                ctx.invalid(
+                    0,
+                    format!(
+                        "{} final orientations claimed, symmetry order {k} gives {}",
+                        cert.outcome.final_orientations.len(),
+                        final_orientations.len()
+                    ),
+                );
             }
-            for (q, (enc, (lo, hi))) in cert.outcome.final_orientations.iter().zip(final_orientations.iter()).enumerate() {
+            for (q, (enc, (lo, hi))) in cert
+                .outcome
+                .final_orientations
+                .iter()
+                .zip(final_orientations.iter())
+                .enumerate()
+            {
                 let ok = match (Rational::parse(&enc.lo), Rational::parse(&enc.hi)) {
-                    (Ok(clo), Ok(chi)) => &clo <= lo && hi <= &chi && &chi - &clo <= Rational::pow2(MAX_ENCLOSURE_WIDTH_LOG2),
+                    (Ok(clo), Ok(chi)) => {
+                        &clo <= lo
+                            && hi <= &chi
+                            && &chi - &clo <= Rational::pow2(MAX_ENCLOSURE_WIDTH_LOG2)
+                    }
                     _ => false,
                 };
                 if !ok {
@@ -274,11 +399,24 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
             final_rest = Some(rest);
         }
     }
-    Ok(CheckReport { violations: ctx.violations, margins, final_orientations, final_rest, symmetry: k })
+    Ok(CheckReport {
+        violations: ctx.violations,
+        margins,
+        final_orientations,
+        final_rest,
+        symmetry: k,
+    })
 }
 
 /// Check one landing hint; returns the step, the enclosure and the step's ends.
-fn landing(ctx: &mut Ctx<'_>, step: usize, field: &str, hint: Option<&Landing>, from: &QPoint, delta: &Rational) -> Option<(usize, Enclosed, QPoint, QPoint)> {
+fn landing(
+    ctx: &mut Ctx<'_>,
+    step: usize,
+    field: &str,
+    hint: Option<&Landing>,
+    from: &QPoint,
+    delta: &Rational,
+) -> Option<(usize, Enclosed, QPoint, QPoint)> {
     let Some(h) = hint else {
         ctx.invalid(step, format!("{field} is missing"));
         return None;
@@ -286,14 +424,30 @@ fn landing(ctx: &mut Ctx<'_>, step: usize, field: &str, hint: Option<&Landing>, 
     let cs = ctx.cs;
     let n = cs.breaks.len();
     if h.step_index >= n {
-        ctx.invalid(step, format!("{field}.step_index = {} but there are {n} steps", h.step_index));
+        ctx.invalid(
+            step,
+            format!(
+                "{field}.step_index = {} but there are {n} steps",
+                h.step_index
+            ),
+        );
         return None;
     }
     let a = cs.breaks[h.step_index].clone();
     let b = cs.breaks[(h.step_index + 1) % n].clone();
     let matches = |s: &str, want: &QPoint| parse_dir(s).is_some_and(|d| same_direction(&d, want));
     if !matches(&h.from_break, &a) || !matches(&h.to_break, &b) {
-        ctx.invalid(step, format!("{field}: breaks ({}, {}) are not the ends of step {} ({}, {})", h.from_break, h.to_break, h.step_index, dir_text(&a), dir_text(&b)));
+        ctx.invalid(
+            step,
+            format!(
+                "{field}: breaks ({}, {}) are not the ends of step {} ({}, {})",
+                h.from_break,
+                h.to_break,
+                h.step_index,
+                dir_text(&a),
+                dir_text(&b)
+            ),
+        );
         return None;
     }
     if h.bits == 0 || h.bits > MAX_BITS {
@@ -304,15 +458,30 @@ fn landing(ctx: &mut Ctx<'_>, step: usize, field: &str, hint: Option<&Landing>, 
     match lands(&a, &b, &e, cs.symmetry) {
         Verdict::Inside => Some((h.step_index, e, a, b)),
         Verdict::Straddles => {
-            if delta.is_zero() && cs.at_breaks.iter().enumerate().any(|(j, _)| same_direction(&cs.breaks[j], from)) {
-                ctx.invalid(step, format!("{field}: the set sits exactly on a break of the transfer function"));
+            if delta.is_zero()
+                && cs
+                    .at_breaks
+                    .iter()
+                    .enumerate()
+                    .any(|(j, _)| same_direction(&cs.breaks[j], from))
+            {
+                ctx.invalid(
+                    step,
+                    format!("{field}: the set sits exactly on a break of the transfer function"),
+                );
             } else {
                 ctx.not_robust(step, format!("{field}: at {} bits the rotated direction is not separated from the ends of step {}", h.bits, h.step_index));
             }
             None
         }
         Verdict::Outside => {
-            ctx.invalid(step, format!("{field}: the rotated direction is not in step {}", h.step_index));
+            ctx.invalid(
+                step,
+                format!(
+                    "{field}: the rotated direction is not in step {}",
+                    h.step_index
+                ),
+            );
             None
         }
     }

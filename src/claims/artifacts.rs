@@ -41,7 +41,12 @@ fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Pl
             if let Ok(ng) = thin_ngon(n)
                 && let Ok(p) = thin_ngon_part(&ng, ThinCom::ArcCentreOverride)
             {
-                out.push((format!("fig6-thin-{n}-gon"), p, Action::Push, Planner::Goldberg));
+                out.push((
+                    format!("fig6-thin-{n}-gon"),
+                    p,
+                    Action::Push,
+                    Planner::Goldberg,
+                ));
             }
         }
     }
@@ -49,8 +54,18 @@ fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Pl
         for g in generate_parts(ctx.seed, 3) {
             let name = format!("generated-{}", g.index);
             if plan_claim {
-                out.push((name.clone(), g.part.clone(), Action::Push, Planner::ChenIerardi));
-                out.push((name.clone(), g.part.clone(), Action::Squeeze, Planner::Goldberg));
+                out.push((
+                    name.clone(),
+                    g.part.clone(),
+                    Action::Push,
+                    Planner::ChenIerardi,
+                ));
+                out.push((
+                    name.clone(),
+                    g.part.clone(),
+                    Action::Squeeze,
+                    Planner::Goldberg,
+                ));
             }
             out.push((name, g.part, Action::Push, Planner::Goldberg));
         }
@@ -59,7 +74,15 @@ fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Pl
 }
 
 fn certified(part: &Part, action: Action, planner: Planner) -> Option<Certificate> {
-    plan_and_certify(part, part_to_json(part), action, planner, &PlanOptions::default()).ok().map(|(_, c, _)| c.certificate)
+    plan_and_certify(
+        part,
+        part_to_json(part),
+        action,
+        planner,
+        &PlanOptions::default(),
+    )
+    .ok()
+    .map(|(_, c, _)| c.certificate)
 }
 
 fn pretty(v: &Value) -> String {
@@ -92,7 +115,11 @@ pub fn build_artifacts(results: &[(Claim, Evidence)], ctx: &ClaimContext) -> Art
         });
         let proof_path = format!("proofs/{}.json", claim.id);
         files.insert(proof_path.clone(), pretty(&proof));
-        let mut cert_cell = format!("[{0}](../{0}) ({1} plan certificates)", proof_path, certs.len());
+        let mut cert_cell = format!(
+            "[{0}](../{0}) ({1} plan certificates)",
+            proof_path,
+            certs.len()
+        );
         if let Evidence::Refuted { detail, instance } = ev {
             let json_path = format!("counterexamples/{}.json", claim.id);
             files.insert(json_path.clone(), pretty(&json!({"claim": claim.id, "paper": claim.paper, "section": claim.section, "instance": instance})));
@@ -103,7 +130,10 @@ pub fn build_artifacts(results: &[(Claim, Evidence)], ctx: &ClaimContext) -> Art
                     claim.id, claim.paper, claim.section, claim.statement, claim.test, claim.id, claim.id, detail
                 ),
             );
-            cert_cell.push_str(&format!("; [counterexample](../counterexamples/{}.md)", claim.id));
+            cert_cell.push_str(&format!(
+                "; [counterexample](../counterexamples/{}.md)",
+                claim.id
+            ));
         }
         table.push_str(&format!(
             "| `{}` | {} | {} | {} | {} | `{}` | {} |\n",
@@ -128,7 +158,10 @@ pub fn write_artifacts(root: &Path, files: &Artifacts) -> io::Result<()> {
         if d.is_dir() {
             for e in std::fs::read_dir(&d)? {
                 let p = e?.path();
-                let rel = format!("{dir}/{}", p.file_name().and_then(|n| n.to_str()).unwrap_or(""));
+                let rel = format!(
+                    "{dir}/{}",
+                    p.file_name().and_then(|n| n.to_str()).unwrap_or("")
+                );
                 if p.is_file() && !files.contains_key(&rel) && !rel.ends_with("README.md") {
                     std::fs::remove_file(&p)?;
                 }
@@ -149,6 +182,15 @@ pub fn write_artifacts(root: &Path, files: &Artifacts) -> io::Result<()> {
 pub fn proof_certificates(bundle: &Value) -> Vec<(String, Value)> {
     bundle["certificates"]
         .as_array()
-        .map(|a| a.iter().map(|c| (c["witness"].as_str().unwrap_or("?").to_string(), c["certificate"].clone())).collect())
+        .map(|a| {
+            a.iter()
+                .map(|c| {
+                    (
+                        c["witness"].as_str().unwrap_or("?").to_string(),
+                        c["certificate"].clone(),
+                    )
+                })
+                .collect()
+        })
         .unwrap_or_default()
 }

@@ -84,12 +84,22 @@ impl Dir {
     /// Sign of `cross(self, other)`: positive when `other` is counter-clockwise
     /// of `self` by less than π.
     pub fn cross_sign(&self, other: &Dir) -> Sign {
-        det2_sign((&self.x, self.ix), (&self.y, self.iy), (&other.x, other.ix), (&other.y, other.iy))
+        det2_sign(
+            (&self.x, self.ix),
+            (&self.y, self.iy),
+            (&other.x, other.ix),
+            (&other.y, other.iy),
+        )
     }
 
     /// Sign of `dot(self, other)`.
     pub fn dot_sign(&self, other: &Dir) -> Sign {
-        dot2_sign((&self.x, self.ix), (&self.y, self.iy), (&other.x, other.ix), (&other.y, other.iy))
+        dot2_sign(
+            (&self.x, self.ix),
+            (&self.y, self.iy),
+            (&other.x, other.ix),
+            (&other.y, other.iy),
+        )
     }
 
     /// Orientation of the pair (`CounterClockwise` when `other` is within
@@ -154,17 +164,32 @@ impl Dir {
 
     /// Rotation by π.
     pub fn opposite(&self) -> Dir {
-        Dir { x: -&self.x, y: -&self.y, ix: -self.ix, iy: -self.iy }
+        Dir {
+            x: -&self.x,
+            y: -&self.y,
+            ix: -self.ix,
+            iy: -self.iy,
+        }
     }
 
     /// Rotation by +π/2.
     pub fn perp(&self) -> Dir {
-        Dir { x: -&self.y, y: self.x.clone(), ix: -self.iy, iy: self.ix }
+        Dir {
+            x: -&self.y,
+            y: self.x.clone(),
+            ix: -self.iy,
+            iy: self.ix,
+        }
     }
 
     /// Rotation by −π/2.
     pub fn perp_cw(&self) -> Dir {
-        Dir { x: self.y.clone(), y: -&self.x, ix: self.iy, iy: -self.ix }
+        Dir {
+            x: self.y.clone(),
+            y: -&self.x,
+            ix: self.iy,
+            iy: -self.ix,
+        }
     }
 
     /// A canonical representative: the vector divided by its largest absolute
@@ -177,7 +202,11 @@ impl Dir {
     /// Approximate angle in `[0, 2π)` (for humans and plots only).
     pub fn angle_f64(&self) -> f64 {
         let a = self.y.to_f64().atan2(self.x.to_f64());
-        if a < 0.0 { a + std::f64::consts::TAU } else { a } // arch: f64-ok (display only, decides nothing)
+        if a < 0.0 {
+            a + std::f64::consts::TAU
+        } else {
+            a
+        } // arch: f64-ok (display only, decides nothing)
     }
 
     /// Exact text `"x,y"` of the normalized vector.
@@ -215,7 +244,13 @@ impl Ord for Dir {
 
 impl fmt::Debug for Dir {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Dir({}, {} ≈ {:.6} rad)", self.x, self.y, self.angle_f64())
+        write!(
+            f,
+            "Dir({}, {} ≈ {:.6} rad)",
+            self.x,
+            self.y,
+            self.angle_f64()
+        )
     }
 }
 
@@ -229,9 +264,27 @@ mod tests {
 
     #[test]
     fn angular_order_is_total_on_the_circle() {
-        let mut v = [d(1, -1), d(0, 1), d(-1, 0), d(1, 0), d(-1, -1), d(1, 1), d(0, -1), d(-1, 1)];
+        let mut v = [
+            d(1, -1),
+            d(0, 1),
+            d(-1, 0),
+            d(1, 0),
+            d(-1, -1),
+            d(1, 1),
+            d(0, -1),
+            d(-1, 1),
+        ];
         v.sort();
-        let want = [d(1, 0), d(1, 1), d(0, 1), d(-1, 1), d(-1, 0), d(-1, -1), d(0, -1), d(1, -1)];
+        let want = [
+            d(1, 0),
+            d(1, 1),
+            d(0, 1),
+            d(-1, 1),
+            d(-1, 0),
+            d(-1, -1),
+            d(0, -1),
+            d(1, -1),
+        ];
         for (a, b) in v.iter().zip(want.iter()) {
             assert!(a.same(b), "{a:?} vs {b:?}");
         }
@@ -249,7 +302,11 @@ mod tests {
         assert!(r.same(&d(0, 1)));
         let q = d(0, 1).div(&d(1, 1));
         assert!(q.same(&d(1, 1)));
-        assert!(d(3, 4).rotate(&d(3, 4).div(&d(5, -2))).same(&d(3, 4).rotate(&d(3, 4)).div(&d(5, -2))));
+        assert!(
+            d(3, 4)
+                .rotate(&d(3, 4).div(&d(5, -2)))
+                .same(&d(3, 4).rotate(&d(3, 4)).div(&d(5, -2)))
+        );
     }
 
     #[test]

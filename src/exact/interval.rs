@@ -22,7 +22,10 @@ pub struct Interval {
 impl Interval {
     /// The whole real line (used when an operation is undefined, e.g. ÷ by an
     /// interval containing zero).
-    pub const ENTIRE: Interval = Interval { lo: f64::NEG_INFINITY, hi: f64::INFINITY };
+    pub const ENTIRE: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
 
     /// `[x, x]`.
     pub fn point(x: f64) -> Self {
@@ -44,7 +47,10 @@ impl Interval {
         if lo.is_nan() || hi.is_nan() {
             return Interval::ENTIRE;
         }
-        Interval { lo: lo.next_down(), hi: hi.next_up() }
+        Interval {
+            lo: lo.next_down(),
+            hi: hi.next_up(),
+        }
     }
 
     /// The sign, when every point of the interval has the same one.
@@ -77,7 +83,10 @@ impl Interval {
 
     /// Convex hull of two intervals.
     pub fn hull(&self, other: &Interval) -> Interval {
-        Interval { lo: self.lo.min(other.lo), hi: self.hi.max(other.hi) }
+        Interval {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
+        }
     }
 
     /// Square, tighter than `self * self` when the interval straddles zero.
@@ -85,7 +94,10 @@ impl Interval {
         let a = self.lo * self.lo;
         let b = self.hi * self.hi;
         if self.contains_zero() {
-            Interval { lo: 0.0, hi: a.max(b).next_up() }
+            Interval {
+                lo: 0.0,
+                hi: a.max(b).next_up(),
+            }
         } else {
             Interval::out(a.min(b), a.max(b))
         }
@@ -96,8 +108,16 @@ impl Interval {
         if d.contains_zero() {
             return Interval::ENTIRE;
         }
-        let c = [self.lo / d.lo, self.lo / d.hi, self.hi / d.lo, self.hi / d.hi];
-        Interval::out(c.iter().cloned().fold(f64::INFINITY, f64::min), c.iter().cloned().fold(f64::NEG_INFINITY, f64::max))
+        let c = [
+            self.lo / d.lo,
+            self.lo / d.hi,
+            self.hi / d.lo,
+            self.hi / d.hi,
+        ];
+        Interval::out(
+            c.iter().cloned().fold(f64::INFINITY, f64::min),
+            c.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        )
     }
 
     /// Square root of the non-negative part; `None` if entirely negative.
@@ -105,8 +125,15 @@ impl Interval {
         if self.hi < 0.0 {
             return None;
         }
-        let lo = if self.lo <= 0.0 { 0.0 } else { self.lo.sqrt().next_down().max(0.0) };
-        Some(Interval { lo, hi: self.hi.sqrt().next_up() })
+        let lo = if self.lo <= 0.0 {
+            0.0
+        } else {
+            self.lo.sqrt().next_down().max(0.0)
+        };
+        Some(Interval {
+            lo,
+            hi: self.hi.sqrt().next_up(),
+        })
     }
 }
 
@@ -127,14 +154,22 @@ impl Sub for Interval {
 impl Neg for Interval {
     type Output = Interval;
     fn neg(self) -> Interval {
-        Interval { lo: -self.hi, hi: -self.lo }
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
     }
 }
 
 impl Mul for Interval {
     type Output = Interval;
     fn mul(self, r: Interval) -> Interval {
-        let c = [self.lo * r.lo, self.lo * r.hi, self.hi * r.lo, self.hi * r.hi];
+        let c = [
+            self.lo * r.lo,
+            self.lo * r.hi,
+            self.hi * r.lo,
+            self.hi * r.hi,
+        ];
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
         for v in c {
@@ -169,12 +204,18 @@ mod tests {
     #[test]
     fn sign_is_undecided_across_zero() {
         assert_eq!(Interval::new_unchecked(-1.0, 1.0).sign(), None);
-        assert_eq!(Interval::new_unchecked(1e-300, 1.0).sign(), Some(Sign::Positive));
+        assert_eq!(
+            Interval::new_unchecked(1e-300, 1.0).sign(),
+            Some(Sign::Positive)
+        );
         assert_eq!(Interval::point(0.0).sign(), Some(Sign::Zero));
     }
 
     #[test]
     fn division_by_interval_with_zero_is_entire() {
-        assert_eq!(Interval::point(1.0).div(&Interval::new_unchecked(-1.0, 1.0)), Interval::ENTIRE);
+        assert_eq!(
+            Interval::point(1.0).div(&Interval::new_unchecked(-1.0, 1.0)),
+            Interval::ENTIRE
+        );
     }
 }

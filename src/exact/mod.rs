@@ -18,7 +18,7 @@ pub use enclosure::RInterval;
 pub use interval::Interval;
 pub use poly::{Algebraic, Poly};
 pub use predicates::{
-    Orientation, Side, Sign, cmp_rational, det2_sign, dot2_sign, exact_fallbacks, filtered_calls, filtered_sign,
-    reset_filter_counters,
+    Orientation, Side, Sign, cmp_rational, det2_sign, dot2_sign, exact_fallbacks, filtered_calls,
+    filtered_sign, reset_filter_counters,
 };
 pub use rational::{ParseRationalError, Rational};

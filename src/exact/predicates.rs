@@ -107,12 +107,22 @@ pub fn filtered_sign(filter: Interval, exact: impl FnOnce() -> Rational) -> Sign
 }
 
 /// Sign of the 2×2 determinant `a·d − b·c`, filtered.
-pub fn det2_sign(a: (&Rational, Interval), b: (&Rational, Interval), c: (&Rational, Interval), d: (&Rational, Interval)) -> Sign {
+pub fn det2_sign(
+    a: (&Rational, Interval),
+    b: (&Rational, Interval),
+    c: (&Rational, Interval),
+    d: (&Rational, Interval),
+) -> Sign {
     filtered_sign(a.1 * d.1 - b.1 * c.1, || a.0 * d.0 - b.0 * c.0)
 }
 
 /// Sign of the dot-product-like sum `a·c + b·d`, filtered.
-pub fn dot2_sign(a: (&Rational, Interval), b: (&Rational, Interval), c: (&Rational, Interval), d: (&Rational, Interval)) -> Sign {
+pub fn dot2_sign(
+    a: (&Rational, Interval),
+    b: (&Rational, Interval),
+    c: (&Rational, Interval),
+    d: (&Rational, Interval),
+) -> Sign {
     filtered_sign(a.1 * c.1 + b.1 * d.1, || a.0 * c.0 + b.0 * d.0)
 }
 

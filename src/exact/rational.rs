@@ -52,7 +52,10 @@ impl Rational {
         if q == 0 {
             return None;
         }
-        Some(Rational(RBig::from_parts_signed(IBig::from(p), IBig::from(q))))
+        Some(Rational(RBig::from_parts_signed(
+            IBig::from(p),
+            IBig::from(q),
+        )))
     }
 
     /// The exact binary value of a finite f64; `None` for NaN or ±∞.
@@ -131,7 +134,8 @@ impl Rational {
 
     /// Nearest f64 (ties to even). For humans and for the fast path only.
     pub fn to_f64(&self) -> f64 {
-        match self.0.to_f64() { // arch: f64-ok (matches on exactness of the conversion, not on a value)
+        match self.0.to_f64() {
+            // arch: f64-ok (matches on exactness of the conversion, not on a value)
             Approximation::Exact(v) => v,
             Approximation::Inexact(v, _) => v,
         }
@@ -139,7 +143,8 @@ impl Rational {
 
     /// `Some(v)` when the value is exactly the f64 `v`.
     pub fn to_f64_exact(&self) -> Option<f64> {
-        match self.0.to_f64() { // arch: f64-ok (matches on exactness of the conversion, not on a value)
+        match self.0.to_f64() {
+            // arch: f64-ok (matches on exactness of the conversion, not on a value)
             Approximation::Exact(v) => Some(v),
             Approximation::Inexact(..) => None,
         }
@@ -147,7 +152,8 @@ impl Rational {
 
     /// A rigorous f64 enclosure of the value.
     pub fn enclosure(&self) -> Interval {
-        match self.0.to_f64() { // arch: f64-ok (builds the enclosure from the rounding outcome)
+        match self.0.to_f64() {
+            // arch: f64-ok (builds the enclosure from the rounding outcome)
             Approximation::Exact(v) => Interval::point(v),
             Approximation::Inexact(v, _) => {
                 // Round-to-nearest: the true value is within one ulp of `v`.
@@ -259,7 +265,9 @@ fn parse_decimal(t: &str, whole: &str) -> Result<Rational, ParseRationalError> {
     if int_part.is_empty() && frac_part.is_empty() {
         return Err(bad());
     }
-    if !int_part.bytes().all(|b| b.is_ascii_digit()) || !frac_part.bytes().all(|b| b.is_ascii_digit()) {
+    if !int_part.bytes().all(|b| b.is_ascii_digit())
+        || !frac_part.bytes().all(|b| b.is_ascii_digit())
+    {
         return Err(bad());
     }
     if exp.unsigned_abs() > 100_000 || frac_part.len() > 100_000 {
@@ -342,7 +350,10 @@ impl Div<&Rational> for &Rational {
     type Output = Rational;
     /// Panics on division by zero; callers check [`Rational::is_zero`] first.
     fn div(self, rhs: &Rational) -> Rational {
-        assert!(!rhs.is_zero(), "Rational division by zero (caller must check)");
+        assert!(
+            !rhs.is_zero(),
+            "Rational division by zero (caller must check)"
+        );
         Rational(&self.0 / &rhs.0)
     }
 }
@@ -399,9 +410,18 @@ mod tests {
 
     #[test]
     fn parses_decimal_fraction_and_exponent_exactly() {
-        assert_eq!(Rational::parse("0.1").unwrap(), Rational::from_frac(1, 10).unwrap());
-        assert_eq!(Rational::parse("-3/7").unwrap(), Rational::from_frac(-3, 7).unwrap());
-        assert_eq!(Rational::parse("2.5e-3").unwrap(), Rational::from_frac(1, 400).unwrap());
+        assert_eq!(
+            Rational::parse("0.1").unwrap(),
+            Rational::from_frac(1, 10).unwrap()
+        );
+        assert_eq!(
+            Rational::parse("-3/7").unwrap(),
+            Rational::from_frac(-3, 7).unwrap()
+        );
+        assert_eq!(
+            Rational::parse("2.5e-3").unwrap(),
+            Rational::from_frac(1, 400).unwrap()
+        );
         assert_eq!(Rational::parse("1.5/0.5").unwrap(), Rational::from_int(3));
         assert!(Rational::parse("1/0").is_err());
         assert!(Rational::parse("abc").is_err());

@@ -12,7 +12,9 @@ use super::scalar::Scalar;
 pub fn convex_hull<T: Scalar>(points: &[Point<T>]) -> Vec<Point<T>> {
     let mut pts: Vec<Point<T>> = points.to_vec();
     pts.sort_by(|a, b| {
-        a.x.partial_cmp(&b.x).unwrap_or(std::cmp::Ordering::Equal).then(a.y.partial_cmp(&b.y).unwrap_or(std::cmp::Ordering::Equal))
+        a.x.partial_cmp(&b.x)
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a.y.partial_cmp(&b.y).unwrap_or(std::cmp::Ordering::Equal))
     });
     pts.dedup_by(|a, b| a.x == b.x && a.y == b.y);
     if pts.len() < 3 {
@@ -20,14 +22,20 @@ pub fn convex_hull<T: Scalar>(points: &[Point<T>]) -> Vec<Point<T>> {
     }
     let mut lower: Vec<Point<T>> = Vec::with_capacity(pts.len());
     for p in &pts {
-        while lower.len() >= 2 && T::orient2d(&lower[lower.len() - 2], &lower[lower.len() - 1], p) != Orientation::CounterClockwise {
+        while lower.len() >= 2
+            && T::orient2d(&lower[lower.len() - 2], &lower[lower.len() - 1], p)
+                != Orientation::CounterClockwise
+        {
             lower.pop();
         }
         lower.push(p.clone());
     }
     let mut upper: Vec<Point<T>> = Vec::with_capacity(pts.len());
     for p in pts.iter().rev() {
-        while upper.len() >= 2 && T::orient2d(&upper[upper.len() - 2], &upper[upper.len() - 1], p) != Orientation::CounterClockwise {
+        while upper.len() >= 2
+            && T::orient2d(&upper[upper.len() - 2], &upper[upper.len() - 1], p)
+                != Orientation::CounterClockwise
+        {
             upper.pop();
         }
         upper.push(p.clone());
@@ -46,7 +54,16 @@ mod tests {
     #[test]
     fn hull_drops_interior_collinear_and_repeated_points() {
         let p = |x, y| QPoint::from_ints(x, y);
-        let pts = vec![p(0, 0), p(2, 0), p(4, 0), p(4, 4), p(0, 4), p(2, 2), p(0, 4), p(0, 2)];
+        let pts = vec![
+            p(0, 0),
+            p(2, 0),
+            p(4, 0),
+            p(4, 4),
+            p(0, 4),
+            p(2, 2),
+            p(0, 4),
+            p(0, 2),
+        ];
         let h = convex_hull(&pts);
         assert_eq!(h, vec![p(0, 0), p(4, 0), p(4, 4), p(0, 4)]);
     }
@@ -62,7 +79,10 @@ mod tests {
     fn exact_hull_sees_what_f64_would_misjudge() {
         // Three nearly collinear points: the middle one is above the chord by 2^-60.
         let a = QPoint::from_ints(0, 0);
-        let b = crate::geom::Point::new(crate::exact::Rational::from_int(1), crate::exact::Rational::pow2(-60) + crate::exact::Rational::from_int(1));
+        let b = crate::geom::Point::new(
+            crate::exact::Rational::from_int(1),
+            crate::exact::Rational::pow2(-60) + crate::exact::Rational::from_int(1),
+        );
         let c = QPoint::from_ints(2, 2);
         let d = QPoint::from_ints(1, -1);
         let h = convex_hull(&[a, b.clone(), c, d]);

@@ -71,7 +71,12 @@ mod tests {
     use crate::geom::QPoint;
 
     fn sq(x0: i64, y0: i64, s: i64) -> Vec<QPoint> {
-        vec![QPoint::from_ints(x0, y0), QPoint::from_ints(x0 + s, y0), QPoint::from_ints(x0 + s, y0 + s), QPoint::from_ints(x0, y0 + s)]
+        vec![
+            QPoint::from_ints(x0, y0),
+            QPoint::from_ints(x0 + s, y0),
+            QPoint::from_ints(x0 + s, y0 + s),
+            QPoint::from_ints(x0, y0 + s),
+        ]
     }
 
     #[test]
@@ -80,7 +85,10 @@ mod tests {
         // centroid = (16·(2,2) − 1·(2.5,2.5)) / 15 = (59/30, 59/30).
         let mut hole = sq(2, 2, 1);
         hole.reverse();
-        let r = Region { outline: sq(0, 0, 4), holes: vec![hole] };
+        let r = Region {
+            outline: sq(0, 0, 4),
+            holes: vec![hole],
+        };
         let (a, c) = area_centroid(&r).unwrap();
         assert_eq!(a, Rational::from_int(15));
         assert_eq!(c.x, Rational::from_frac(59, 30).unwrap());
@@ -91,7 +99,10 @@ mod tests {
     fn orientation_of_rings_does_not_matter() {
         let mut cw = sq(0, 0, 2);
         cw.reverse();
-        let r = Region { outline: cw, holes: vec![] };
+        let r = Region {
+            outline: cw,
+            holes: vec![],
+        };
         let (a, c) = area_centroid(&r).unwrap();
         assert_eq!(a, Rational::from_int(4));
         assert_eq!(c, QPoint::from_ints(1, 1));

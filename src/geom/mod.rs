@@ -22,6 +22,7 @@ mod validate;
 pub use clip::{HalfPlane, clip_region, clip_ring};
 pub use part::{Part, PartError};
 pub use validate::{
-    ApproxPoint, Contact, EdgeRef, MAX_COORD_BITS, MAX_REPORTED_ISSUES, MAX_VERTICES, RegionIssue, RegionNote, Ring,
-    RingLocation, Validated, format_issues, point_in_ring, segment_contact, validate_region, validate_region_with_notes,
+    ApproxPoint, Contact, EdgeRef, MAX_COORD_BITS, MAX_REPORTED_ISSUES, MAX_VERTICES, RegionIssue,
+    RegionNote, Ring, RingLocation, Validated, format_issues, point_in_ring, segment_contact,
+    validate_region, validate_region_with_notes,
 };

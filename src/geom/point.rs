@@ -36,12 +36,18 @@ impl<T: Scalar> Point<T> {
 
     /// `self · s`.
     pub fn scale(&self, s: &T) -> Self {
-        Point { x: self.x.clone() * s.clone(), y: self.y.clone() * s.clone() }
+        Point {
+            x: self.x.clone() * s.clone(),
+            y: self.y.clone() * s.clone(),
+        }
     }
 
     /// Rotation by +π/2.
     pub fn perp(&self) -> Self {
-        Point { x: -self.y.clone(), y: self.x.clone() }
+        Point {
+            x: -self.y.clone(),
+            y: self.x.clone(),
+        }
     }
 
     /// Squared length.
@@ -51,19 +57,28 @@ impl<T: Scalar> Point<T> {
 
     /// f64 copy.
     pub fn approx(&self) -> Point<f64> {
-        Point { x: self.x.approx(), y: self.y.approx() }
+        Point {
+            x: self.x.approx(),
+            y: self.y.approx(),
+        }
     }
 }
 
 impl QPoint {
     /// Exact point from f64 coordinates (their binary values); `None` for NaN/∞.
     pub fn from_f64(x: f64, y: f64) -> Option<QPoint> {
-        Some(Point { x: Rational::from_f64(x)?, y: Rational::from_f64(y)? })
+        Some(Point {
+            x: Rational::from_f64(x)?,
+            y: Rational::from_f64(y)?,
+        })
     }
 
     /// From small integers.
     pub fn from_ints(x: i64, y: i64) -> QPoint {
-        Point { x: Rational::from_int(x), y: Rational::from_int(y) }
+        Point {
+            x: Rational::from_int(x),
+            y: Rational::from_int(y),
+        }
     }
 
     /// The direction of this vector; `None` for the zero vector.
@@ -80,13 +95,19 @@ impl QPoint {
 impl<T: Scalar> Add for &Point<T> {
     type Output = Point<T>;
     fn add(self, r: &Point<T>) -> Point<T> {
-        Point { x: self.x.clone() + r.x.clone(), y: self.y.clone() + r.y.clone() }
+        Point {
+            x: self.x.clone() + r.x.clone(),
+            y: self.y.clone() + r.y.clone(),
+        }
     }
 }
 
 impl<T: Scalar> Sub for &Point<T> {
     type Output = Point<T>;
     fn sub(self, r: &Point<T>) -> Point<T> {
-        Point { x: self.x.clone() - r.x.clone(), y: self.y.clone() - r.y.clone() }
+        Point {
+            x: self.x.clone() - r.x.clone(),
+            y: self.y.clone() - r.y.clone(),
+        }
     }
 }

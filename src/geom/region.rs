@@ -22,14 +22,21 @@ pub type QRegion = Region<Rational>;
 impl<T: Scalar> Region<T> {
     /// Region without holes.
     pub fn simple(outline: Vec<Point<T>>) -> Self {
-        Region { outline, holes: vec![] }
+        Region {
+            outline,
+            holes: vec![],
+        }
     }
 
     /// f64 copy.
     pub fn approx(&self) -> Region<f64> {
         Region {
             outline: self.outline.iter().map(|p| p.approx()).collect(),
-            holes: self.holes.iter().map(|h| h.iter().map(|p| p.approx()).collect()).collect(),
+            holes: self
+                .holes
+                .iter()
+                .map(|h| h.iter().map(|p| p.approx()).collect())
+                .collect(),
         }
     }
 

@@ -106,11 +106,21 @@ impl Scalar for Rational {
         cross_sign(u, v)
     }
     fn dot_sign(u: &Point<Rational>, v: &Point<Rational>) -> Sign {
-        dot2_sign((&u.x, u.x.enclosure()), (&u.y, u.y.enclosure()), (&v.x, v.x.enclosure()), (&v.y, v.y.enclosure()))
+        dot2_sign(
+            (&u.x, u.x.enclosure()),
+            (&u.y, u.y.enclosure()),
+            (&v.x, v.x.enclosure()),
+            (&v.y, v.y.enclosure()),
+        )
     }
 }
 
 /// Sign of `cross(u, v)` for exact vectors, filtered.
 pub fn cross_sign(u: &Point<Rational>, v: &Point<Rational>) -> Sign {
-    det2_sign((&u.x, u.x.enclosure()), (&u.y, u.y.enclosure()), (&v.x, v.x.enclosure()), (&v.y, v.y.enclosure()))
+    det2_sign(
+        (&u.x, u.x.enclosure()),
+        (&u.y, u.y.enclosure()),
+        (&v.x, v.x.enclosure()),
+        (&v.y, v.y.enclosure()),
+    )
 }

@@ -80,20 +80,32 @@ pub fn critical_points<T: Scalar>(poly: &SupportPolygon<T>) -> Vec<Critical<T>> 
         let d_prev = &v[i] - &v[prev];
         let d_here = &v[next] - &v[i];
         // Vertex i: strict local maximum at the direction of v[i]?
-        if T::dot_sign(&d_prev, &v[i]) == Sign::Positive && T::dot_sign(&d_here, &v[i]) == Sign::Negative {
-            out.push(Critical { dir: v[i].clone(), kind: CriticalKind::Unstable, feature: Feature::Vertex(i) });
+        if T::dot_sign(&d_prev, &v[i]) == Sign::Positive
+            && T::dot_sign(&d_here, &v[i]) == Sign::Negative
+        {
+            out.push(Critical {
+                dir: v[i].clone(),
+                kind: CriticalKind::Unstable,
+                feature: Feature::Vertex(i),
+            });
         }
         // Edge i.
         let left = T::dot_sign(&d_here, &v[i]);
         let right = T::dot_sign(&d_here, &v[next]);
         let kind = match (left, right) {
             (Sign::Negative, Sign::Positive) => Some(CriticalKind::Stable),
-            (Sign::Zero, Sign::Positive) => Some(CriticalKind::SemiStable(Approach::FromCounterClockwise)),
+            (Sign::Zero, Sign::Positive) => {
+                Some(CriticalKind::SemiStable(Approach::FromCounterClockwise))
+            }
             (Sign::Negative, Sign::Zero) => Some(CriticalKind::SemiStable(Approach::FromClockwise)),
             _ => None,
         };
         if let Some(kind) = kind {
-            out.push(Critical { dir: poly.edge_normal(i), kind, feature: Feature::Edge(i) });
+            out.push(Critical {
+                dir: poly.edge_normal(i),
+                kind,
+                feature: Feature::Edge(i),
+            });
         }
     }
     out
@@ -105,15 +117,26 @@ mod tests {
     use crate::geom::QPoint;
 
     fn poly(pts: &[(i64, i64)], c: (i64, i64)) -> SupportPolygon<crate::exact::Rational> {
-        SupportPolygon { vertices: pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect(), center: QPoint::from_ints(c.0, c.1) }
+        SupportPolygon {
+            vertices: pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect(),
+            center: QPoint::from_ints(c.0, c.1),
+        }
     }
 
     #[test]
     fn rectangle_has_four_stable_and_four_unstable() {
         let p = poly(&[(-2, -1), (2, -1), (2, 1), (-2, 1)], (0, 0));
         let cr = critical_points(&p);
-        assert_eq!(cr.iter().filter(|c| c.kind == CriticalKind::Stable).count(), 4);
-        assert_eq!(cr.iter().filter(|c| c.kind == CriticalKind::Unstable).count(), 4);
+        assert_eq!(
+            cr.iter().filter(|c| c.kind == CriticalKind::Stable).count(),
+            4
+        );
+        assert_eq!(
+            cr.iter()
+                .filter(|c| c.kind == CriticalKind::Unstable)
+                .count(),
+            4
+        );
     }
 
     #[test]
@@ -122,9 +145,13 @@ mod tests {
         // bottom edge is the vertex (0,0) exactly.
         let p = poly(&[(0, 0), (4, 0), (0, 4)], (0, 1));
         let cr = critical_points(&p);
-        let semi: Vec<_> = cr.iter().filter(|c| matches!(c.kind, CriticalKind::SemiStable(_))).collect();
+        let semi: Vec<_> = cr
+            .iter()
+            .filter(|c| matches!(c.kind, CriticalKind::SemiStable(_)))
+            .collect();
         assert_eq!(semi.len(), 1, "{cr:?}");
-        assert!(semi.iter().any(|c| c.feature == Feature::Edge(0) && c.kind == CriticalKind::SemiStable(Approach::FromCounterClockwise)));
+        assert!(semi.iter().any(|c| c.feature == Feature::Edge(0)
+            && c.kind == CriticalKind::SemiStable(Approach::FromCounterClockwise)));
         // the vertex (0,0) is then not a strict maximum
         assert!(!cr.iter().any(|c| c.feature == Feature::Vertex(0)));
     }
@@ -133,13 +160,29 @@ mod tests {
     fn right_triangle_alternates_three_stable_three_unstable() {
         // (0,0),(10,0),(0,1) with its centroid (10/3, 1/3): every foot inside.
         let p = SupportPolygon {
-            vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(10, 0), QPoint::from_ints(0, 1)],
-            center: QPoint::new(crate::exact::Rational::from_frac(10, 3).unwrap(), crate::exact::Rational::from_frac(1, 3).unwrap()),
+            vertices: vec![
+                QPoint::from_ints(0, 0),
+                QPoint::from_ints(10, 0),
+                QPoint::from_ints(0, 1),
+            ],
+            center: QPoint::new(
+                crate::exact::Rational::from_frac(10, 3).unwrap(),
+                crate::exact::Rational::from_frac(1, 3).unwrap(),
+            ),
         };
         let cr = critical_points(&p);
         let kinds: Vec<_> = cr.iter().map(|c| c.kind).collect();
-        assert_eq!(kinds.iter().filter(|k| **k == CriticalKind::Stable).count(), 3);
-        assert_eq!(kinds.iter().filter(|k| **k == CriticalKind::Unstable).count(), 3);
+        assert_eq!(
+            kinds.iter().filter(|k| **k == CriticalKind::Stable).count(),
+            3
+        );
+        assert_eq!(
+            kinds
+                .iter()
+                .filter(|k| **k == CriticalKind::Unstable)
+                .count(),
+            3
+        );
         for w in kinds.windows(2) {
             assert_ne!(w[0], w[1], "stable and unstable alternate: {kinds:?}");
         }
@@ -151,12 +194,28 @@ mod tests {
         // (10,0)→(9,1), d = (−1,1) and ⟨d, h − c⟩ = −4 and −2: the foot lies
         // outside, so that edge is not an equilibrium; the other two are.
         let p = SupportPolygon {
-            vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(10, 0), QPoint::from_ints(9, 1)],
-            center: QPoint::new(crate::exact::Rational::from_frac(19, 3).unwrap(), crate::exact::Rational::from_frac(1, 3).unwrap()),
+            vertices: vec![
+                QPoint::from_ints(0, 0),
+                QPoint::from_ints(10, 0),
+                QPoint::from_ints(9, 1),
+            ],
+            center: QPoint::new(
+                crate::exact::Rational::from_frac(19, 3).unwrap(),
+                crate::exact::Rational::from_frac(1, 3).unwrap(),
+            ),
         };
         let cr = critical_points(&p);
-        let stable: Vec<_> = cr.iter().filter(|c| c.kind == CriticalKind::Stable).map(|c| c.feature).collect();
+        let stable: Vec<_> = cr
+            .iter()
+            .filter(|c| c.kind == CriticalKind::Stable)
+            .map(|c| c.feature)
+            .collect();
         assert_eq!(stable, vec![Feature::Edge(0), Feature::Edge(2)]);
-        assert_eq!(cr.iter().filter(|c| c.kind == CriticalKind::Unstable).count(), 2);
+        assert_eq!(
+            cr.iter()
+                .filter(|c| c.kind == CriticalKind::Unstable)
+                .count(),
+            2
+        );
     }
 }

@@ -8,6 +8,9 @@ mod support_polygon;
 mod transfer;
 
 pub use critical_points::{Approach, Critical, CriticalKind, Feature, critical_points};
-pub use step_function::{BreakKind, Degeneracy, Location, Outcome, RestKind, StepFunction, StepFunctionError, arc_contains};
+pub use step_function::{
+    BreakKind, Degeneracy, Location, Outcome, RestKind, StepFunction, StepFunctionError,
+    arc_contains,
+};
 pub use support_polygon::SupportPolygon;
-pub use transfer::{Action, TransferFunction, ParseActionError};
+pub use transfer::{Action, ParseActionError, TransferFunction};

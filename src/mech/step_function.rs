@@ -91,7 +91,9 @@ pub enum StepFunctionError {
     Degenerate(usize),
     /// The classified critical points are not consistent (only possible for
     /// the f64 path on nearly degenerate input).
-    #[error("critical points are inconsistent near critical point {0} (floating-point classification of a nearly degenerate part; use the exact path)")]
+    #[error(
+        "critical points are inconsistent near critical point {0} (floating-point classification of a nearly degenerate part; use the exact path)"
+    )]
     Inconsistent(usize),
 }
 
@@ -142,28 +144,43 @@ impl<T: Scalar> StepFunction<T> {
     /// As [`StepFunction::from_radius`], with the symmetry order given (the
     /// f64 path takes it from the exact part, since rounding breaks exact
     /// symmetry tests); `None` computes it.
-    pub fn from_radius_with_symmetry(poly: &SupportPolygon<T>, symmetry: Option<u32>) -> Result<StepFunction<T>, StepFunctionError> {
+    pub fn from_radius_with_symmetry(
+        poly: &SupportPolygon<T>,
+        symmetry: Option<u32>,
+    ) -> Result<StepFunction<T>, StepFunctionError> {
         if poly.vertices.len() < 3 {
             return Err(StepFunctionError::Degenerate(poly.vertices.len()));
         }
         let k = symmetry.unwrap_or_else(|| poly.symmetry_order());
-        let mut cr: Vec<(Point<T>, CriticalKind)> =
-            critical_points(poly).into_iter().map(|c| (canonical_mod(&c.dir, k), c.kind)).collect();
+        let mut cr: Vec<(Point<T>, CriticalKind)> = critical_points(poly)
+            .into_iter()
+            .map(|c| (canonical_mod(&c.dir, k), c.kind))
+            .collect();
         sort_dedup(&mut cr);
         let m = cr.len();
         // Flow on elementary arc i (from cr[i] to cr[i+1]): clockwise (toward
         // cr[i]) or counter-clockwise (toward cr[i+1]), fixed by cr[i]'s kind.
         let flows_ccw = |i: usize| -> bool {
-            matches!(cr[i].1, CriticalKind::Unstable | CriticalKind::SemiStable(Approach::FromClockwise))
+            matches!(
+                cr[i].1,
+                CriticalKind::Unstable | CriticalKind::SemiStable(Approach::FromClockwise)
+            )
         };
         // Consistency: a flow must arrive at a stable point or at a semi-stable
         // point that accepts it from that side.
         for i in 0..m {
             let j = (i + 1) % m;
             let ok = if flows_ccw(i) {
-                matches!(cr[j].1, CriticalKind::Stable | CriticalKind::SemiStable(Approach::FromClockwise))
+                matches!(
+                    cr[j].1,
+                    CriticalKind::Stable | CriticalKind::SemiStable(Approach::FromClockwise)
+                )
             } else {
-                matches!(cr[j].1, CriticalKind::Unstable | CriticalKind::SemiStable(Approach::FromCounterClockwise))
+                matches!(
+                    cr[j].1,
+                    CriticalKind::Unstable
+                        | CriticalKind::SemiStable(Approach::FromCounterClockwise)
+                )
             };
             if !ok {
                 return Err(StepFunctionError::Inconsistent(i));
@@ -197,14 +214,20 @@ impl<T: Scalar> StepFunction<T> {
                 while matches!(cr[j].1, CriticalKind::SemiStable(_)) {
                     j = (j + 1) % m;
                 }
-                Outcome { first: rest_of[start], last: rest_of[j] }
+                Outcome {
+                    first: rest_of[start],
+                    last: rest_of[j],
+                }
             } else {
                 let start = i;
                 let mut j = start;
                 while matches!(cr[j].1, CriticalKind::SemiStable(_)) {
                     j = (j + m - 1) % m;
                 }
-                Outcome { first: rest_of[j], last: rest_of[start] }
+                Outcome {
+                    first: rest_of[j],
+                    last: rest_of[start],
+                }
             }
         };
         let is_break = |i: usize| !matches!(cr[i].1, CriticalKind::Stable);
@@ -223,7 +246,10 @@ impl<T: Scalar> StepFunction<T> {
             let last_arc = (next + m - 1) % m;
             let o1 = arc_outcome(first_arc);
             let o2 = arc_outcome(last_arc);
-            steps.push(Outcome { first: o1.first, last: o2.last });
+            steps.push(Outcome {
+                first: o1.first,
+                last: o2.last,
+            });
             match cr[i].1 {
                 CriticalKind::Unstable => {
                     break_kinds.push(BreakKind::Unstable);
@@ -242,7 +268,16 @@ impl<T: Scalar> StepFunction<T> {
                 CriticalKind::Stable => unreachable!("stable points are not breaks"),
             }
         }
-        Ok(StepFunction { symmetry: k, rests, rest_kinds, breaks, break_kinds, steps, at_breaks, degeneracies })
+        Ok(StepFunction {
+            symmetry: k,
+            rests,
+            rest_kinds,
+            breaks,
+            break_kinds,
+            steps,
+            at_breaks,
+            degeneracies,
+        })
     }
 
     /// Number of steps (= number of breaks).
@@ -259,7 +294,9 @@ impl<T: Scalar> StepFunction<T> {
     pub fn locate(&self, dir: &Point<T>) -> Location {
         let d = canonical_mod(dir, self.symmetry);
         // first break with angle > d
-        let idx = self.breaks.partition_point(|b| cmp_angle(b, &d) != Ordering::Greater);
+        let idx = self
+            .breaks
+            .partition_point(|b| cmp_angle(b, &d) != Ordering::Greater);
         if idx > 0 && same_direction(&self.breaks[idx - 1], &d) {
             return Location::AtBreak(idx - 1);
         }
@@ -283,7 +320,8 @@ impl<T: Scalar> StepFunction<T> {
         (0..n).all(|j| {
             let (a, b) = (&self.breaks[j], &self.breaks[(j + 1) % n]);
             let o = self.steps[j];
-            let inside = |p: &Point<T>| arc_contains(a, b, p, self.symmetry) || same_direction(a, p);
+            let inside =
+                |p: &Point<T>| arc_contains(a, b, p, self.symmetry) || same_direction(a, p);
             inside(&self.rests[o.first]) && inside(&self.rests[o.last])
         })
     }
@@ -293,7 +331,10 @@ impl<T: Scalar> StepFunction<T> {
     /// diameter function). Consecutive push steps with the same single image merge;
     /// a push rest lying exactly on an unstable squeeze equilibrium maps to the
     /// rests on both sides (recorded as a [`Degeneracy`]).
-    pub fn compose_push_squeeze(p: &StepFunction<T>, body: &SupportPolygon<T>) -> Result<StepFunction<T>, StepFunctionError> {
+    pub fn compose_push_squeeze(
+        p: &StepFunction<T>,
+        body: &SupportPolygon<T>,
+    ) -> Result<StepFunction<T>, StepFunctionError> {
         // The squeeze function on the full circle (no symmetry reduction): a
         // run of squeeze outcomes (through semi-stable points) can cross the
         // squeeze period, so reduced representatives would need lifting; on
@@ -309,7 +350,10 @@ impl<T: Scalar> StepFunction<T> {
                 Location::InStep(j) => vec![(j, s.steps[j])],
                 Location::AtBreak(j) => match s.at_breaks[j] {
                     Some(o) => vec![(j, o)],
-                    None => vec![((j + ns - 1) % ns, s.steps[(j + ns - 1) % ns]), (j, s.steps[j])],
+                    None => vec![
+                        ((j + ns - 1) % ns, s.steps[(j + ns - 1) % ns]),
+                        (j, s.steps[j]),
+                    ],
                 },
             };
             let mut out = Vec::new();
@@ -327,7 +371,11 @@ impl<T: Scalar> StepFunction<T> {
             out
         };
         let push_rest_images: Vec<Vec<Point<T>>> = p.rests.iter().map(&images_of).collect();
-        let mut all: Vec<(Point<T>, ())> = push_rest_images.iter().flatten().map(|q| (canonical_mod(q, k), ())).collect();
+        let mut all: Vec<(Point<T>, ())> = push_rest_images
+            .iter()
+            .flatten()
+            .map(|q| (canonical_mod(q, k), ()))
+            .collect();
         sort_dedup(&mut all);
         let rests: Vec<Point<T>> = all.into_iter().map(|x| x.0).collect();
         let index_of = |q: &Point<T>| -> usize {
@@ -335,14 +383,20 @@ impl<T: Scalar> StepFunction<T> {
             rests.partition_point(|r| cmp_angle(r, &c) == Ordering::Less)
         };
         let image_of = |o: &Outcome| -> Outcome {
-            let first = push_rest_images[o.first].first().map(&index_of).unwrap_or(0);
+            let first = push_rest_images[o.first]
+                .first()
+                .map(&index_of)
+                .unwrap_or(0);
             let last = push_rest_images[o.last].last().map(&index_of).unwrap_or(0);
             Outcome { first, last }
         };
         let n = p.breaks.len();
         let step_images: Vec<Outcome> = p.steps.iter().map(&image_of).collect();
         for (j, o) in p.steps.iter().enumerate() {
-            let touches = |r: usize| push_rest_images[r].len() > 1 && matches!(s.locate(&p.rests[r]), Location::AtBreak(b) if s.at_breaks[b].is_none());
+            let touches = |r: usize| {
+                push_rest_images[r].len() > 1
+                    && matches!(s.locate(&p.rests[r]), Location::AtBreak(b) if s.at_breaks[b].is_none())
+            };
             if touches(o.first) || touches(o.last) {
                 degeneracies.push(Degeneracy::PushRestOnSqueezeBreak { step: j });
             }
@@ -354,7 +408,10 @@ impl<T: Scalar> StepFunction<T> {
                 None => {
                     let prev = step_images[(j + n - 1) % n];
                     let here = step_images[j];
-                    Outcome { first: prev.first, last: here.last }
+                    Outcome {
+                        first: prev.first,
+                        last: here.last,
+                    }
                 }
             }
         };
@@ -379,12 +436,27 @@ impl<T: Scalar> StepFunction<T> {
                 let last_step = (next + n - 1) % n;
                 breaks.push(p.breaks[j].clone());
                 break_kinds.push(BreakKind::Composite);
-                steps.push(Outcome { first: step_images[j].first, last: step_images[last_step].last });
-                at_breaks.push(Some(at_image(j)).filter(|_| p.at_breaks[j].is_some() || at_image(j).is_single()));
+                steps.push(Outcome {
+                    first: step_images[j].first,
+                    last: step_images[last_step].last,
+                });
+                at_breaks.push(
+                    Some(at_image(j))
+                        .filter(|_| p.at_breaks[j].is_some() || at_image(j).is_single()),
+                );
             }
         }
         let rest_kinds = vec![RestKind::Stable; rests.len()];
-        Ok(StepFunction { symmetry: k, rests, rest_kinds, breaks, break_kinds, steps, at_breaks, degeneracies })
+        Ok(StepFunction {
+            symmetry: k,
+            rests,
+            rest_kinds,
+            breaks,
+            break_kinds,
+            steps,
+            at_breaks,
+            degeneracies,
+        })
     }
 }
 
@@ -392,7 +464,11 @@ impl<T: Scalar> StepFunction<T> {
 /// `a` to `b` on `ℝ / (2π/k)` (all arguments representatives in `[0, 2π/k)`;
 /// `a == b` means the whole circle minus `a`).
 pub fn arc_contains<T: Scalar>(a: &Point<T>, b: &Point<T>, p: &Point<T>, k: u32) -> bool {
-    let (a, b, p) = (canonical_mod(a, k), canonical_mod(b, k), canonical_mod(p, k));
+    let (a, b, p) = (
+        canonical_mod(a, k),
+        canonical_mod(b, k),
+        canonical_mod(p, k),
+    );
     let ap = cmp_angle(&a, &p);
     let pb = cmp_angle(&p, &b);
     match cmp_angle(&a, &b) {
@@ -409,12 +485,16 @@ mod tests {
     use crate::geom::QPoint;
 
     fn poly(pts: &[(i64, i64)], c: (i64, i64)) -> SupportPolygon<Rational> {
-        SupportPolygon { vertices: pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect(), center: QPoint::from_ints(c.0, c.1) }
+        SupportPolygon {
+            vertices: pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect(),
+            center: QPoint::from_ints(c.0, c.1),
+        }
     }
 
     #[test]
     fn rectangle_push_function_has_period_pi_and_two_steps() {
-        let sf = StepFunction::from_radius(&poly(&[(-2, -1), (2, -1), (2, 1), (-2, 1)], (0, 0))).unwrap();
+        let sf = StepFunction::from_radius(&poly(&[(-2, -1), (2, -1), (2, 1), (-2, 1)], (0, 0)))
+            .unwrap();
         assert_eq!(sf.symmetry, 2);
         assert_eq!(sf.breaks.len(), 2);
         assert_eq!(sf.rests.len(), 2);
@@ -433,7 +513,8 @@ mod tests {
 
     #[test]
     fn square_push_function_reduces_to_quarter_period() {
-        let sf = StepFunction::from_radius(&poly(&[(-1, -1), (1, -1), (1, 1), (-1, 1)], (0, 0))).unwrap();
+        let sf = StepFunction::from_radius(&poly(&[(-1, -1), (1, -1), (1, 1), (-1, 1)], (0, 0)))
+            .unwrap();
         assert_eq!(sf.symmetry, 4);
         assert_eq!(sf.breaks.len(), 1);
         assert_eq!(sf.rests.len(), 1);
@@ -470,8 +551,15 @@ mod tests {
     #[test]
     fn push_squeeze_of_asymmetric_triangle_is_monotone_and_has_period_two_pi() {
         let p = SupportPolygon {
-            vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(10, 0), QPoint::from_ints(3, 4)],
-            center: QPoint::new(Rational::from_frac(13, 3).unwrap(), Rational::from_frac(4, 3).unwrap()),
+            vertices: vec![
+                QPoint::from_ints(0, 0),
+                QPoint::from_ints(10, 0),
+                QPoint::from_ints(3, 4),
+            ],
+            center: QPoint::new(
+                Rational::from_frac(13, 3).unwrap(),
+                Rational::from_frac(4, 3).unwrap(),
+            ),
         };
         let pf = StepFunction::from_radius(&p).unwrap();
         let sf = StepFunction::from_radius(&p.difference_body()).unwrap();
@@ -480,7 +568,12 @@ mod tests {
         assert!(!ps.steps.is_empty());
         // every composite rest is a squeeze rest (mod π)
         for r in &ps.rests {
-            assert!(sf.rests.iter().any(|q| same_direction(&canonical_mod(r, 2), q)), "{r:?}");
+            assert!(
+                sf.rests
+                    .iter()
+                    .any(|q| same_direction(&canonical_mod(r, 2), q)),
+                "{r:?}"
+            );
         }
         // outcomes advance monotonically around the circle exactly once
         let n = ps.steps.len();

@@ -66,7 +66,10 @@ impl<T: Scalar> SupportPolygon<T> {
     pub fn difference_body(&self) -> SupportPolygon<T> {
         let p = &self.vertices;
         let n = p.len();
-        let neg: Vec<Point<T>> = p.iter().map(|v| Point::new(-v.x.clone(), -v.y.clone())).collect();
+        let neg: Vec<Point<T>> = p
+            .iter()
+            .map(|v| Point::new(-v.x.clone(), -v.y.clone()))
+            .collect();
         // Start each polygon at its lowest-then-leftmost vertex so edge angles
         // increase from 0 through 2π.
         let start = |q: &[Point<T>]| -> usize {
@@ -81,7 +84,9 @@ impl<T: Scalar> SupportPolygon<T> {
             best
         };
         let (sa, sb) = (start(p), start(&neg));
-        let edge = |q: &[Point<T>], s: usize, i: usize| -> Point<T> { &q[(s + i + 1) % n] - &q[(s + i) % n] };
+        let edge = |q: &[Point<T>], s: usize, i: usize| -> Point<T> {
+            &q[(s + i + 1) % n] - &q[(s + i) % n]
+        };
         let mut out: Vec<Point<T>> = Vec::with_capacity(2 * n);
         let mut cur = &p[sa] + &neg[sb];
         let (mut i, mut j) = (0usize, 0usize);
@@ -117,7 +122,10 @@ impl<T: Scalar> SupportPolygon<T> {
         // Merging by angle keeps the sum strictly convex; run the hull anyway
         // to drop any vertex made collinear by the merge.
         let vertices = convex_hull(&out);
-        SupportPolygon { vertices, center: Point::new(T::zero(), T::zero()) }
+        SupportPolygon {
+            vertices,
+            center: Point::new(T::zero(), T::zero()),
+        }
     }
 
     /// Radius function `r(ψ)` at the f64 direction `(cos ψ, sin ψ)` (plots).
@@ -125,7 +133,10 @@ impl<T: Scalar> SupportPolygon<T> {
         let (s, c) = psi.sin_cos();
         let cx = self.center.x.approx();
         let cy = self.center.y.approx();
-        self.vertices.iter().map(|v| (v.x.approx() - cx) * c + (v.y.approx() - cy) * s).fold(f64::NEG_INFINITY, f64::max)
+        self.vertices
+            .iter()
+            .map(|v| (v.x.approx() - cx) * c + (v.y.approx() - cy) * s)
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 }
 
@@ -136,7 +147,14 @@ mod tests {
 
     #[test]
     fn difference_body_of_triangle_is_hexagon_with_doubled_width() {
-        let t = SupportPolygon { vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(2, 0), QPoint::from_ints(0, 1)], center: QPoint::from_ints(0, 0) };
+        let t = SupportPolygon {
+            vertices: vec![
+                QPoint::from_ints(0, 0),
+                QPoint::from_ints(2, 0),
+                QPoint::from_ints(0, 1),
+            ],
+            center: QPoint::from_ints(0, 0),
+        };
         let q = t.difference_body();
         assert_eq!(q.vertices.len(), 6);
         // width in x: 2·2 = 4 → vertices span x ∈ [−2, 2]
@@ -149,7 +167,12 @@ mod tests {
     fn difference_body_merges_parallel_edges() {
         // A rectangle's difference body is the doubled rectangle: 4 vertices.
         let r = SupportPolygon {
-            vertices: vec![QPoint::from_ints(0, 0), QPoint::from_ints(3, 0), QPoint::from_ints(3, 1), QPoint::from_ints(0, 1)],
+            vertices: vec![
+                QPoint::from_ints(0, 0),
+                QPoint::from_ints(3, 0),
+                QPoint::from_ints(3, 1),
+                QPoint::from_ints(0, 1),
+            ],
             center: QPoint::from_ints(0, 0),
         };
         let q = r.difference_body();
@@ -160,11 +183,23 @@ mod tests {
     #[test]
     fn square_has_fourfold_symmetry_rectangle_twofold_triangle_none() {
         let sq = SupportPolygon {
-            vertices: vec![QPoint::from_ints(-1, -1), QPoint::from_ints(1, -1), QPoint::from_ints(1, 1), QPoint::from_ints(-1, 1)],
+            vertices: vec![
+                QPoint::from_ints(-1, -1),
+                QPoint::from_ints(1, -1),
+                QPoint::from_ints(1, 1),
+                QPoint::from_ints(-1, 1),
+            ],
             center: QPoint::from_ints(0, 0),
         };
         assert_eq!(sq.symmetry_order(), 4);
-        let shifted = SupportPolygon { center: QPoint::from_ints(0, 0), vertices: sq.vertices.iter().map(|v| v + &QPoint::from_ints(1, 0)).collect() };
+        let shifted = SupportPolygon {
+            center: QPoint::from_ints(0, 0),
+            vertices: sq
+                .vertices
+                .iter()
+                .map(|v| v + &QPoint::from_ints(1, 0))
+                .collect(),
+        };
         assert_eq!(shifted.symmetry_order(), 1);
     }
 }

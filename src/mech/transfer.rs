@@ -68,8 +68,15 @@ pub struct TransferFunction<T> {
 impl<T: Scalar> TransferFunction<T> {
     /// Build the transfer function of `action` for a part with convex hull
     /// `hull` (counter-clockwise, strictly convex) and centre of mass `com`.
-    pub fn new(action: Action, hull: Vec<Point<T>>, com: Point<T>) -> Result<Self, StepFunctionError> {
-        let hull = SupportPolygon { vertices: hull, center: com };
+    pub fn new(
+        action: Action,
+        hull: Vec<Point<T>>,
+        com: Point<T>,
+    ) -> Result<Self, StepFunctionError> {
+        let hull = SupportPolygon {
+            vertices: hull,
+            center: com,
+        };
         let steps = match action {
             Action::Push => StepFunction::from_radius(&hull)?,
             Action::Squeeze => StepFunction::from_radius(&hull.difference_body())?,
@@ -78,6 +85,10 @@ impl<T: Scalar> TransferFunction<T> {
                 StepFunction::compose_push_squeeze(&p, &hull.difference_body())?
             }
         };
-        Ok(TransferFunction { action, steps, hull })
+        Ok(TransferFunction {
+            action,
+            steps,
+            hull,
+        })
     }
 }

@@ -64,7 +64,15 @@ impl AngleSteps {
             cur = last;
             prev_rest = o.last;
         }
-        AngleSteps { period, symmetry: sf.symmetry, breaks, rests, steps: sf.steps.clone(), first_lift, last_lift }
+        AngleSteps {
+            period,
+            symmetry: sf.symmetry,
+            breaks,
+            rests,
+            steps: sf.steps.clone(),
+            first_lift,
+            last_lift,
+        }
     }
 
     /// Number of steps.
@@ -110,7 +118,11 @@ impl AngleSteps {
         let j = (idx + n - 1) % n;
         let d_lo = modp(x - self.breaks[j], self.period);
         let d_hi = self.step_width(j) - d_lo;
-        if d_lo < tol || d_hi < tol { None } else { Some(j) }
+        if d_lo < tol || d_hi < tol {
+            None
+        } else {
+            Some(j)
+        }
     }
 
     /// Image of the arc `[lo, lo + span]` (`0 ≤ span < T`): `(a, s)` with `a`

@@ -21,7 +21,9 @@ pub fn half_steps(sf: &AngleSteps) -> Result<Vec<(f64, f64)>, PlanError> {
         let o = sf.steps[j];
         if !o.is_single() {
             return Err(PlanError::Unsupported {
-                reason: format!("step {j} has several possible outcomes (a semi-stable point); Chen–Ierardi's half-steps are undefined there"),
+                reason: format!(
+                    "step {j} has several possible outcomes (a semi-stable point); Chen–Ierardi's half-steps are undefined there"
+                ),
             });
         }
         let b0 = sf.break_lifted(j);
@@ -36,7 +38,9 @@ pub fn half_steps(sf: &AngleSteps) -> Result<Vec<(f64, f64)>, PlanError> {
         }
         if x >= b1 {
             return Err(PlanError::Unsupported {
-                reason: format!("the outcome of step {j} lies outside the step (push-squeeze); basic actions need fixed points inside their steps"),
+                reason: format!(
+                    "the outcome of step {j} lies outside the step (push-squeeze); basic actions need fixed points inside their steps"
+                ),
             });
         }
         out.push((x - b0, b1 - x));
@@ -61,10 +65,17 @@ pub fn anchor(sf: &AngleSteps, _tol: f64) -> Result<usize, PlanError> {
 /// rotation `α − μ` with `μ` half the gap to the next shorter half-step.
 pub fn basic_rotation(sf: &AngleSteps, tol: f64) -> Result<(f64, bool, f64), PlanError> {
     let hs = half_steps(sf)?;
-    let mut all: Vec<(f64, bool)> = hs.iter().flat_map(|&(l, r)| [(l, false), (r, true)]).collect();
+    let mut all: Vec<(f64, bool)> = hs
+        .iter()
+        .flat_map(|&(l, r)| [(l, false), (r, true)])
+        .collect();
     all.sort_by(|a, b| b.0.total_cmp(&a.0));
     let (alpha, right) = all[0];
-    let second = all.iter().map(|x| x.0).find(|&x| x < alpha - tol).unwrap_or(0.0);
+    let second = all
+        .iter()
+        .map(|x| x.0)
+        .find(|&x| x < alpha - tol)
+        .unwrap_or(0.0);
     let mu = (alpha - second) / 2.0;
     Ok((alpha, right, alpha - mu))
 }
@@ -82,17 +93,30 @@ pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, Pla
         (sf.rests[0], 0.0)
     } else if right {
         let next = (a + 1) % r;
-        (sf.rests[next], mod_period(sf.rests[a] - sf.rests[next], sf.period))
+        (
+            sf.rests[next],
+            mod_period(sf.rests[a] - sf.rests[next], sf.period),
+        )
     } else {
         let prev = (a + r - 1) % r;
-        (sf.rests[a], mod_period(sf.rests[prev] - sf.rests[a], sf.period))
+        (
+            sf.rests[a],
+            mod_period(sf.rests[prev] - sf.rests[a], sf.period),
+        )
     };
-    let mut steps = vec![PlanStep { shift: 0.0, state_lo: lo, state_span: span, margin: f64::INFINITY }];
+    let mut steps = vec![PlanStep {
+        shift: 0.0,
+        state_lo: lo,
+        state_span: span,
+        margin: f64::INFINITY,
+    }];
     let limit = 2 * sf.rests.len() + 4;
     let mut stalled = 0;
     while !(sf.rests.len() == 1 || is_single(sf, lo, span)) {
         if steps.len() > limit {
-            return Err(PlanError::NoPlan { reason: format!("basic actions did not orient the part within {limit} actions") });
+            return Err(PlanError::NoPlan {
+                reason: format!("basic actions did not orient the part within {limit} actions"),
+            });
         }
         let (a, s) = match sf.image_raw(lo + shift, span, tol) {
             Some(im) if stalled < 2 => im,
@@ -103,7 +127,12 @@ pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, Pla
                 })?;
                 stalled = 0;
                 let m = margin(sf, lo + best_shift, span);
-                steps.push(PlanStep { shift: best_shift, state_lo: im.0, state_span: im.1, margin: m });
+                steps.push(PlanStep {
+                    shift: best_shift,
+                    state_lo: im.0,
+                    state_span: im.1,
+                    margin: m,
+                });
                 lo = im.0;
                 span = im.1;
                 continue;
@@ -115,7 +144,12 @@ pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, Pla
             stalled = 0;
         }
         let m = margin(sf, lo + shift, span);
-        steps.push(PlanStep { shift, state_lo: a, state_span: s, margin: m });
+        steps.push(PlanStep {
+            shift,
+            state_lo: a,
+            state_span: s,
+            margin: m,
+        });
         lo = a;
         span = s;
     }

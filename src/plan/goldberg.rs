@@ -45,7 +45,9 @@ fn widest_run(sf: &AngleSteps, bound: Option<f64>, tol: f64) -> Option<Level> {
                 None => {
                     let o1 = sf.steps[start % n];
                     let o2 = sf.steps[last % n];
-                    o1.is_single() && (last == start || (o1 == o2 && (start..=last).all(|j| sf.steps[j % n] == o1)))
+                    o1.is_single()
+                        && (last == start
+                            || (o1 == o2 && (start..=last).all(|j| sf.steps[j % n] == o1)))
                 }
                 Some(b) => sf.last_lifted(last) - sf.first_lifted(start) < b - 3.0 * tol,
             }
@@ -57,8 +59,15 @@ fn widest_run(sf: &AngleSteps, bound: Option<f64>, tol: f64) -> Option<Level> {
             let last = end - 1;
             let width = sf.break_lifted(last + 1) - sf.break_lifted(start);
             let span = sf.last_lifted(last) - sf.first_lifted(start);
-            if best.as_ref().is_none_or(|b| width > b.width + tol || (width > b.width - tol && span < b.image_span)) {
-                best = Some(Level { first: start, last, width, image_span: span });
+            if best.as_ref().is_none_or(|b| {
+                width > b.width + tol || (width > b.width - tol && span < b.image_span)
+            }) {
+                best = Some(Level {
+                    first: start,
+                    last,
+                    width,
+                    image_span: span,
+                });
             }
         }
     }
@@ -81,7 +90,11 @@ pub fn levels(sf: &AngleSteps, tol: f64) -> Result<Vec<Level>, PlanError> {
             && lvl.width <= prev.width + tol
         {
             return Err(PlanError::NoPlan {
-                reason: format!("the widest interval stopped growing at {:.6} rad after {} levels", prev.width, out.len()),
+                reason: format!(
+                    "the widest interval stopped growing at {:.6} rad after {} levels",
+                    prev.width,
+                    out.len()
+                ),
             });
         }
         let done = initial_span < lvl.width - 3.0 * tol;
@@ -90,7 +103,9 @@ pub fn levels(sf: &AngleSteps, tol: f64) -> Result<Vec<Level>, PlanError> {
             return Ok(out);
         }
         if out.len() > 4 * sf.len() + 8 {
-            return Err(PlanError::NoPlan { reason: "search did not converge".into() });
+            return Err(PlanError::NoPlan {
+                reason: "search did not converge".into(),
+            });
         }
     }
 }
@@ -100,7 +115,12 @@ pub fn levels(sf: &AngleSteps, tol: f64) -> Result<Vec<Level>, PlanError> {
 pub fn shortest_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, PlanError> {
     let lv = levels(sf, tol)?;
     let (mut lo, mut span) = sf.all_rests_arc();
-    let mut steps = vec![PlanStep { shift: 0.0, state_lo: lo, state_span: span, margin: f64::INFINITY }];
+    let mut steps = vec![PlanStep {
+        shift: 0.0,
+        state_lo: lo,
+        state_span: span,
+        margin: f64::INFINITY,
+    }];
     for l in lv.iter().rev() {
         let j_lo = sf.break_lifted(l.first);
         let j_width = l.width;
@@ -116,7 +136,12 @@ pub fn shortest_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, PlanErr
         })?;
         lo = a;
         span = s;
-        steps.push(PlanStep { shift, state_lo: lo, state_span: span, margin });
+        steps.push(PlanStep {
+            shift,
+            state_lo: lo,
+            state_span: span,
+            margin,
+        });
     }
     Ok(steps)
 }

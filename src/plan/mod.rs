@@ -21,9 +21,9 @@ use crate::geom::{Part, Point, convex_hull};
 use crate::mech::{Action, StepFunction, StepFunctionError, SupportPolygon};
 
 pub use angle_steps::{AngleSteps, mod_period};
+pub use chen_ierardi::anchor;
 pub use chen_ierardi::{basic_rotation, half_steps};
 pub use goldberg::{Level, levels};
-pub use chen_ierardi::anchor;
 
 /// Which planner.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -51,7 +51,9 @@ impl FromStr for Planner {
         match s {
             "goldberg" => Ok(Planner::Goldberg),
             "chen-ierardi" | "chen_ierardi" => Ok(Planner::ChenIerardi),
-            other => Err(PlanError::Unsupported { reason: format!("unknown planner '{other}' (use goldberg or chen-ierardi)") }),
+            other => Err(PlanError::Unsupported {
+                reason: format!("unknown planner '{other}' (use goldberg or chen-ierardi)"),
+            }),
         }
     }
 }
@@ -68,7 +70,10 @@ pub struct PlanOptions {
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        PlanOptions { angle_tolerance: 1e-9, first_angle: 0.0 }
+        PlanOptions {
+            angle_tolerance: 1e-9,
+            first_angle: 0.0,
+        }
     }
 }
 
@@ -129,7 +134,10 @@ pub struct Plan {
 
 /// Exact symmetry orders of the push and squeeze functions of a part.
 pub fn exact_symmetries(part: &Part) -> (u32, u32) {
-    let sp = SupportPolygon { vertices: part.hull.clone(), center: part.com.clone() };
+    let sp = SupportPolygon {
+        vertices: part.hull.clone(),
+        center: part.com.clone(),
+    };
     let kp = sp.symmetry_order();
     let ks = sp.difference_body().symmetry_order();
     (kp, ks)
@@ -138,14 +146,29 @@ pub fn exact_symmetries(part: &Part) -> (u32, u32) {
 /// The f64 step function of `action` on `part`.
 pub fn f64_step_function(part: &Part, action: Action) -> Result<StepFunction<f64>, PlanError> {
     let (kp, ks) = exact_symmetries(part);
-    let pts: Vec<parry2d_f64::math::Vector2> = part.region.outline.iter().map(|p| parry2d_f64::math::Vector2::new(p.x.to_f64(), p.y.to_f64())).collect();
+    let pts: Vec<parry2d_f64::math::Vector2> = part
+        .region
+        .outline
+        .iter()
+        .map(|p| parry2d_f64::math::Vector2::new(p.x.to_f64(), p.y.to_f64()))
+        .collect();
     let hull_raw = parry2d_f64::transformation::convex_hull(&pts);
-    let hull: Vec<Point<f64>> = convex_hull(&hull_raw.iter().map(|v| Point::new(v.x, v.y)).collect::<Vec<_>>());
+    let hull: Vec<Point<f64>> = convex_hull(
+        &hull_raw
+            .iter()
+            .map(|v| Point::new(v.x, v.y))
+            .collect::<Vec<_>>(),
+    );
     let com = part.com.approx();
-    let sp = SupportPolygon { vertices: hull, center: com };
+    let sp = SupportPolygon {
+        vertices: hull,
+        center: com,
+    };
     Ok(match action {
         Action::Push => StepFunction::from_radius_with_symmetry(&sp, Some(kp))?,
-        Action::Squeeze => StepFunction::from_radius_with_symmetry(&sp.difference_body(), Some(ks))?,
+        Action::Squeeze => {
+            StepFunction::from_radius_with_symmetry(&sp.difference_body(), Some(ks))?
+        }
         Action::PushSqueeze => {
             let p = StepFunction::from_radius_with_symmetry(&sp, Some(kp))?;
             StepFunction::compose_push_squeeze(&p, &sp.difference_body())?
@@ -157,7 +180,10 @@ pub fn f64_step_function(part: &Part, action: Action) -> Result<StepFunction<f64
 /// rounded to f64: the planners' fallback when the f64 classification of a
 /// nearly degenerate part is inconsistent or wrong. Slower, never wrong about
 /// the structure (only its angles are rounded).
-pub fn exact_guided_step_function(part: &Part, action: Action) -> Result<StepFunction<f64>, PlanError> {
+pub fn exact_guided_step_function(
+    part: &Part,
+    action: Action,
+) -> Result<StepFunction<f64>, PlanError> {
     let tf = crate::mech::TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
     let sf = tf.steps;
     let f = |v: &[Point<crate::exact::Rational>]| v.iter().map(|p| p.approx()).collect::<Vec<_>>();
@@ -184,16 +210,29 @@ pub enum StepSource {
 
 /// Plan `action` for `part` on the f64 transfer function; if the f64
 /// classification is inconsistent (nearly degenerate part), on the exact one.
-pub fn plan(part: &Part, action: Action, planner: Planner, opts: &PlanOptions) -> Result<Plan, PlanError> {
+pub fn plan(
+    part: &Part,
+    action: Action,
+    planner: Planner,
+    opts: &PlanOptions,
+) -> Result<Plan, PlanError> {
     match f64_step_function(part, action) {
         Ok(sf) => plan_on(&AngleSteps::from_step_function(&sf), action, planner, opts),
-        Err(PlanError::StepFunction(StepFunctionError::Inconsistent(_))) => plan_with(part, action, planner, opts, StepSource::ExactGuided),
+        Err(PlanError::StepFunction(StepFunctionError::Inconsistent(_))) => {
+            plan_with(part, action, planner, opts, StepSource::ExactGuided)
+        }
         Err(e) => Err(e),
     }
 }
 
 /// Plan on the chosen transfer function.
-pub fn plan_with(part: &Part, action: Action, planner: Planner, opts: &PlanOptions, source: StepSource) -> Result<Plan, PlanError> {
+pub fn plan_with(
+    part: &Part,
+    action: Action,
+    planner: Planner,
+    opts: &PlanOptions,
+    source: StepSource,
+) -> Result<Plan, PlanError> {
     let sf = match source {
         StepSource::Fast => f64_step_function(part, action)?,
         StepSource::ExactGuided => exact_guided_step_function(part, action)?,
@@ -202,7 +241,12 @@ pub fn plan_with(part: &Part, action: Action, planner: Planner, opts: &PlanOptio
 }
 
 /// Plan on a prepared f64 step function.
-pub fn plan_on(asf: &AngleSteps, action: Action, planner: Planner, opts: &PlanOptions) -> Result<Plan, PlanError> {
+pub fn plan_on(
+    asf: &AngleSteps,
+    action: Action,
+    planner: Planner,
+    opts: &PlanOptions,
+) -> Result<Plan, PlanError> {
     let steps = match planner {
         Planner::Goldberg => goldberg::shortest_plan(asf, opts.angle_tolerance)?,
         Planner::ChenIerardi => chen_ierardi::basic_action_plan(asf, opts.angle_tolerance)?,
@@ -216,6 +260,16 @@ pub fn plan_on(asf: &AngleSteps, action: Action, planner: Planner, opts: &PlanOp
     let last = steps.last().expect("a plan has at least one action");
     let final_contact = last.state_lo;
     let k = asf.symmetry;
-    let final_orientations = (0..k).map(|q| mod_period(beta - final_contact - q as f64 * asf.period, TAU)).collect();
-    Ok(Plan { action, planner, angles, steps, symmetry: k, final_orientations, final_contact })
+    let final_orientations = (0..k)
+        .map(|q| mod_period(beta - final_contact - q as f64 * asf.period, TAU))
+        .collect();
+    Ok(Plan {
+        action,
+        planner,
+        angles,
+        steps,
+        symmetry: k,
+        final_orientations,
+        final_contact,
+    })
 }
