@@ -261,7 +261,7 @@ fn hand_plan(finals: &[f64]) -> Value {
     serde_json::json!({
         "part": part,
         "action": "push",
-        "angles": [0.0, 0.7853981633974483],
+        "angles": [0.0, std::f64::consts::FRAC_PI_4],
         "final_orientations": finals,
         "note": "written by hand (extra fields are allowed)"
     })

@@ -436,13 +436,13 @@ fn judge(
                 report.violations
             ));
         }
-        if let Some(steps) = expect {
-            if !report.violations.iter().any(|x| steps.contains(&x.step)) {
-                return Err(format!(
-                    "rejected, but no violation names step {steps:?}: {:?}",
-                    report.violations
-                ));
-            }
+        if let Some(steps) = expect
+            && !report.violations.iter().any(|x| steps.contains(&x.step))
+        {
+            return Err(format!(
+                "rejected, but no violation names step {steps:?}: {:?}",
+                report.violations
+            ));
         }
         return Ok(Verdict::Rejected);
     }
