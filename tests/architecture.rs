@@ -155,10 +155,17 @@ fn no_decision_in_check_or_exact_reads_an_f64() {
         if f.ends_with("exact/interval.rs") {
             continue;
         }
-        for (n, code, comment) in code_lines(&f) {
-            if touches_f64(&code) && decides(&code) {
-                let marked = comment.contains("arch: f64-ok (")
-                    && comment.len() > "// arch: f64-ok ()".len() + 3;
+        let lines = code_lines(&f);
+        let has_marker =
+            |c: &str| c.contains("arch: f64-ok (") && c.len() > "// arch: f64-ok ()".len() + 3;
+        for (i, (n, code, comment)) in lines.iter().enumerate() {
+            if touches_f64(code) && decides(code) {
+                // The marker stands on the line, or alone on the line after it
+                // (where rustfmt moves a trailing comment after `{`).
+                let next_is_marker = lines
+                    .get(i + 1)
+                    .is_some_and(|l| l.1.trim().is_empty() && has_marker(&l.2));
+                let marked = has_marker(comment) || next_is_marker;
                 if !marked {
                     bad.push(format!("{}:{n}: {}", f.display(), code.trim()));
                 }

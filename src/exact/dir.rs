@@ -201,12 +201,10 @@ impl Dir {
 
     /// Approximate angle in `[0, 2π)` (for humans and plots only).
     pub fn angle_f64(&self) -> f64 {
-        let a = self.y.to_f64().atan2(self.x.to_f64());
-        if a < 0.0 {
-            a + std::f64::consts::TAU
-        } else {
-            a
-        } // arch: f64-ok (display only, decides nothing)
+        self.y
+            .to_f64()
+            .atan2(self.x.to_f64())
+            .rem_euclid(std::f64::consts::TAU)
     }
 
     /// Exact text `"x,y"` of the normalized vector.
