@@ -10,6 +10,7 @@ pub mod claims;
 pub mod exact;
 pub mod geom;
 pub mod io;
+pub mod locus;
 pub mod mech;
 pub mod plan;
 pub mod report;
