@@ -80,6 +80,18 @@ enum Cmd {
         #[arg(long, default_value = "push")]
         action: String,
     },
+    /// Certified outer and inner approximations of the centre-of-mass locus
+    /// COM(P_I, P_E) of a part with shape variation (2D).
+    ComLocus {
+        /// Part-pair file: `inner` and `outer`, each a part object (`outline`, optional `holes`).
+        pair: PathBuf,
+        /// Number of facet directions (≥ 3).
+        #[arg(short, default_value_t = 16)]
+        k: usize,
+        /// Write an SVG of P_I, P_E and both approximations here.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+    },
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -108,6 +120,15 @@ fn error_text(e: &anyhow::Error) -> String {
     out
 }
 
+/// `println!` that ignores a closed stdout (e.g. piped into `head`) instead
+/// of panicking.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
 /// An error carrying its exit code.
 #[derive(Debug)]
 struct Exit(u8, anyhow::Error);
@@ -123,7 +144,7 @@ fn main() -> ExitCode {
         Err(Exit(code, e)) => {
             let msg = error_text(&e);
             if cli.json {
-                println!(
+                out!(
                     "{}",
                     json!({"status": if code == 2 {"unusable"} else {"invalid"}, "error": msg})
                 );
@@ -156,6 +177,7 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Check { cert } => cmd_check(cert, cli.json),
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
         Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
+        Cmd::ComLocus { pair, k, svg } => cmd_com_locus(pair, *k, svg.as_deref(), cli.json),
     }
 }
 
@@ -243,9 +265,9 @@ fn cmd_plan(
         write(svg, &plan_figure(&part, action, Some(&p)))?;
     }
     if as_json {
-        println!("{text}");
+        out!("{text}");
     } else {
-        println!(
+        out!(
             "{}: {} plan, {} action(s) ({}), orients up to {}-fold symmetry",
             part.label(),
             action,
@@ -259,14 +281,14 @@ fn cmd_plan(
             } else {
                 "any angle".into()
             };
-            println!(
+            out!(
                 "  {:>2}. β = {:>8.5} rad ({:>7.2}°)  {m}",
                 i + 1,
                 a,
                 a.to_degrees()
             );
         }
-        println!(
+        out!(
             "  final orientation(s): {}",
             p.final_orientations
                 .iter()
@@ -281,7 +303,7 @@ fn cmd_plan(
             .flatten()
             .map(|m| m.to_f64())
             .fold(f64::INFINITY, f64::min);
-        println!(
+        out!(
             "  certified exactly{}{}",
             if worst.is_finite() {
                 format!(
@@ -298,7 +320,7 @@ fn cmd_plan(
             }
         );
         if o.is_none() {
-            println!("  (use -o PLAN to save; then `pushproof certify PLAN`)");
+            out!("  (use -o PLAN to save; then `pushproof certify PLAN`)");
         }
     }
     Ok(0)
@@ -332,7 +354,7 @@ fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit>
         write(o, &cert_text)?;
     }
     if as_json {
-        println!("{}", report_json(&c.report));
+        out!("{}", report_json(&c.report));
     } else {
         print_report(&c.report, "CERTIFIED");
     }
@@ -355,7 +377,7 @@ fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
         .with_context(|| format!("{}", cert.display()))
         .map_err(bad_input)?;
     if as_json {
-        println!("{}", report_json(&report));
+        out!("{}", report_json(&report));
     } else if report.is_valid() {
         print_report(&report, "VALID");
     } else {
@@ -365,7 +387,7 @@ fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
             } else {
                 "NOT ROBUST"
             };
-            println!("{tag}: step {}: {}", v.step, v.reason);
+            out!("{tag}: step {}: {}", v.step, v.reason);
         }
     }
     Ok(if report.is_valid() { 0 } else { 1 })
@@ -389,21 +411,21 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
             .iter()
             .map(|(w, r)| json!({"witness": w, "report": report_json(r)}))
             .collect();
-        println!(
+        out!(
             "{}",
             json!({"claim": id, "status": if all_valid {"valid"} else {"invalid"}, "evidence": v["evidence"]["status"], "certificates": list})
         );
     } else {
         for (w, r) in &rows {
             if r.is_valid() {
-                println!("VALID: {id}: witness {w}");
+                out!("VALID: {id}: witness {w}");
             } else {
                 for x in &r.violations {
-                    println!("INVALID: {id}: witness {w}: step {}: {}", x.step, x.reason);
+                    out!("INVALID: {id}: witness {w}: step {}: {}", x.step, x.reason);
                 }
             }
         }
-        println!(
+        out!(
             "{}: {} certificate(s) checked; claim evidence: {}",
             id,
             rows.len(),
@@ -429,7 +451,7 @@ fn print_report(r: &CheckReport, tag: &str) {
         .iter()
         .map(|(lo, hi)| format!("{:.9}", (lo.to_f64() + hi.to_f64()) / 2.0))
         .collect();
-    println!(
+    out!(
         "{tag}: final orientation(s) {} rad (up to {}-fold symmetry)",
         fin.join(", "),
         r.symmetry
@@ -444,7 +466,7 @@ fn print_report(r: &CheckReport, tag: &str) {
         })
         .collect();
     if !ms.is_empty() {
-        println!("  certified jaw-angle margins (rad): {}", ms.join(", "));
+        out!("  certified jaw-angle margins (rad): {}", ms.join(", "));
     }
 }
 
@@ -452,8 +474,96 @@ fn cmd_show(part: &Path, svg: &Path, action: &str) -> Result<u8, Exit> {
     let part = load_part(part).map_err(bad_input)?;
     let action = parse_action(action)?;
     write(svg, &plan_figure(&part, action, None))?;
-    println!("wrote {}", svg.display());
+    out!("wrote {}", svg.display());
     Ok(0)
+}
+
+fn cmd_com_locus(pair: &Path, k: usize, svg: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
+    let label = pair.display().to_string();
+    let text = std::fs::read_to_string(pair)
+        .with_context(|| format!("reading {label}"))
+        .map_err(bad_input)?;
+    let v: serde_json::Value = serde_json::from_str(&text)
+        .with_context(|| format!("{label}: not JSON"))
+        .map_err(bad_input)?;
+    let region = |key: &str| -> Result<pushproof::geom::QRegion, Exit> {
+        let obj = v.get(key).ok_or_else(|| {
+            Exit(
+                2,
+                anyhow::anyhow!("{label}: missing `{key}` (a part pair has `inner` and `outer`)"),
+            )
+        })?;
+        let part =
+            parse_part_json(&obj.to_string(), &format!("{label}: {key}")).map_err(bad_input)?;
+        Ok(part.region)
+    };
+    let (inner, outer) = (region("inner")?, region("outer")?);
+    let locus = pushproof::locus::com_locus(&inner, &outer, k)
+        .with_context(|| label.clone())
+        .map_err(bad_input)?;
+    if let Some(svg) = svg {
+        write(svg, &locus_svg(&inner, &outer, &locus))?;
+    }
+    if as_json {
+        out!("{}", locus.to_json());
+    } else {
+        out!(
+            "{label}: COM(P_I, P_E) with {k} facets: outer area {:.6e}, inner area {:.6e}, Hausdorff gap ≤ {:.6e}",
+            locus.outer_area.to_f64(),
+            locus.inner_area.to_f64(),
+            locus.gap.hi.to_f64()
+        );
+        out!(
+            "  outer polygon (certified superset): {} vertices; inner polygon (true centroids of witnesses): {} vertices",
+            locus.outer.len(),
+            locus.inner.len()
+        );
+    }
+    Ok(0)
+}
+
+/// A plain SVG of the tolerance zone and both locus approximations.
+fn locus_svg(
+    inner: &pushproof::geom::QRegion,
+    outer: &pushproof::geom::QRegion,
+    l: &pushproof::locus::ComLocus,
+) -> String {
+    let pts: Vec<(f64, f64)> = outer
+        .outline
+        .iter()
+        .map(|p| (p.x.to_f64(), p.y.to_f64()))
+        .collect();
+    let (x0, x1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
+        (a.0.min(p.0), a.1.max(p.0))
+    });
+    let (y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
+        (a.0.min(p.1), a.1.max(p.1))
+    });
+    let s = 560.0 / (x1 - x0).max(y1 - y0).max(1e-300);
+    let tr = |x: f64, y: f64| (20.0 + (x - x0) * s, 20.0 + (y1 - y) * s);
+    let poly = |ring: &[pushproof::geom::QPoint], style: &str| {
+        let d: Vec<String> = ring
+            .iter()
+            .map(|p| {
+                let (a, b) = tr(p.x.to_f64(), p.y.to_f64());
+                format!("{a:.2},{b:.2}")
+            })
+            .collect();
+        format!("<polygon points=\"{}\" {style}/>\n", d.join(" "))
+    };
+    let mut body = String::new();
+    body += &poly(&outer.outline, "fill=\"#ddd\" stroke=\"#555\"");
+    body += &poly(&inner.outline, "fill=\"#fff\" stroke=\"#555\"");
+    for h in outer.holes.iter().chain(inner.holes.iter()) {
+        body += &poly(h, "fill=\"none\" stroke=\"#555\" stroke-dasharray=\"3,2\"");
+    }
+    body += &poly(&l.outer, "fill=\"rgba(220,60,60,0.25)\" stroke=\"#c33\"");
+    body += &poly(&l.inner, "fill=\"rgba(60,90,220,0.35)\" stroke=\"#33c\"");
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"{h:.0}\">\n{body}<text x=\"20\" y=\"{ty:.0}\" font-size=\"13\">P_E grey, P_I white; COM locus: certified outer (red), inner witnesses (blue)</text>\n</svg>\n",
+        h = 70.0 + (y1 - y0) * s,
+        ty = 55.0 + (y1 - y0) * s
+    )
 }
 
 fn cmd_reproduce(out: &Path, root: &Path, as_json: bool) -> Result<u8, Exit> {
@@ -471,12 +581,12 @@ fn cmd_reproduce(out: &Path, root: &Path, as_json: bool) -> Result<u8, Exit> {
             .iter()
             .map(|(c, e)| json!({"id": c.id, "status": e.status()}))
             .collect();
-        println!("{}", serde_json::Value::Array(v));
+        out!("{}", serde_json::Value::Array(v));
     } else {
         for (c, e) in &results {
-            println!("{:<44} {}", c.id, e.status());
+            out!("{:<44} {}", c.id, e.status());
         }
-        println!(
+        out!(
             "report: {}; {} proof/counterexample files under {}",
             out.join("report.md").display(),
             files.len(),
@@ -562,18 +672,21 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
         }
     }
     if as_json {
-        println!("{}", serde_json::Value::Array(rows));
+        out!("{}", serde_json::Value::Array(rows));
     } else {
-        println!(
+        out!(
             "{:<24} {:<13} {:>7}  {:>12}  status",
-            "part", "action", "actions", "min margin"
+            "part",
+            "action",
+            "actions",
+            "min margin"
         );
         for r in &rows {
             let margin = r["min_margin"]
                 .as_f64()
                 .map(|m| format!("{m:.2e}"))
                 .unwrap_or_else(|| "-".into());
-            println!(
+            out!(
                 "{:<24} {:<13} {:>7}  {:>12}  {}",
                 r["part"].as_str().unwrap_or(""),
                 r["action"].as_str().unwrap_or(""),
@@ -585,10 +698,10 @@ fn demo(out: &Path, as_json: bool) -> Result<u8> {
                 r["status"].as_str().unwrap_or("")
             );
             if let Some(e) = r["error"].as_str() {
-                println!("    {e}");
+                out!("    {e}");
             }
         }
-        println!("plans, certificates and figures in {}", out.display());
+        out!("plans, certificates and figures in {}", out.display());
     }
     Ok(if failures == 0 { 0 } else { 1 })
 }
