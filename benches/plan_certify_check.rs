@@ -1,0 +1,307 @@
+//! Plan, certify and check on random convex parts of growing size.
+//!
+//! Parts: `n` integer points `(round(R cos t), round(R sin t))`, `R = 10^6`,
+//! with random angles `t` (deterministic seeds), hull taken (the hull may be
+//! smaller than `n`: rounding makes some points non-extreme). For each size
+//! the bench prints once (stderr) the hull size, the plan length, a one-shot
+//! timing breakdown and the exact-fallback counters of certify and of check.
+//!
+//! If a generated part cannot be planned or certified (e.g. NOT ROBUST or not
+//! oriented for a nearly circular part), the next seed is tried and the skip
+//! is printed.
+//!
+//! Targets (issue): plan of a 512-gon < 20 ms, of a 4096-gon < 1 s; certify +
+//! check at n ≥ 512 within 3× plan time; check growing ≲ n log n.
+//!
+//! Run: `cargo bench --bench plan_certify_check`. Restrict the sizes with
+//! `PUSHPROOF_BENCH_N=8,64` (the default is `8,64,512,4096`).
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+use serde_json::Value;
+
+use pushproof::certify::{Certified, certify};
+use pushproof::check::{check_certificate, transfer_for};
+use pushproof::exact::{exact_fallbacks, filtered_calls, reset_filter_counters};
+use pushproof::geom::{Part, QPoint, QRegion};
+use pushproof::io::{parse_part_json, part_to_json};
+use pushproof::mech::{Action, TransferFunction};
+use pushproof::plan::{Plan, PlanOptions, Planner, plan};
+
+const RADIUS: f64 = 1e6;
+const SIZES: [usize; 4] = [8, 64, 512, 4096];
+const SEEDS_PER_SIZE: u64 = 8;
+
+/// SplitMix64: a small deterministic generator (no `rand` dependency).
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`.
+    fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn cross(o: (i64, i64), a: (i64, i64), b: (i64, i64)) -> i128 {
+    let (ax, ay) = ((a.0 - o.0) as i128, (a.1 - o.1) as i128);
+    let (bx, by) = ((b.0 - o.0) as i128, (b.1 - o.1) as i128);
+    ax * by - ay * bx
+}
+
+/// Strictly convex hull (CCW, collinear points dropped), monotone chain.
+fn integer_hull(mut pts: Vec<(i64, i64)>) -> Vec<(i64, i64)> {
+    pts.sort_unstable();
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut h: Vec<(i64, i64)> = Vec::with_capacity(2 * pts.len());
+    for pass in 0..2 {
+        let start = h.len();
+        let iter: Box<dyn Iterator<Item = &(i64, i64)>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], p) <= 0 {
+                h.pop();
+            }
+            h.push(p);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// Hull of `n` random integer points on the circle of radius [`RADIUS`].
+fn random_convex(n: usize, seed: u64) -> Vec<(i64, i64)> {
+    let mut rng = SplitMix(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ n as u64);
+    let pts = (0..n)
+        .map(|_| {
+            let t = rng.next_f64() * std::f64::consts::TAU;
+            (
+                (RADIUS * t.cos()).round() as i64,
+                (RADIUS * t.sin()).round() as i64,
+            )
+        })
+        .collect();
+    integer_hull(pts)
+}
+
+struct Case {
+    n: usize,
+    seed: u64,
+    action: Action,
+    hull_size: usize,
+    part: Part,
+    part_json: Value,
+    plan: Plan,
+    cert: Certified,
+}
+
+fn fmt_d(d: Duration) -> String {
+    format!("{:.3} ms", d.as_secs_f64() * 1e3)
+}
+
+/// Find a seed whose part plans and certifies; print every skip.
+fn make_case(n: usize, action: Action) -> Option<Case> {
+    for seed in 0..SEEDS_PER_SIZE {
+        let hull = random_convex(n, seed);
+        let outline: Vec<QPoint> = hull.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect();
+        let part = match Part::new(
+            QRegion::simple(outline),
+            None,
+            Some(format!("circle-{n}-{seed}")),
+            None,
+        ) {
+            Ok(p) => p,
+            Err(e) => {
+                eprintln!("[n={n} seed={seed} {action:?}] skipped: part rejected: {e}");
+                continue;
+            }
+        };
+        let part_json = part_to_json(&part);
+        let pl = match plan(&part, action, Planner::Goldberg, &PlanOptions::default()) {
+            Ok(p) => p,
+            Err(e) => {
+                eprintln!("[n={n} seed={seed} {action:?}] skipped: plan failed: {e}");
+                continue;
+            }
+        };
+        match certify(
+            &part,
+            part_json.clone(),
+            action,
+            &pl.angles,
+            Some(&pl.final_orientations),
+        ) {
+            Ok(cert) => {
+                return Some(Case {
+                    n,
+                    seed,
+                    action,
+                    hull_size: part.hull.len(),
+                    part,
+                    part_json,
+                    plan: pl,
+                    cert,
+                });
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                let msg = if msg.chars().count() > 300 {
+                    format!("{}…", msg.chars().take(300).collect::<String>())
+                } else {
+                    msg
+                };
+                eprintln!("[n={n} seed={seed} {action:?}] skipped: certify failed: {msg}");
+            }
+        }
+    }
+    eprintln!("[n={n} {action:?}] no seed in 0..{SEEDS_PER_SIZE} certified; size skipped");
+    None
+}
+
+/// One-shot report: counters and a coarse timing breakdown.
+fn report(c: &Case) {
+    let a = c.action;
+    let t = Instant::now();
+    let _ = plan(&c.part, a, Planner::Goldberg, &PlanOptions::default()).expect("planned before");
+    let t_plan = t.elapsed();
+
+    reset_filter_counters();
+    let t = Instant::now();
+    let _ = certify(
+        &c.part,
+        c.part_json.clone(),
+        a,
+        &c.plan.angles,
+        Some(&c.plan.final_orientations),
+    )
+    .expect("certified before");
+    let t_cert = t.elapsed();
+    let (cf, cc) = (exact_fallbacks(), filtered_calls());
+
+    reset_filter_counters();
+    let t = Instant::now();
+    let rep = check_certificate(&c.cert.certificate).expect("usable");
+    let t_check = t.elapsed();
+    let (kf, kc) = (exact_fallbacks(), filtered_calls());
+    assert!(rep.is_valid());
+
+    // Where check's time goes: part parsing (validation, hull, centroid),
+    // the checker's transfer function, and the step verification (the rest).
+    let text = c.cert.certificate.part.to_string();
+    let t = Instant::now();
+    let parsed = parse_part_json(&text, "bench").expect("parses");
+    let t_parse = t.elapsed();
+    reset_filter_counters();
+    let t = Instant::now();
+    let cs = transfer_for(&parsed, a.name()).expect("rederives");
+    let t_rederive = t.elapsed();
+    let (rf, rc) = (exact_fallbacks(), filtered_calls());
+    reset_filter_counters();
+    let t = Instant::now();
+    let tf = TransferFunction::new(a, c.part.hull.clone(), c.part.com.clone()).expect("mech");
+    let t_mech = t.elapsed();
+    let (mf, mc) = (exact_fallbacks(), filtered_calls());
+
+    eprintln!(
+        "[n={} seed={} {:?}] hull={} plan_len={} symmetry={} rests(check)={} rests(mech)={}\n  \
+         one-shot: plan {} | certify {} (incl. check) | check {} = parse_part {} + rederive {} + steps ~{} | mech TransferFunction {}\n  \
+         fallbacks/filtered: certify(incl. check) {cf}/{cc} | check {kf}/{kc} | check.rederive {rf}/{rc} | mech {mf}/{mc}",
+        c.n,
+        c.seed,
+        a,
+        c.hull_size,
+        c.plan.angles.len(),
+        c.plan.symmetry,
+        cs.rests.len(),
+        tf.steps.rests.len(),
+        fmt_d(t_plan),
+        fmt_d(t_cert),
+        fmt_d(t_check),
+        fmt_d(t_parse),
+        fmt_d(t_rederive),
+        fmt_d(t_check.saturating_sub(t_parse + t_rederive)),
+        fmt_d(t_mech),
+    );
+}
+
+fn sizes() -> Vec<usize> {
+    match std::env::var("PUSHPROOF_BENCH_N") {
+        Ok(s) => s.split(',').filter_map(|t| t.trim().parse().ok()).collect(),
+        Err(_) => SIZES.to_vec(),
+    }
+}
+
+fn bench_case(crit: &mut Criterion, c: &Case) {
+    let action = c.action;
+    let mut g = crit.benchmark_group(action.name());
+    g.warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .sample_size(10);
+    if c.n >= 512 {
+        // Slow iterations: a fixed count per sample (linear sampling would
+        // need 55 iterations for 10 samples).
+        g.sampling_mode(SamplingMode::Flat);
+    }
+    let id = |what: &str| BenchmarkId::new(what, format!("n{}_h{}", c.n, c.hull_size));
+    g.bench_function(id("plan"), |b| {
+        b.iter(|| {
+            plan(
+                black_box(&c.part),
+                action,
+                Planner::Goldberg,
+                &PlanOptions::default(),
+            )
+            .expect("plans")
+        })
+    });
+    g.bench_function(id("certify"), |b| {
+        b.iter(|| {
+            certify(
+                black_box(&c.part),
+                c.part_json.clone(),
+                action,
+                &c.plan.angles,
+                Some(&c.plan.final_orientations),
+            )
+            .expect("certifies")
+        })
+    });
+    g.bench_function(id("check"), |b| {
+        b.iter(|| check_certificate(black_box(&c.cert.certificate)).expect("usable"))
+    });
+    g.finish();
+}
+
+fn benches(crit: &mut Criterion) {
+    for n in sizes() {
+        let mut actions = vec![Action::Push];
+        if n == 512 {
+            actions.push(Action::Squeeze);
+        }
+        for action in actions {
+            let Some(case) = make_case(n, action) else {
+                continue;
+            };
+            report(&case);
+            bench_case(crit, &case);
+        }
+    }
+}
+
+criterion_group!(plan_certify_check, benches);
+criterion_main!(plan_certify_check);
