@@ -28,6 +28,26 @@ fn to_dir(p: &QPoint) -> Option<Dir> {
     Dir::new(p.x.clone(), p.y.clone())
 }
 
+thread_local! {
+    /// The last rotation enclosure computed: both ends of a set are rotated
+    /// by the same `Δ` one after the other, so this halves the work.
+    static LAST_ENCLOSURE: std::cell::RefCell<Option<(Rational, u32, Dir, Dir)>> = const { std::cell::RefCell::new(None) };
+}
+
+fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
+    let hit = LAST_ENCLOSURE.with(|c| {
+        c.borrow()
+            .as_ref()
+            .and_then(|(d, b, lo, hi)| (d == delta && *b == bits).then(|| (lo.clone(), hi.clone())))
+    });
+    if let Some(h) = hit {
+        return h;
+    }
+    let (lo, hi) = dir_enclosure(delta, bits);
+    LAST_ENCLOSURE.with(|c| *c.borrow_mut() = Some((delta.clone(), bits, lo.clone(), hi.clone())));
+    (lo, hi)
+}
+
 /// Enclose `dir` rotated by `delta` radians, to `bits` bits.
 pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Enclosed> {
     let d = to_dir(dir)?;
@@ -37,7 +57,7 @@ pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Encl
             hi: dir.clone(),
         });
     }
-    let (lo, hi) = dir_enclosure(delta, bits);
+    let (lo, hi) = cached_dir_enclosure(delta, bits);
     Some(Enclosed {
         lo: to_point(&d.rotate(&lo)),
         hi: to_point(&d.rotate(&hi)),
@@ -113,10 +133,21 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
 
 /// Certified lower bound (radians) on the angle of a direction in `[0, 2π)`.
 pub fn angle_lower(p: &QPoint, bits: u32) -> Rational {
-    match to_dir(p) {
-        Some(d) => angle_of_dir(&d, bits).lo,
-        None => Rational::ZERO,
+    // Fast certified path: the angle of the f64 enclosure box of the vector
+    // (rigorous interval arithmetic); exact series only when it fails.
+    // The vector is first brought to its canonical representative (largest
+    // component ±1), so every caller holding the same direction — certify
+    // with mech's vectors, check with its own — gets the same bound.
+    let Some(d) = to_dir(p) else {
+        return Rational::ZERO;
+    };
+    let n = d.normalized();
+    if let Some(iv) = crate::exact::enclosure::angle_interval(n.x().enclosure(), n.y().enclosure())
+        && let Some(lo) = Rational::from_f64(iv.lo)
+    {
+        return Rational::max(&lo, &Rational::ZERO);
     }
+    angle_of_dir(&n, bits).lo
 }
 
 /// Certified enclosure of the angle of a direction.
