@@ -138,6 +138,19 @@ fn bad_input<E: Into<anyhow::Error>>(e: E) -> Exit {
 }
 
 fn main() -> ExitCode {
+    // The DXF reader (dxf/chrono) panics on some malformed header dates;
+    // `io::dxf_import` catches those panics and returns a typed error, so
+    // keep their messages off the user's terminal. Every other panic is
+    // reported as usual.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let third_party = info
+            .location()
+            .is_some_and(|l| l.file().contains("/dxf-") || l.file().contains("/chrono-"));
+        if !third_party {
+            default_hook(info);
+        }
+    }));
     let cli = Cli::parse();
     match run(&cli) {
         Ok(code) => ExitCode::from(code),
