@@ -1,7 +1,8 @@
 //! Quick end-to-end expectations for the planners on hand-checkable parts.
 
-use pushproof::exact::Rational;
+use pushproof::certify::certify;
 use pushproof::geom::{Part, QPoint, QRegion};
+use pushproof::io::part_to_json;
 use pushproof::mech::Action;
 use pushproof::plan::{PlanOptions, Planner, plan};
 
@@ -29,8 +30,20 @@ fn scalene_triangle_plans_with_both_planners() {
             let r = plan(&p, action, planner, &PlanOptions::default());
             match (planner, action, r) {
                 (_, _, Ok(pl)) => {
-                    assert!(!pl.angles.is_empty());
-                    let _ = Rational::ZERO;
+                    // The predicted outcome must survive exact execution.
+                    let c = certify(
+                        &p,
+                        part_to_json(&p),
+                        action,
+                        &pl.angles,
+                        Some(&pl.final_orientations),
+                    );
+                    assert!(
+                        c.is_ok(),
+                        "{planner:?} {action:?} {:?}: {:?}",
+                        pl.angles,
+                        c.err()
+                    );
                 }
                 (Planner::ChenIerardi, Action::PushSqueeze, Err(_)) => {}
                 (pl, ac, Err(e)) => panic!("{pl:?} {ac:?}: {e}"),

@@ -343,24 +343,20 @@ impl<T: Scalar> StepFunction<T> {
         let k = p.symmetry;
         let ns = s.breaks.len();
         let mut degeneracies = Vec::new();
-        // Squeeze images (as vectors, lifted to the right copy) of a push rest,
-        // in counter-clockwise order.
+        // Squeeze images of a push rest (actual directions on the full
+        // circle), in counter-clockwise order.
         let images_of = |rest: &Point<T>| -> Vec<Point<T>> {
-            let runs: Vec<(usize, Outcome)> = match s.locate(rest) {
-                Location::InStep(j) => vec![(j, s.steps[j])],
+            let runs: Vec<Outcome> = match s.locate(rest) {
+                Location::InStep(j) => vec![s.steps[j]],
                 Location::AtBreak(j) => match s.at_breaks[j] {
-                    Some(o) => vec![(j, o)],
-                    None => vec![
-                        ((j + ns - 1) % ns, s.steps[(j + ns - 1) % ns]),
-                        (j, s.steps[j]),
-                    ],
+                    Some(o) => vec![o],
+                    None => vec![s.steps[(j + ns - 1) % ns], s.steps[j]],
                 },
             };
             let mut out = Vec::new();
-            for (step, oc) in runs {
+            for oc in runs {
                 let mut i = oc.first;
                 loop {
-                    let _ = step;
                     out.push(s.rests[i].clone());
                     if i == oc.last {
                         break;
