@@ -99,6 +99,38 @@ impl MinmaxPiece {
     }
 }
 
+/// Every ring of the pair (P_E's outline and holes with weight `true`, P_I's
+/// with `false`) with each vertex `p` projected to `(⟨u, p⟩, ⟨u⊥, p⟩)`, and
+/// `|u|²`. Shared by the piecewise sweep and the slab evaluator.
+pub(crate) type ProjectedRings = (Rational, Vec<(Vec<(Rational, Rational)>, bool)>);
+
+/// See [`ProjectedRings`].
+pub(crate) fn projected_rings(
+    pair: &TolerancePair,
+    dir: &Dir,
+) -> Result<ProjectedRings, LocusError> {
+    let (a, b) = (dir.x().clone(), dir.y().clone());
+    let norm2 = &a * &a + &b * &b;
+    if norm2.is_zero() {
+        return Err(LocusError::Internal {
+            what: "zero direction vector".into(),
+        });
+    }
+    let proj = |p: &QPoint| (&a * &p.x + &b * &p.y, &a * &p.y - &b * &p.x);
+    let mut rings: Vec<(&Vec<QPoint>, bool)> = Vec::new();
+    rings.push((&pair.outer().outline, true));
+    rings.extend(pair.outer().holes.iter().map(|h| (h, true)));
+    rings.push((&pair.inner().outline, false));
+    rings.extend(pair.inner().holes.iter().map(|h| (h, false)));
+    Ok((
+        norm2,
+        rings
+            .into_iter()
+            .map(|(r, w)| (r.iter().map(&proj).collect(), w))
+            .collect(),
+    ))
+}
+
 /// `A(x)` and `M(x)` of the minmax objects of a pair for one direction, as
 /// exact piecewise polynomials (see the [module docs](self)).
 #[derive(Clone, Debug, PartialEq)]
@@ -121,25 +153,13 @@ impl MinmaxPieces {
     /// The piecewise polynomials of `A` and `M` for direction `dir`, in
     /// `O(n log n)` exact operations.
     pub fn new(pair: &TolerancePair, dir: &Dir) -> Result<MinmaxPieces, LocusError> {
-        let (a, b) = (dir.x().clone(), dir.y().clone());
-        let norm2 = &a * &a + &b * &b;
-        if norm2.is_zero() {
-            return Err(LocusError::Internal {
-                what: "zero direction vector".into(),
-            });
-        }
-        let proj = |p: &QPoint| (&a * &p.x + &b * &p.y, &a * &p.y - &b * &p.x);
-        // Rings with their sweep weight (+1 for P_E, −1 for P_I).
-        let mut rings: Vec<(&Vec<QPoint>, bool)> = Vec::new();
-        rings.push((&pair.outer().outline, true));
-        rings.extend(pair.outer().holes.iter().map(|h| (h, true)));
-        rings.push((&pair.inner().outline, false));
-        rings.extend(pair.inner().holes.iter().map(|h| (h, false)));
-        let ts: Vec<Vec<(Rational, Rational)>> = rings
+        let (norm2, rings) = projected_rings(pair, dir)?;
+        let ts: Vec<&Vec<(Rational, Rational)>> = rings.iter().map(|(r, _)| r).collect();
+        let mut breaks: Vec<Rational> = ts
             .iter()
-            .map(|(r, _)| r.iter().map(&proj).collect())
+            .flat_map(|r| r.iter())
+            .map(|(t, _)| t.clone())
             .collect();
-        let mut breaks: Vec<Rational> = ts.iter().flatten().map(|(t, _)| t.clone()).collect();
         breaks.sort();
         breaks.dedup();
         let n = breaks.len();
@@ -153,7 +173,7 @@ impl MinmaxPieces {
         };
         let mut jump = vec![Rational::ZERO; n];
         let mut dslope = vec![Rational::ZERO; n];
-        for ((_, outer), ring_ts) in rings.iter().zip(&ts) {
+        for ((_, outer), ring_ts) in rings.iter().zip(ts.iter().copied()) {
             let k = ring_ts.len();
             for i in 0..k {
                 let (Some(p0), Some(p1)) = (ring_ts.get(i), ring_ts.get((i + 1) % k)) else {

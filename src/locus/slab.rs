@@ -24,10 +24,9 @@
 use std::cmp::Ordering;
 
 use crate::exact::{Dir, Poly, Rational, Sign};
-use crate::geom::QPoint;
 
 use super::error::LocusError;
-use super::minmax::{MinmaxPiece, functional};
+use super::minmax::{MinmaxPiece, functional, projected_rings};
 use super::pair::TolerancePair;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -85,23 +84,10 @@ pub struct MinmaxEval {
 impl MinmaxEval {
     /// Sort the projections and prepare the suffix sums (`O(n log n)`).
     pub fn new(pair: &TolerancePair, dir: &Dir) -> Result<MinmaxEval, LocusError> {
-        let (a, b) = (dir.x().clone(), dir.y().clone());
-        let norm2 = &a * &a + &b * &b;
-        if norm2.is_zero() {
-            return Err(LocusError::Internal {
-                what: "zero direction vector".into(),
-            });
-        }
-        let proj = |p: &QPoint| (&a * &p.x + &b * &p.y, &a * &p.y - &b * &p.x);
-        let mut rings: Vec<(&Vec<QPoint>, bool)> = Vec::new();
-        rings.push((&pair.outer().outline, true));
-        rings.extend(pair.outer().holes.iter().map(|h| (h, true)));
-        rings.push((&pair.inner().outline, false));
-        rings.extend(pair.inner().holes.iter().map(|h| (h, false)));
+        let (norm2, rings) = projected_rings(pair, dir)?;
         let mut breaks = Vec::new();
         let mut edges = Vec::new();
-        for (ring, outer) in &rings {
-            let ts: Vec<(Rational, Rational)> = ring.iter().map(&proj).collect();
+        for (ts, outer) in &rings {
             let k = ts.len();
             for i in 0..k {
                 let (Some(p0), Some(p1)) = (ts.get(i), ts.get((i + 1) % k)) else {
@@ -361,7 +347,7 @@ impl MinmaxEval {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geom::QRegion;
+    use crate::geom::{QPoint, QRegion};
     use crate::locus::MinmaxPieces;
 
     #[test]
