@@ -11,7 +11,9 @@ use clap::{Parser, Subcommand};
 use serde_json::json;
 
 use pushproof::certify::{CertifyError, certify, plan_and_certify};
-use pushproof::check::{CheckReport, ViolationKind, check_certificate, parse_certificate};
+use pushproof::check::{
+    CheckReport, ViolationKind, check_certificate, check_document, parse_certificate,
+};
 use pushproof::io::plan_file::{PlanFile, parse_plan};
 use pushproof::io::{load_part, parse_part_json, part_to_json};
 use pushproof::mech::Action;
@@ -128,6 +130,9 @@ macro_rules! out {
         let _ = writeln!(std::io::stdout(), $($t)*);
     }};
 }
+
+// Declared after `out!` so the subcommand files can use it.
+mod cli;
 
 /// An error carrying its exit code.
 #[derive(Debug)]
@@ -383,6 +388,15 @@ fn cmd_check(cert: &Path, as_json: bool) -> Result<u8, Exit> {
     {
         return check_bundle(&v, as_json);
     }
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
+        && v["kind"].is_string()
+        && v["kind"] != "perfect-part-plan"
+    {
+        let r = check_document(&v)
+            .with_context(|| format!("{}", cert.display()))
+            .map_err(bad_input)?;
+        return Ok(print_document(&r, as_json));
+    }
     let c = parse_certificate(&text)
         .with_context(|| format!("{}", cert.display()))
         .map_err(bad_input)?;
@@ -412,9 +426,9 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
     let mut all_valid = true;
     let mut rows = Vec::new();
     for (witness, c) in &certs {
-        let cert: pushproof::io::certificate_file::Certificate =
-            serde_json::from_value(c.clone()).map_err(bad_input)?;
-        let r = check_certificate(&cert).map_err(bad_input)?;
+        let r = check_document(c)
+            .with_context(|| format!("certificate of witness {witness}"))
+            .map_err(bad_input)?;
         all_valid &= r.is_valid();
         rows.push((witness.clone(), r));
     }
@@ -422,7 +436,7 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
     if as_json {
         let list: Vec<_> = rows
             .iter()
-            .map(|(w, r)| json!({"witness": w, "report": report_json(r)}))
+            .map(|(w, r)| json!({"witness": w, "report": r.to_json()}))
             .collect();
         out!(
             "{}",
@@ -431,10 +445,10 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
     } else {
         for (w, r) in &rows {
             if r.is_valid() {
-                out!("VALID: {id}: witness {w}");
+                out!("VALID: {id}: witness {w} ({})", r.kind);
             } else {
                 for x in &r.violations {
-                    out!("INVALID: {id}: witness {w}: step {}: {}", x.step, x.reason);
+                    out!("INVALID: {id}: witness {w}: {}: {}", x.location, x.reason);
                 }
             }
         }
@@ -446,6 +460,27 @@ fn check_bundle(v: &serde_json::Value, as_json: bool) -> Result<u8, Exit> {
         );
     }
     Ok(if all_valid { 0 } else { 1 })
+}
+
+/// Print a report of a non-plan certificate kind.
+fn print_document(r: &pushproof::check::DocumentReport, as_json: bool) -> u8 {
+    if as_json {
+        out!("{}", r.to_json());
+    } else if r.is_valid() {
+        out!("VALID ({})", r.kind);
+        for line in &r.summary {
+            out!("  {line}");
+        }
+    } else {
+        for x in &r.violations {
+            let tag = match x.severity {
+                pushproof::check::Severity::Invalid => "INVALID",
+                _ => "NOT ROBUST",
+            };
+            out!("{tag}: {}: {}", x.location, x.reason);
+        }
+    }
+    if r.is_valid() { 0 } else { 1 }
 }
 
 fn report_json(r: &CheckReport) -> serde_json::Value {

@@ -4,10 +4,9 @@
 
 use std::path::Path;
 
-use pushproof::check::check_certificate;
+use pushproof::check::check_document;
 use pushproof::claims::artifacts::{build_artifacts, proof_certificates};
 use pushproof::claims::{ClaimContext, run_all_with};
-use pushproof::io::certificate_file::Certificate;
 
 #[test]
 fn committed_artifacts_match_regeneration_byte_for_byte() {
@@ -47,8 +46,7 @@ fn every_certificate_in_proofs_is_valid() {
             let v: serde_json::Value =
                 serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
             for (witness, c) in proof_certificates(&v) {
-                let cert: Certificate = serde_json::from_value(c).unwrap();
-                let r = check_certificate(&cert).unwrap();
+                let r = check_document(&c).unwrap();
                 assert!(
                     r.is_valid(),
                     "{}: witness {witness}: {:?}",

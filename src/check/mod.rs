@@ -7,10 +7,15 @@
 //! part once (`rederive`, an implementation independent of `mech`), and each
 //! step of a certificate is a local exact test at the place its hints name.
 
+mod document;
 pub mod landing;
 pub mod rederive;
 mod verify;
 
+pub use document::{
+    DocumentError, DocumentReport, DocumentViolation, KNOWN_KINDS, Severity, check_document,
+    from_plan_report,
+};
 pub use verify::{
     CheckReport, MAX_ANGLE, MAX_BITS, MAX_ENCLOSURE_WIDTH_LOG2, REPORT_BITS, UnusableCertificate,
     Violation, ViolationKind, check_certificate, dir_text, orientations, parse_certificate,

@@ -73,6 +73,29 @@ fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Pl
     out
 }
 
+/// A certificate of any kind (checked by [`crate::check::check_document`])
+/// accompanying a claim.
+#[derive(Clone, Debug)]
+pub struct FamilyCertificate {
+    /// Name of the witness instance.
+    pub witness: String,
+    /// What produced the certificate (a planner, an approximation, a proof search).
+    pub producer: String,
+    /// The certificate document (`format` = `pushproof-certificate`, with a `kind`).
+    pub certificate: Value,
+}
+
+/// Certificates of the claim families other than the eccentricity paper's
+/// (whose perfect-part plan witnesses come from [`witnesses`]). Each family
+/// adds one arm, keyed on its claim-id prefix.
+fn family_certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+    let _ = ctx;
+    #[allow(clippy::match_single_binding)] // one arm per family is added here
+    match claim.id.split('.').next() {
+        _ => Vec::new(),
+    }
+}
+
 fn certified(part: &Part, action: Action, planner: Planner) -> Option<Certificate> {
     plan_and_certify(
         part,
@@ -105,6 +128,11 @@ pub fn build_artifacts(results: &[(Claim, Evidence)], ctx: &ClaimContext) -> Art
                 certs.push(json!({"witness": name, "planner": planner.name(), "certificate": c}));
             }
         }
+        for w in family_certificates(claim, ctx) {
+            certs.push(
+                json!({"witness": w.witness, "planner": w.producer, "certificate": w.certificate}),
+            );
+        }
         let evidence = serde_json::to_value(ev).unwrap_or(Value::Null);
         let proof = json!({
             "format": PROOF_FORMAT,
@@ -115,11 +143,7 @@ pub fn build_artifacts(results: &[(Claim, Evidence)], ctx: &ClaimContext) -> Art
         });
         let proof_path = format!("proofs/{}.json", claim.id);
         files.insert(proof_path.clone(), pretty(&proof));
-        let mut cert_cell = format!(
-            "[{0}](../{0}) ({1} plan certificates)",
-            proof_path,
-            certs.len()
-        );
+        let mut cert_cell = format!("[{0}](../{0}) ({1} certificates)", proof_path, certs.len());
         if let Evidence::Refuted { detail, instance } = ev {
             let json_path = format!("counterexamples/{}.json", claim.id);
             files.insert(json_path.clone(), pretty(&json!({"claim": claim.id, "paper": claim.paper, "section": claim.section, "instance": instance})));

@@ -200,12 +200,13 @@ impl Claim {
 
 /// Every registered claim, in registry order.
 pub fn all_claims() -> Vec<Claim> {
-    eccentricity::CLAIMS.to_vec()
+    // One slice per paper family; ids are prefixed `ecc.`, `locus.`, `tol.`, `orient.`.
+    [eccentricity::CLAIMS].concat()
 }
 
 /// The claim with this id.
 pub fn find_claim(id: &str) -> Option<Claim> {
-    eccentricity::CLAIMS.iter().find(|c| c.id == id).copied()
+    all_claims().into_iter().find(|c| c.id == id)
 }
 
 /// Run one claim with the default context.

@@ -1,0 +1,4 @@
+//! Subcommand handlers that live outside `main.rs`, one file per command
+//! family (the binary's own modules; the library does not see them). Each
+//! file exposes its `clap` argument struct and a `run` function returning the
+//! exit code; `main.rs` adds one `Cmd` variant and one match arm per family.
