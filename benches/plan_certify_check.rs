@@ -15,6 +15,10 @@
 //!
 //! Run: `cargo bench --bench plan_certify_check`. Restrict the sizes with
 //! `PUSHPROOF_BENCH_N=8,64` (the default is `8,64,512,4096`).
+//! `PUSHPROOF_BENCH_ONESHOT=1` prints the one-shot report only (for
+//! `valgrind --tool=callgrind`, whose instruction counts do not depend on
+//! the machine's load: plan, certify and check each run twice, check once
+//! more inside each certify).
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -298,7 +302,9 @@ fn benches(crit: &mut Criterion) {
                 continue;
             };
             report(&case);
-            bench_case(crit, &case);
+            if std::env::var_os("PUSHPROOF_BENCH_ONESHOT").is_none() {
+                bench_case(crit, &case);
+            }
         }
     }
 }

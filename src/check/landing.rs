@@ -7,7 +7,7 @@
 use std::cmp::Ordering;
 
 use crate::exact::enclosure::{RInterval, angle_of_dir, dir_enclosure};
-use crate::exact::{Dir, Rational};
+use crate::exact::{Dir, Interval, Rational, Sign};
 use crate::geom::{QPoint, canonical_mod, cmp_angle};
 
 /// An exact enclosure of a rotated direction: the true direction lies strictly
@@ -74,19 +74,136 @@ pub fn position(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
     canonical_mod(&q, k)
 }
 
+// ---------------------------------------------------------------------------
+// Interval filter for positions. Every function below either decides from
+// rigorous enclosures (outward-rounded, `exact::Interval`) through `Sign`s,
+// or answers `None`, and the callers then decide exactly. The exact products
+// of `position` (rational multiplications with big denominators) are the
+// main cost of checking, and almost every decision is far from a tie.
+
+/// A position as an enclosure box, before or after reduction.
+type IvPoint = (Interval, Interval);
+
+/// Upper half `[0, π)` (`Some(false)`) or lower half `[π, 2π)` (`Some(true)`).
+fn lower_half(p: &IvPoint) -> Option<bool> {
+    match p.1.sign()? {
+        Sign::Positive => Some(false),
+        Sign::Negative => Some(true),
+        Sign::Zero => match p.0.sign()? {
+            Sign::Positive => Some(false),
+            Sign::Negative => Some(true),
+            Sign::Zero => None,
+        },
+    }
+}
+
+/// The interval image of [`position`], or `None` when the reduction modulo
+/// `2π/k` cannot be decided on the enclosure.
+fn position_iv(x: &QPoint, base: &QPoint, k: u32) -> Option<IvPoint> {
+    let (xx, xy) = (x.x.enclosure(), x.y.enclosure());
+    let (bx, by) = (base.x.enclosure(), base.y.enclosure());
+    let q = (xx * bx + xy * by, xy * bx - xx * by);
+    match k {
+        2 => {
+            if lower_half(&q)? {
+                Some((-q.0, -q.1))
+            } else {
+                Some(q)
+            }
+        }
+        4 => {
+            // Quadrant from strict signs; rotate by −π/2 into [0, π/2).
+            let (sx, sy) = (q.0.sign()?, q.1.sign()?);
+            match (sx, sy) {
+                (Sign::Positive, Sign::Positive | Sign::Zero) => Some(q),
+                (Sign::Negative | Sign::Zero, Sign::Positive) => Some((q.1, -q.0)),
+                (Sign::Negative, Sign::Negative | Sign::Zero) => Some((-q.0, -q.1)),
+                (Sign::Positive | Sign::Zero, Sign::Negative) => Some((-q.1, q.0)),
+                (Sign::Zero, Sign::Zero) => None,
+            }
+        }
+        _ => Some(q),
+    }
+}
+
+/// Angular order on `[0, 2π)` of two enclosure boxes, when decided.
+fn cmp_angle_iv(p: &IvPoint, q: &IvPoint) -> Option<Ordering> {
+    let (hp, hq) = (lower_half(p)?, lower_half(q)?);
+    if hp != hq {
+        return Some(if hp {
+            Ordering::Greater
+        } else {
+            Ordering::Less
+        });
+    }
+    match (p.0 * q.1 - p.1 * q.0).sign()? {
+        Sign::Positive => Some(Ordering::Less),
+        Sign::Negative => Some(Ordering::Greater),
+        Sign::Zero => None,
+    }
+}
+
+/// `position(x, bx, k)` against `position(y, by, k)` in angular order.
+fn cmp_positions(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Ordering {
+    if let (Some(p), Some(q)) = (position_iv(x, bx, k), position_iv(y, by, k))
+        && let Some(o) = cmp_angle_iv(&p, &q)
+    {
+        return o;
+    }
+    cmp_angle(&position(x, bx, k), &position(y, by, k))
+}
+
+/// Is `position(x, base, k)` the zero position (`x` in the direction of
+/// `base`, modulo `2π/k`)?
+fn at_zero(x: &QPoint, base: &QPoint, k: u32) -> bool {
+    if let Some(p) = position_iv(x, base, k)
+        && matches!(p.1.sign(), Some(Sign::Positive | Sign::Negative))
+    {
+        return false;
+    }
+    let zero = QPoint::from_ints(1, 0);
+    cmp_angle(&position(x, base, k), &zero) == Ordering::Equal
+}
+
+/// A filtered sufficient condition for `position(e.lo, a) ≤ position(e.hi, a)`.
+///
+/// An [`Enclosed`] made by [`rotate_enclosed`] spans a counter-clockwise
+/// arc from `lo` to `hi` shorter than 1/2 rad (its width is at most
+/// `2^-bits`, `bits ≥ 1`), hence shorter than the period `2π/k` (k ≤ 4).
+/// Measured from `a`, `position(hi) = position(lo) + w` modulo `2π/k`, so the
+/// two are in order exactly when no image `a_j = a + j·2π/k` lies in the
+/// arc `(lo, hi]`. This returns `true` when the enclosures prove every
+/// image outside the closed cone spanned by `lo` and `hi` (clockwise of
+/// `lo`, counter-clockwise of `hi`, or on the far side of `lo`), and `false`
+/// when undecided (the caller then decides exactly).
+fn short_arc_misses_every_image(e: &Enclosed, a: &QPoint, k: u32) -> bool {
+    let iv = |p: &QPoint| (p.x.enclosure(), p.y.enclosure());
+    let (lo, hi, a) = (iv(&e.lo), iv(&e.hi), iv(a));
+    let cross = |p: &IvPoint, q: &IvPoint| (p.0 * q.1 - p.1 * q.0).sign();
+    let dot = |p: &IvPoint, q: &IvPoint| (p.0 * q.0 + p.1 * q.1).sign();
+    let outside = |p: &IvPoint| {
+        cross(&lo, p) == Some(Sign::Negative)
+            || cross(p, &hi) == Some(Sign::Negative)
+            || dot(&lo, p) == Some(Sign::Negative)
+    };
+    let images: Vec<IvPoint> = match k {
+        2 => vec![a, (-a.0, -a.1)],
+        4 => vec![a, (-a.1, a.0), (-a.0, -a.1), (a.1, -a.0)],
+        _ => vec![a],
+    };
+    images.iter().all(outside)
+}
+
 /// `true` when `x` is strictly inside the open arc from `a` to `b` on
 /// `ℝ / (2π/k)` (`a = b`: the circle minus `a`).
 pub fn strictly_inside(a: &QPoint, b: &QPoint, x: &QPoint, k: u32) -> bool {
-    let zero = QPoint::from_ints(1, 0);
-    let px = position(x, a, k);
-    if cmp_angle(&px, &zero) == Ordering::Equal {
+    if at_zero(x, a, k) {
         return false;
     }
-    let pb = position(b, a, k);
-    if cmp_angle(&pb, &zero) == Ordering::Equal {
+    if at_zero(b, a, k) {
         return true;
     }
-    cmp_angle(&px, &pb) == Ordering::Less
+    cmp_positions(x, a, b, a, k) == Ordering::Less
 }
 
 /// The verdict on one landing.
@@ -105,8 +222,8 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
     let lo_in = strictly_inside(a, b, &e.lo, k);
     let hi_in = strictly_inside(a, b, &e.hi, k);
     if lo_in && hi_in {
-        let ordered =
-            cmp_angle(&position(&e.lo, a, k), &position(&e.hi, a, k)) != Ordering::Greater;
+        let ordered = short_arc_misses_every_image(e, a, k)
+            || cmp_positions(&e.lo, a, &e.hi, a, k) != Ordering::Greater;
         if ordered {
             Verdict::Inside
         } else {
@@ -116,12 +233,7 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
         // Both outside: outside unless the enclosure wraps over the whole arc,
         // which it cannot when it is shorter than the arc; call it straddling
         // if the arc is shorter than the enclosure.
-        let zero = QPoint::from_ints(1, 0);
-        let span_e = position(&e.hi, &e.lo, k);
-        let span_arc = position(b, a, k);
-        if cmp_angle(&span_arc, &zero) != Ordering::Equal
-            && cmp_angle(&span_e, &span_arc) != Ordering::Less
-        {
+        if !at_zero(b, a, k) && cmp_positions(&e.hi, &e.lo, b, a, k) != Ordering::Less {
             Verdict::Straddles
         } else {
             Verdict::Outside
@@ -168,4 +280,94 @@ pub fn left_room(a: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
 /// angular distance from the enclosure to the arc's end `b`.
 pub fn right_room(b: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
     angle_lower(&position(b, &e.hi, k), bits)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Exact reference for the filtered position order.
+    fn exact_cmp(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Ordering {
+        cmp_angle(&position(x, bx, k), &position(y, by, k))
+    }
+
+    fn exact_zero(x: &QPoint, base: &QPoint, k: u32) -> bool {
+        cmp_angle(&position(x, base, k), &QPoint::from_ints(1, 0)) == Ordering::Equal
+    }
+
+    #[test]
+    fn filtered_positions_agree_with_exact_positions_including_ties() {
+        // Small integer and fractional vectors: many exact ties (equal,
+        // opposite, perpendicular directions) next to generic ones.
+        let mut pts = Vec::new();
+        for (x, y) in [
+            (1, 0),
+            (0, 1),
+            (-1, 0),
+            (0, -1),
+            (1, 1),
+            (-2, -2),
+            (3, -1),
+            (-1, 3),
+            (2, 7),
+            (-7, 2),
+        ] {
+            pts.push(QPoint::from_ints(x, y));
+        }
+        let third = Rational::from_frac(1, 3).unwrap();
+        pts.push(QPoint::new(third.clone(), -&third));
+        pts.push(QPoint::new(Rational::from_frac(-10, 7).unwrap(), third));
+        for k in [1u32, 2, 4] {
+            for x in &pts {
+                for a in &pts {
+                    assert_eq!(at_zero(x, a, k), exact_zero(x, a, k), "k={k}");
+                    for y in &pts {
+                        for b in &pts {
+                            assert_eq!(
+                                cmp_positions(x, a, y, b, k),
+                                exact_cmp(x, a, y, b, k),
+                                "k={k} x={x:?} a={a:?} y={y:?} b={b:?}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn short_arc_filter_implies_exact_order() {
+        // Rest-like directions rotated by small and large angles; the arc
+        // start `a` runs over directions near and far from the enclosure
+        // (including its own images under the symmetry).
+        let dirs = [(3, 1), (-5, 2), (1, -7), (0, 1), (-1, -1)];
+        let deltas = ["1/1000", "-3/7", "2", "1/1099511627776"];
+        let mut decided = 0;
+        for (x, y) in dirs {
+            let d = QPoint::from_ints(x, y);
+            for s in deltas {
+                let delta = Rational::parse(s).unwrap();
+                for bits in [1u32, 8, 64] {
+                    let e = rotate_enclosed(&d, &delta, bits).unwrap();
+                    for (ax, ay) in dirs.iter().chain(&[(x, y), (-x, -y), (-y, x)]) {
+                        let a = QPoint::from_ints(*ax, *ay);
+                        for k in [1u32, 2, 4] {
+                            if short_arc_misses_every_image(&e, &a, k) {
+                                decided += 1;
+                                assert_ne!(
+                                    exact_cmp(&e.lo, &a, &e.hi, &a, k),
+                                    Ordering::Greater,
+                                    "d={d:?} delta={s} bits={bits} a={a:?} k={k}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            decided > 100,
+            "the filter should decide most cases ({decided})"
+        );
+    }
 }

@@ -355,13 +355,23 @@ fn build_circle(crits: Vec<Crit>) -> Result<Circle, RederiveError> {
 
 /// `true` when `v`'s angle lies in `[0, 2π/k)`.
 fn in_fundamental(v: &QPoint, k: u32) -> bool {
-    same_direction(&canonical_mod(v, k), v)
+    let c = canonical_mod(v, k);
+    // Identical coordinates are the same direction (no predicate needed).
+    c == *v || same_direction(&c, v)
 }
 
 /// Index of the direction `v` in the angle-sorted `list`.
 fn index_of(list: &[QPoint], v: &QPoint) -> Result<usize, RederiveError> {
-    list.binary_search_by(|p| cmp_angle(p, v))
-        .map_err(|_| RederiveError::Inconsistent("a direction is missing from its list"))
+    // Identical coordinates compare equal without a (zero-sign, hence
+    // exact-fallback) angle predicate.
+    list.binary_search_by(|p| {
+        if p == v {
+            std::cmp::Ordering::Equal
+        } else {
+            cmp_angle(p, v)
+        }
+    })
+    .map_err(|_| RederiveError::Inconsistent("a direction is missing from its list"))
 }
 
 /// Reduce a full-circle transfer function modulo rotation by `2π/k`.
@@ -375,12 +385,25 @@ fn reduce(circle: &Circle, k: u32) -> Result<CheckedSteps, RederiveError> {
     if rests.is_empty() {
         return Err(RederiveError::Inconsistent("no rest direction"));
     }
+    // Rest directions by their exact coordinates: the reduced image of a
+    // rest is usually coordinate-for-coordinate one of them (rotations by
+    // multiples of π/2 and negation keep the normalisation), so a hash
+    // lookup replaces the angular binary search; any miss still searches.
+    let by_coords: std::collections::HashMap<(&Rational, &Rational), usize> = rests
+        .iter()
+        .enumerate()
+        .map(|(i, p)| ((&p.x, &p.y), i))
+        .collect();
     let rest_index = |ci: usize| -> Result<usize, RederiveError> {
         let crit = &circle.crits[ci];
         if !crit.kind.is_rest() {
             return Err(RederiveError::Inconsistent("an outcome is not a rest"));
         }
-        index_of(&rests, &canonical_mod(&crit.v, k))
+        let c = canonical_mod(&crit.v, k);
+        match by_coords.get(&(&c.x, &c.y)) {
+            Some(&i) => Ok(i),
+            None => index_of(&rests, &c),
+        }
     };
     let map_run = |(f, l): (usize, usize)| -> Result<(usize, usize), RederiveError> {
         Ok((rest_index(f)?, rest_index(l)?))

@@ -438,9 +438,135 @@ pub fn angle_of_dir(d: &Dir, bits: u32) -> RInterval {
     angle_of(d.x(), d.y(), bits).unwrap_or_else(|| ri(Rational::ZERO, Rational::from_int(7)))
 }
 
+/// Fixed-point Taylor sums for `m = R/2^W` with `|R| ≤ 2^W` (so `|m| ≤ 1`):
+/// integers `(S, C, E)` with `|sin m − S/2^W| ≤ E/2^W` and the same for cos.
+///
+/// The terms are computed on `|m|` (all non-negative, so every floor is a
+/// truncation): `t₀ = 2^W`, `tₙ = ⌊⌊tₙ₋₁·|R| / 2^W⌋ / n⌋`, which equals
+/// `⌊tₙ₋₁·|R| / (n·2^W)⌋`. With `τₙ = |m|ⁿ/n!·2^W` the error obeys
+/// `eₙ ≤ eₙ₋₁·|m|/n + 1`, so `eₙ < 2` for all `n` (`e₀ = 0`; `eₙ₋₁ < 2`,
+/// `|m| ≤ 1`, `n ≥ 2` give `eₙ < 2`). Summing `N` terms errs by less than
+/// `2N` units; the Lagrange remainder of the rest is at most
+/// `|m|^N/N! ≤ t_N + 2` units. `sin` is odd: its sum takes the sign of `R`.
+fn sin_cos_fixed_sums(r: &IBig, big_w: u32) -> (IBig, IBig, IBig) {
+    let neg = *r < IBig::ZERO;
+    let mag: UBig = if neg {
+        (-r).try_into().unwrap_or_default()
+    } else {
+        r.clone().try_into().unwrap_or_default()
+    };
+    let (mut s, mut c) = (IBig::ZERO, IBig::ZERO);
+    let mut t = UBig::ONE << big_w as usize;
+    let mut n: u64 = 0;
+    loop {
+        match n % 4 {
+            0 => c += IBig::from(t.clone()),
+            1 => s += IBig::from(t.clone()),
+            2 => c -= IBig::from(t.clone()),
+            _ => s -= IBig::from(t.clone()),
+        }
+        n += 1;
+        t = ((&t * &mag) >> big_w as usize) / UBig::from(n);
+        if (t <= UBig::ONE && n > 2) || n > u64::from(big_w) * 4 + 64 {
+            break;
+        }
+    }
+    let err = IBig::from(2 * n + 2) + IBig::from(t);
+    if neg {
+        s = -s;
+    }
+    (s, c, err)
+}
+
+/// Taylor sums of `sin m`, `cos m` for a dyadic `|m| ≤ 1` in fixed-point
+/// integer arithmetic ([`sin_cos_fixed_sums`]), or `None` when `m` is not
+/// such a number.
+fn sin_cos_series_fixed(m: &Rational, w: u32) -> Option<(RInterval, RInterval)> {
+    if m.abs() > Rational::ONE || !m.is_dyadic() {
+        return None;
+    }
+    let den_bits = m.denom().bit_len() as u32 - 1; // denominator = 2^den_bits
+    let big_w = (w + 16).max(den_bits);
+    let r = m.numer() * (IBig::ONE << (big_w - den_bits) as usize);
+    let (s, c, err) = sin_cos_fixed_sums(&r, big_w);
+    let at = |v: &IBig| {
+        ri(
+            Rational::from_dyadic_ibig(v - &err, big_w),
+            Rational::from_dyadic_ibig(v + &err, big_w),
+        )
+    };
+    Some((at(&s), at(&c)))
+}
+
+thread_local! {
+    /// `(W, P)` with `π/2 · 2^W ∈ [P, P + 2)`, for the last `W` used.
+    static HALF_PI_FIXED: std::cell::RefCell<Option<(u32, IBig)>> = const { std::cell::RefCell::new(None) };
+}
+
+/// `P` with `π/2 · 2^W ∈ [P, P + 2)`.
+fn half_pi_fixed(big_w: u32) -> IBig {
+    if let Some(p) = HALF_PI_FIXED.with(|c| {
+        c.borrow()
+            .as_ref()
+            .filter(|(w, _)| *w == big_w)
+            .map(|(_, p)| p.clone())
+    }) {
+        return p;
+    }
+    // hp = [lo, hi] with hi − lo ≤ 2^-(W+1): ⌊lo·2^W⌋ ≤ π/2·2^W < lo·2^W + 1/2 + 1.
+    let hp = pi(big_w + 2).scale(&half());
+    let p = (&hp.lo * &Rational::pow2(big_w as i32)).floor();
+    HALF_PI_FIXED.with(|c| *c.borrow_mut() = Some((big_w, p.clone())));
+    p
+}
+
+/// `sin θ`, `cos θ` entirely in fixed point for `0 < |θ| < 10^9`: the
+/// reduction `r = θ − k·π/2` and the series are integer operations on
+/// multiples of `2^-W`. `None` outside that range.
+///
+/// `Θ = ⌊θ·2^W⌋` and `P` ([`half_pi_fixed`]) give `r·2^W ∈ Θ − k·P + [0, 1) − k·[0, 2)`
+/// (for either sign of `k`, within `1 + 2|k|` units of `R = Θ − k·P`).
+/// Any integer `k` is a valid reduction; `k` is the nearest one from an f64
+/// estimate, so `|r| ≤ π/4 + 2^-40 < 1` and the series of
+/// [`sin_cos_fixed_sums`] applies (checked exactly: `|R| ≤ 2^W`).
+fn sin_cos_raw_fixed(theta: &Rational, w: u32) -> Option<(RInterval, RInterval)> {
+    let tf = theta.to_f64();
+    let in_range = tf.abs() < 1e9; // arch: f64-ok (domain screen; None falls back to the rational path)
+    if !in_range {
+        return None;
+    }
+    let k = (tf / std::f64::consts::FRAC_PI_2).round() as i64; // arch: f64-ok (any integer k is a valid reduction; this one keeps |r| small)
+    let big_w = w + 48; // |k| < 2^30: the reduction error 1 + 2|k| units stays below 2^-(w+16)
+    let scaled = (theta * &Rational::pow2(big_w as i32)).floor();
+    let r = scaled - IBig::from(k) * half_pi_fixed(big_w);
+    let one = IBig::ONE << big_w as usize;
+    if r > one || r < -&one {
+        return None;
+    }
+    let (s, c, err) = sin_cos_fixed_sums(&r, big_w);
+    let err = err + IBig::from(1 + 2 * k.unsigned_abs());
+    let at = |v: &IBig| {
+        clamp_unit(ri(
+            Rational::from_dyadic_ibig(v - &err, big_w),
+            Rational::from_dyadic_ibig(v + &err, big_w),
+        ))
+    };
+    let (s, c) = (at(&s), at(&c));
+    // sin(r + qπ/2), cos(r + qπ/2).
+    Some(match k.rem_euclid(4) {
+        0 => (s, c),
+        1 => (c, -&s),
+        2 => (-&s, -&c),
+        _ => (-&c, s),
+    })
+}
+
 /// Taylor sums of `sin m`, `cos m` at a rational point, rounded to `2^-w`,
 /// with the Lagrange remainder `|m|^n/n!` added to both.
 fn sin_cos_series(m: &Rational, w: u32) -> (RInterval, RInterval) {
+    if let Some(v) = sin_cos_series_fixed(m, w) {
+        return v;
+    }
     let zero = RInterval::point(Rational::ZERO);
     let (mut s, mut c) = (zero.clone(), zero);
     let mut t = RInterval::point(Rational::ONE);
@@ -478,6 +604,9 @@ fn sin_cos_raw(theta: &Rational, w: u32) -> (RInterval, RInterval) {
             RInterval::point(Rational::ONE),
         );
     }
+    if let Some(v) = sin_cos_raw_fixed(theta, w) {
+        return v;
+    }
     let mag = theta.abs().floor();
     let mag_bits = UBig::try_from(mag).map(|u| u.bit_len()).unwrap_or(0) as u32;
     let hp = pi((w + mag_bits + 4).min(MAX_BITS)).scale(&half());
@@ -510,6 +639,58 @@ pub fn sin_cos(theta: &Rational, bits: u32) -> (RInterval, RInterval) {
     certified(bits.min(MAX_BITS), |w| sin_cos_raw(theta, w), width)
 }
 
+/// The angularly extreme corners `(clockwise-most, counter-clockwise-most)`
+/// of a box `[x.lo, x.hi] × [y.lo, y.hi]` that does not contain the origin
+/// and spans an angle below π/2, chosen by sign rules instead of angle
+/// comparisons (the corners are far closer together than an f64 can tell
+/// apart, so comparing them would always take the exact fallback).
+///
+/// With `φ = atan2(y, x)` taken continuously near the box, `∂φ/∂x = −y/r²`
+/// and `∂φ/∂y = x/r²`. When `x` has one sign on the box, `φ` is monotone in
+/// `y` (increasing for `x > 0`), which fixes the extreme `y` for every `x`;
+/// at that `y` the sign of `y` fixes the extreme `x`. When `x` changes sign,
+/// `y` has one sign on the box (it does not contain the origin), which fixes
+/// the extreme `x` first and then, by the sign of that `x`, the extreme `y`.
+/// `y = 0` at the chosen `y` makes `φ` constant in `x` (either `x` is extreme).
+fn extreme_corners(x: &RInterval, y: &RInterval) -> Option<(Dir, Dir)> {
+    let pos = |r: &Rational| r.sign() == Sign::Positive;
+    let neg = |r: &Rational| r.sign() == Sign::Negative;
+    // x for the extreme at height yv: maximise φ ⇒ small x when yv > 0.
+    let x_for = |yv: &Rational, maximise: bool| -> Rational {
+        let small_x = if maximise { !neg(yv) } else { neg(yv) };
+        if small_x { x.lo.clone() } else { x.hi.clone() }
+    };
+    let y_for = |xv: &Rational, maximise: bool| -> Rational {
+        let large_y = if maximise { !neg(xv) } else { neg(xv) };
+        if large_y { y.hi.clone() } else { y.lo.clone() }
+    };
+    let corner = |maximise: bool| -> Option<Dir> {
+        if pos(&x.lo) || neg(&x.hi) {
+            // x of one sign: y first.
+            let yv = if pos(&x.lo) == maximise {
+                y.hi.clone()
+            } else {
+                y.lo.clone()
+            };
+            let xv = x_for(&yv, maximise);
+            Dir::new(xv, yv)
+        } else if pos(&y.lo) || neg(&y.hi) {
+            // y of one sign: x first.
+            let above = pos(&y.lo);
+            let xv = if above == maximise {
+                x.lo.clone()
+            } else {
+                x.hi.clone()
+            };
+            let yv = y_for(&xv, maximise);
+            Dir::new(xv, yv)
+        } else {
+            None
+        }
+    };
+    Some((corner(false)?, corner(true)?))
+}
+
 /// Two exact directions `(lo, hi)` with `angle(lo) < θ < angle(hi)` strictly
 /// (counter-clockwise, modulo 2π), both within `2^-bits` rad of `θ`.
 ///
@@ -530,32 +711,18 @@ pub fn dir_enclosure(theta: &Rational, bits: u32) -> (Dir, Dir) {
     let mut extra = 3;
     for _ in 0..8 {
         // Box sides ≤ 2^-(bits+3): the corners are within (π/2)·√2·2^-(bits+3) < 2^-bits rad.
-        let (s, c) = sin_cos(theta, bits + extra);
+        // The box is first rounded outward to dyadics of bits + 5 bits (it
+        // still contains the point, and each side grows by at most 2^-(bits+4)),
+        // which keeps the corner coordinates short.
+        let (s, c) = sin_cos(theta, bits + extra + 2);
+        let (s, c) = (s.round_out(bits + 5), c.round_out(bits + 5));
         let small = s.width() <= ulp(bits + 3) && c.width() <= ulp(bits + 3);
         let zero = Rational::ZERO;
-        if small && !(s.contains(&zero) && c.contains(&zero)) {
-            let xy = [
-                (&c.lo, &s.lo),
-                (&c.lo, &s.hi),
-                (&c.hi, &s.lo),
-                (&c.hi, &s.hi),
-            ];
-            let mut corners = xy
-                .iter()
-                .filter_map(|(x, y)| Dir::new((*x).clone(), (*y).clone()));
-            if let Some(first) = corners.next() {
-                // The corners lie in an arc shorter than π: cross signs order them.
-                let (mut lo, mut hi) = (first.clone(), first);
-                for d in corners {
-                    if lo.cross_sign(&d) == Sign::Negative {
-                        lo = d.clone();
-                    }
-                    if hi.cross_sign(&d) == Sign::Positive {
-                        hi = d;
-                    }
-                }
-                return (lo, hi);
-            }
+        if small
+            && !(s.contains(&zero) && c.contains(&zero))
+            && let Some((lo, hi)) = extreme_corners(&c, &s)
+        {
+            return (lo, hi);
         }
         extra *= 2;
     }
@@ -857,6 +1024,91 @@ mod tests {
         assert_eq!(angle_of(&Rational::ZERO, &Rational::ZERO, 10), None);
         let d = Dir::from_ints(-1, -1).unwrap();
         assert!(meets(&angle_of_dir(&d, 60), &pi(60).scale(&q("5/4"))));
+    }
+
+    #[test]
+    fn fixed_point_reduction_matches_libm_in_every_quadrant() {
+        let thetas = [
+            1e-30,
+            -1e-30,
+            0.5,
+            -0.5,
+            0.785,
+            std::f64::consts::FRAC_PI_2,
+            -std::f64::consts::FRAC_PI_2,
+            2.0,
+            3.2,
+            -3.3,
+            4.712_388_980_384_69,
+            std::f64::consts::TAU,
+            -7.0,
+            100.25,
+            12345.678,
+            -98765.4321,
+            999_999.5,
+        ];
+        for &t in &thetas {
+            let theta = r(t);
+            for w in [64u32, 200] {
+                let (s, c) = sin_cos_raw_fixed(&theta, w).expect("in range");
+                assert!(narrow(&s, w as i32) && narrow(&c, w as i32), "θ={t} w={w}");
+                let (fs, fc) = (t.sin(), t.cos());
+                // libm is accurate to an ulp or so; 1e-12 catches any wrong quadrant or sign.
+                let near = |v: &RInterval, x: f64| {
+                    let x = r(x);
+                    let tol = q("1/1000000000000");
+                    v.lo <= &x + &tol && &v.hi + &tol >= x
+                };
+                assert!(near(&s, fs) && near(&c, fc), "θ={t} w={w}");
+                // And the pair is consistent with sin² + cos² = 1.
+                let one = &s.square() + &c.square();
+                assert!(one.contains(&Rational::ONE), "θ={t}");
+            }
+        }
+        assert!(sin_cos_raw_fixed(&r(2e9), 64).is_none());
+    }
+
+    #[test]
+    fn fixed_point_series_agrees_with_the_rational_series() {
+        // Dyadic points in [-1, 1] (the fixed-point path) and a non-dyadic
+        // one (rational path); both enclosures must meet and be narrow.
+        for m in [
+            "0",
+            "1",
+            "-1",
+            "1/2",
+            "-3/8",
+            "0.75",
+            "12345/65536",
+            "-65535/65536",
+        ] {
+            let m = q(m);
+            for w in [40u32, 64, 130] {
+                let (fs, fc) = sin_cos_series_fixed(&m, w).expect("dyadic in [-1, 1]");
+                // The rational series, run directly.
+                let mut t = RInterval::point(Rational::ONE);
+                let (mut s, mut c) = (
+                    RInterval::point(Rational::ZERO),
+                    RInterval::point(Rational::ZERO),
+                );
+                for n in 0..(2 * w as u64) {
+                    match n % 4 {
+                        0 => c = &c + &t,
+                        1 => s = &s + &t,
+                        2 => c = &c - &t,
+                        _ => s = &s - &t,
+                    }
+                    t = t.scale(&(&m * &inv(n + 1)));
+                }
+                assert!(meets(&fs, &s) && meets(&fc, &c), "m={m} w={w}");
+                assert!(
+                    narrow(&fs, w as i32) && narrow(&fc, w as i32),
+                    "m={m} w={w}"
+                );
+            }
+        }
+        assert!(sin_cos_series_fixed(&q("1/3"), 64).is_none());
+        assert!(sin_cos_series_fixed(&q("5/4"), 64).is_none());
     }
 
     #[test]

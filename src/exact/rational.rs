@@ -43,6 +43,16 @@ impl Rational {
     pub const ONE: Rational = Rational(RBig::ONE);
 
     /// The integer `n`.
+    pub fn from_ibig(n: IBig) -> Self {
+        Rational(RBig::from(n))
+    }
+
+    /// The natural number `n`.
+    pub fn from_ubig(n: UBig) -> Self {
+        Rational(RBig::from(IBig::from(n)))
+    }
+
+    /// The integer `n`.
     pub fn from_int(n: i64) -> Self {
         Rational(RBig::from(n))
     }
@@ -151,7 +161,35 @@ impl Rational {
     }
 
     /// A rigorous f64 enclosure of the value.
+    ///
+    /// Fast path: the numerator and the denominator are each rounded to f64
+    /// (cheap: only their top bits are read) and divided with outward
+    /// rounding, a few ulps wide. When either part overflows f64, the
+    /// correctly rounded quotient (a long division) is used instead.
     pub fn enclosure(&self) -> Interval {
+        let (n, d) = (self.0.numerator(), self.0.denominator());
+        let part = |a: Approximation<f64, _>| match a {
+            // arch: f64-ok (builds the enclosure from the rounding outcome)
+            Approximation::Exact(v) => Interval::point(v),
+            Approximation::Inexact(v, _) => Interval::new_unchecked(v.next_down(), v.next_up()),
+        };
+        let (ni, di) = (part(n.to_f64()), part(d.to_f64()));
+        let finite = ni.lo.is_finite() && ni.hi.is_finite() && di.lo > 0.0 && di.hi.is_finite(); // arch: f64-ok (screens the fast path; the slow path is always valid)
+        if finite {
+            if d.is_one() {
+                return ni;
+            }
+            let q = ni.div(&di);
+            if q.lo.is_finite() && q.hi.is_finite() {
+                // arch: f64-ok (screens the fast path)
+                return q;
+            }
+        }
+        self.enclosure_rounded()
+    }
+
+    /// The enclosure from the correctly rounded quotient (one ulp each side).
+    fn enclosure_rounded(&self) -> Interval {
         match self.0.to_f64() {
             // arch: f64-ok (builds the enclosure from the rounding outcome)
             Approximation::Exact(v) => Interval::point(v),
@@ -184,6 +222,11 @@ impl Rational {
     /// The larger of two values.
     pub fn max(a: &Self, b: &Self) -> Self {
         if a >= b { a.clone() } else { b.clone() }
+    }
+
+    /// `n / 2^bits`.
+    pub fn from_dyadic_ibig(n: IBig, bits: u32) -> Self {
+        Rational(RBig::from_parts(n, UBig::ONE << bits as usize))
     }
 
     /// `2^e` for any integer `e`.

@@ -7,26 +7,7 @@ use super::scalar::Scalar;
 
 /// Twice the signed area of a closed ring (positive when counter-clockwise).
 pub fn twice_signed_area<T: Scalar>(ring: &[Point<T>]) -> T {
-    let n = ring.len();
-    let mut s = T::zero();
-    for i in 0..n {
-        s = s + ring[i].cross(&ring[(i + 1) % n]);
-    }
-    s
-}
-
-/// Six times the first moment of a ring's signed area: `Σ (pᵢ + pᵢ₊₁)·cross(pᵢ, pᵢ₊₁)`.
-fn six_moment<T: Scalar>(ring: &[Point<T>]) -> Point<T> {
-    let n = ring.len();
-    let mut mx = T::zero();
-    let mut my = T::zero();
-    for i in 0..n {
-        let (p, q) = (&ring[i], &ring[(i + 1) % n]);
-        let c = p.cross(q);
-        mx = mx + (p.x.clone() + q.x.clone()) * c.clone();
-        my = my + (p.y.clone() + q.y.clone()) * c;
-    }
-    Point::new(mx, my)
+    T::ring_sums(ring).0
 }
 
 /// Area and centroid of a region. Ring orientation does not matter: the
@@ -36,8 +17,7 @@ pub fn area_centroid<T: Scalar>(region: &Region<T>) -> Option<(T, Point<T>)> {
     let mut a2 = T::zero();
     let mut m = Point::new(T::zero(), T::zero());
     let mut add_ring = |ring: &[Point<T>], positive: bool| {
-        let sa = twice_signed_area(ring);
-        let mut sm = six_moment(ring);
+        let (sa, mut sm) = T::ring_sums(ring);
         let mut sa_abs = sa.clone();
         if sa.sign() == crate::exact::Sign::Negative {
             sa_abs = -sa;
