@@ -44,14 +44,22 @@
 //! ```
 
 pub mod approximation;
+pub mod comb;
 pub mod convex;
+pub mod convex_body;
 pub mod directions;
 mod error;
 pub mod fast;
+pub mod fat_convex_bound;
+pub mod fatness;
+pub mod hammer;
 pub mod largest_displacement;
 pub mod minmax;
 pub mod pair;
+pub mod parametric;
 pub mod slab;
+pub mod steiner;
+pub mod thin_box;
 
 pub use approximation::{
     ComLocus, DEFAULT_BITS, Facet, LocusOptions, com_locus, com_locus_of_pair, com_locus_with,
