@@ -35,6 +35,8 @@ mod eccentricity_plans;
 mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
+mod locus_section4;
+mod locus_section4_examples;
 pub mod registry;
 
 use thiserror::Error;

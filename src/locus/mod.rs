@@ -52,6 +52,7 @@ mod error;
 pub mod fast;
 pub mod fat_convex_bound;
 pub mod fatness;
+pub mod figure3;
 pub mod hammer;
 pub mod largest_displacement;
 pub mod minmax;
