@@ -57,7 +57,7 @@ fn pt(x: &Rational, y: &Rational) -> QPoint {
 impl Comb {
     /// Validate `N` odd `≥ 5`, `L > 0`, `L/N < ε/2`.
     pub fn new(n: usize, l: Rational, eps: Rational) -> Result<Comb, Section4Error> {
-        if n < 5 || n % 2 == 0 || n > 100_001 {
+        if n < 5 || n.is_multiple_of(2) || n > 100_001 {
             return Err(Section4Error::Parameter {
                 name: "N",
                 value: n.to_string(),
@@ -247,7 +247,7 @@ pub fn comb_offset_cover(c: &Comb) -> OffsetCover {
     let mut xs = vec![-o.clone()];
     xs.extend(c.xs());
     xs.push(o.clone());
-    let ys = vec![-o.clone(), -h.clone(), &c.width() - &h, h.clone(), o];
+    let ys = [-o.clone(), -h.clone(), &c.width() - &h, h.clone(), o];
     let rects = c.rects();
     let e2 = c.eps.square();
     let mut out = OffsetCover {

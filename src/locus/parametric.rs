@@ -6,8 +6,9 @@
 //! is an affine function of a parameter `s` (and the combinatorics does not
 //! change), the shoelace formula makes every area a polynomial of degree
 //! `≤ 2` in `s` and every first moment one of degree `≤ 3`. A quantity
-//! built from them linearly (e.g. `V(Q⁺) − V(P_I)`, or `M_Q − (L/4)·(V(P_I)
-//! + V(Q⁺))`) is therefore a polynomial of degree `≤ 3`; interpolating it
+//! built from them linearly (e.g. `V(Q⁺) − V(P_I)`, or
+//! `M_Q − (L/4)·(V(P_I) + V(Q⁺))`) is therefore a polynomial of degree
+//! `≤ 3`; interpolating it
 //! through `deg + 1` exact values gives the polynomial itself, and
 //! [`interpolate_checked`] additionally re-evaluates it at extra points
 //! (a consistency check of the degree bound). Its real roots, isolated by

@@ -1,6 +1,7 @@
 //! Reports: SVG figures ([`svg`]) and the Markdown + HTML claim report
 //! ([`write_report`]).
 
+pub mod locus_figures;
 #[allow(clippy::module_inception)]
 mod report;
 pub mod svg;

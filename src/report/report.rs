@@ -147,6 +147,9 @@ fn figures(dir: &Path, notes: &mut Vec<String>) -> io::Result<Vec<Figure>> {
         )?,
         Err(e) => notes.push(format!("degenerate triangle: {e}")),
     }
+    for (file, caption, svg) in super::locus_figures::figures() {
+        write_figure(dir, &file, &caption, svg, &mut figs, notes)?;
+    }
     Ok(figs)
 }
 
