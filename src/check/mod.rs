@@ -7,6 +7,7 @@
 //! part once (`rederive`, an implementation independent of `mech`), and each
 //! step of a certificate is a local exact test at the place its hints name.
 
+pub mod com_locus;
 mod document;
 pub mod landing;
 pub mod rederive;

@@ -35,6 +35,7 @@ mod eccentricity_plans;
 mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
+mod locus_section3;
 pub mod registry;
 
 use thiserror::Error;

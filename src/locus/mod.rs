@@ -20,6 +20,8 @@
 //! * [`approximation`]: the k-facet outer polygon (a certified superset),
 //!   the inner polygon of witness centroids (true points), their areas and
 //!   the certified Hausdorff gap ([`com_locus`], [`ComLocus`]);
+//! * [`certificate`]: the `com-locus-approximation` certificate of a locus,
+//!   re-verified by the trusted checker ([`certify_locus`]);
 //! * [`fast`]: the same algorithm in f64, `O(n log n)` per direction
 //!   (untrusted; compared with the exact path by the tests).
 //!
@@ -44,6 +46,7 @@
 //! ```
 
 pub mod approximation;
+pub mod certificate;
 pub mod convex;
 pub mod directions;
 mod error;
@@ -56,6 +59,7 @@ pub mod slab;
 pub use approximation::{
     ComLocus, DEFAULT_BITS, Facet, LocusOptions, com_locus, com_locus_of_pair, com_locus_with,
 };
+pub use certificate::{LOCUS_CERTIFICATE_KIND, certify_locus, locus_certificate};
 pub use directions::{
     DIRECTION_BITS, MAX_DIRECTIONS, check_positively_spanning, spanning_directions,
 };
