@@ -84,16 +84,7 @@ enum Cmd {
     },
     /// Certified outer and inner approximations of the centre-of-mass locus
     /// COM(P_I, P_E) of a part with shape variation (2D).
-    ComLocus {
-        /// Part-pair file: `inner` and `outer`, each a part object (`outline`, optional `holes`).
-        pair: PathBuf,
-        /// Number of facet directions (≥ 3).
-        #[arg(short, default_value_t = 16)]
-        k: usize,
-        /// Write an SVG of P_I, P_E and both approximations here.
-        #[arg(long)]
-        svg: Option<PathBuf>,
-    },
+    ComLocus(cli::com_locus::ComLocusArgs),
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -195,7 +186,7 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Check { cert } => cmd_check(cert, cli.json),
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
         Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
-        Cmd::ComLocus { pair, k, svg } => cmd_com_locus(pair, *k, svg.as_deref(), cli.json),
+        Cmd::ComLocus(args) => cli::com_locus::run(args, cli.json),
     }
 }
 
@@ -524,94 +515,6 @@ fn cmd_show(part: &Path, svg: &Path, action: &str) -> Result<u8, Exit> {
     write(svg, &plan_figure(&part, action, None))?;
     out!("wrote {}", svg.display());
     Ok(0)
-}
-
-fn cmd_com_locus(pair: &Path, k: usize, svg: Option<&Path>, as_json: bool) -> Result<u8, Exit> {
-    let label = pair.display().to_string();
-    let text = std::fs::read_to_string(pair)
-        .with_context(|| format!("reading {label}"))
-        .map_err(bad_input)?;
-    let v: serde_json::Value = serde_json::from_str(&text)
-        .with_context(|| format!("{label}: not JSON"))
-        .map_err(bad_input)?;
-    let region = |key: &str| -> Result<pushproof::geom::QRegion, Exit> {
-        let obj = v.get(key).ok_or_else(|| {
-            Exit(
-                2,
-                anyhow::anyhow!("{label}: missing `{key}` (a part pair has `inner` and `outer`)"),
-            )
-        })?;
-        let part =
-            parse_part_json(&obj.to_string(), &format!("{label}: {key}")).map_err(bad_input)?;
-        Ok(part.region)
-    };
-    let (inner, outer) = (region("inner")?, region("outer")?);
-    let locus = pushproof::locus::com_locus(&inner, &outer, k)
-        .with_context(|| label.clone())
-        .map_err(bad_input)?;
-    if let Some(svg) = svg {
-        write(svg, &locus_svg(&inner, &outer, &locus))?;
-    }
-    if as_json {
-        out!("{}", locus.to_json());
-    } else {
-        out!(
-            "{label}: COM(P_I, P_E) with {k} facets: outer area {:.6e}, inner area {:.6e}, Hausdorff gap ≤ {:.6e}",
-            locus.outer_area.to_f64(),
-            locus.inner_area.to_f64(),
-            locus.gap.hi.to_f64()
-        );
-        out!(
-            "  outer polygon (certified superset): {} vertices; inner polygon (true centroids of witnesses): {} vertices",
-            locus.outer.len(),
-            locus.inner.len()
-        );
-    }
-    Ok(0)
-}
-
-/// A plain SVG of the tolerance zone and both locus approximations.
-fn locus_svg(
-    inner: &pushproof::geom::QRegion,
-    outer: &pushproof::geom::QRegion,
-    l: &pushproof::locus::ComLocus,
-) -> String {
-    let pts: Vec<(f64, f64)> = outer
-        .outline
-        .iter()
-        .map(|p| (p.x.to_f64(), p.y.to_f64()))
-        .collect();
-    let (x0, x1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
-        (a.0.min(p.0), a.1.max(p.0))
-    });
-    let (y0, y1) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
-        (a.0.min(p.1), a.1.max(p.1))
-    });
-    let s = 560.0 / (x1 - x0).max(y1 - y0).max(1e-300);
-    let tr = |x: f64, y: f64| (20.0 + (x - x0) * s, 20.0 + (y1 - y) * s);
-    let poly = |ring: &[pushproof::geom::QPoint], style: &str| {
-        let d: Vec<String> = ring
-            .iter()
-            .map(|p| {
-                let (a, b) = tr(p.x.to_f64(), p.y.to_f64());
-                format!("{a:.2},{b:.2}")
-            })
-            .collect();
-        format!("<polygon points=\"{}\" {style}/>\n", d.join(" "))
-    };
-    let mut body = String::new();
-    body += &poly(&outer.outline, "fill=\"#ddd\" stroke=\"#555\"");
-    body += &poly(&inner.outline, "fill=\"#fff\" stroke=\"#555\"");
-    for h in outer.holes.iter().chain(inner.holes.iter()) {
-        body += &poly(h, "fill=\"none\" stroke=\"#555\" stroke-dasharray=\"3,2\"");
-    }
-    body += &poly(&l.outer, "fill=\"rgba(220,60,60,0.25)\" stroke=\"#c33\"");
-    body += &poly(&l.inner, "fill=\"rgba(60,90,220,0.35)\" stroke=\"#33c\"");
-    format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"600\" height=\"{h:.0}\">\n{body}<text x=\"20\" y=\"{ty:.0}\" font-size=\"13\">P_E grey, P_I white; COM locus: certified outer (red), inner witnesses (blue)</text>\n</svg>\n",
-        h = 70.0 + (y1 - y0) * s,
-        ty = 55.0 + (y1 - y0) * s
-    )
 }
 
 fn cmd_reproduce(out: &Path, root: &Path, as_json: bool) -> Result<u8, Exit> {
