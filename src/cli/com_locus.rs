@@ -81,6 +81,7 @@ fn exact_rows(locus: &ComLocus) -> Vec<serde_json::Value> {
                 "poly": poly,
                 "isolating_interval": [lo, hi],
                 "approx": f.m.to_f64(),
+                "support": f.m.to_f64() / f.dir.x().to_f64().hypot(f.dir.y().to_f64()),
             })
         })
         .collect()
@@ -130,13 +131,14 @@ pub fn run(args: &ComLocusArgs, as_json: bool) -> Result<u8, Exit> {
     if args.exact {
         for (j, r) in exact_rows(&locus).iter().enumerate() {
             out!(
-                "  m_{j} (u = ({}, {})): root of {} in [{}, {}] ≈ {:.12}",
+                "  m_{j} (u = ({}, {})): root of {} in [{}, {}] ≈ {:.12} (support {:.12} along u/|u|)",
                 r["direction"][0].as_str().unwrap_or("?"),
                 r["direction"][1].as_str().unwrap_or("?"),
                 r["poly"].as_str().unwrap_or("?"),
                 r["isolating_interval"][0].as_str().unwrap_or("?"),
                 r["isolating_interval"][1].as_str().unwrap_or("?"),
-                r["approx"].as_f64().unwrap_or(f64::NAN)
+                r["approx"].as_f64().unwrap_or(f64::NAN),
+                r["support"].as_f64().unwrap_or(f64::NAN)
             );
         }
     }
