@@ -253,3 +253,29 @@ proptest! {
         prop_assert!(c.turning.intersect(&two_pi).is_some());
     }
 }
+
+/// The committed proof bundles of Theorem 5 and Fig. 3 carry
+/// `com-locus-approximation` certificates that `pushproof check` accepts.
+#[test]
+fn thm5_and_fig3_proofs_carry_checked_locus_certificates() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for (id, count) in [("locus.thm5.diameter-bound-2d", 6), ("locus.fig3", 4)] {
+        let path = root.join("proofs").join(format!("{id}.json"));
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_pushproof"))
+            .arg("check")
+            .arg(&path)
+            .output()
+            .expect("run pushproof check");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{id}: {text}");
+        assert!(
+            text.contains(&format!("{count} certificate(s) checked")),
+            "{id}: {text}"
+        );
+        assert_eq!(
+            text.matches("(com-locus-approximation)").count(),
+            count,
+            "{id}: {text}"
+        );
+    }
+}

@@ -22,6 +22,7 @@ use crate::locus::hammer::{
 };
 use crate::locus::steiner::{inscribed_disk, minkowski_sum, steiner_check};
 
+use super::artifacts::FamilyCertificate;
 use super::locus_section4_examples as ex;
 use super::registry::{Claim, ClaimContext, ClaimKind, Evidence};
 
@@ -713,4 +714,51 @@ fn fig3_json() -> serde_json::Value {
         "inner": i.outline.iter().map(|p| p.to_strings()).collect::<Vec<_>>(),
         "outer": o.outline.iter().map(|p| p.to_strings()).collect::<Vec<_>>(),
     })
+}
+
+// -------------------------------------------------------------- certificates
+
+/// `com-locus-approximation` certificates (locus-sec3's kind, produced and
+/// re-verified by [`crate::locus::certificate::certify_locus`]) for the
+/// loci `locus.thm5.diameter-bound-2d` (its six pairs, k = 16) and
+/// `locus.fig3` (k = 4, 8, 16, 64) rest on; other §4 claims have none.
+pub(crate) fn certificates(claim: &Claim) -> Vec<FamilyCertificate> {
+    use crate::locus::certificate::certify_locus;
+    let producer = "locus::com_locus (exact, 64-bit enclosures), re-checked by check::com_locus";
+    if claim.id == "locus.thm5.diameter-bound-2d" {
+        let Ok(res) = thm5_results() else {
+            return Vec::new();
+        };
+        return thm5_instances()
+            .into_iter()
+            .zip(res)
+            .filter_map(|((name, inner, outer), (_, check))| {
+                let (cert, _) = certify_locus(&inner.region(), &outer, &check.locus).ok()?;
+                Some(FamilyCertificate {
+                    witness: format!("{name} (k = 16)"),
+                    producer: producer.into(),
+                    certificate: cert,
+                })
+            })
+            .collect();
+    }
+    if claim.id == "locus.fig3" {
+        let (inner, outer) = crate::locus::figure3::fig3_pair();
+        let Ok(loci) = fig3_loci() else {
+            return Vec::new();
+        };
+        return FIG3_K
+            .iter()
+            .zip(&loci)
+            .filter_map(|(k, l)| {
+                let (cert, _) = certify_locus(&inner, &outer, l).ok()?;
+                Some(FamilyCertificate {
+                    witness: format!("fig3-pair-k{k}"),
+                    producer: producer.into(),
+                    certificate: cert,
+                })
+            })
+            .collect();
+    }
+    Vec::new()
 }

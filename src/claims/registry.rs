@@ -202,7 +202,12 @@ impl Claim {
 /// Every registered claim, in registry order.
 pub fn all_claims() -> Vec<Claim> {
     // One slice per paper family; ids are prefixed `ecc.`, `locus.`, `tol.`, `orient.`.
-    [&eccentricity::CLAIMS[..], &locus_section4::CLAIMS[..]].concat()
+    [
+        &eccentricity::CLAIMS[..],
+        &super::locus_section3::CLAIMS[..],
+        &locus_section4::CLAIMS[..],
+    ]
+    .concat()
 }
 
 /// The claim with this id.
