@@ -534,6 +534,9 @@ fn cmd_com_locus(pair: &Path, k: usize, svg: Option<&Path>, as_json: bool) -> Re
     let v: serde_json::Value = serde_json::from_str(&text)
         .with_context(|| format!("{label}: not JSON"))
         .map_err(bad_input)?;
+    if cli::com_locus_3d::is_3d(&v) {
+        return cli::com_locus_3d::run(&label, &v, k, as_json);
+    }
     let region = |key: &str| -> Result<pushproof::geom::QRegion, Exit> {
         let obj = v.get(key).ok_or_else(|| {
             Exit(

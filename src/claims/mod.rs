@@ -35,6 +35,8 @@ mod eccentricity_plans;
 mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
+mod locus_3d;
+mod locus_3d_thm5;
 pub mod registry;
 
 use thiserror::Error;

@@ -3,6 +3,7 @@
 pub mod certificate_file;
 pub mod dxf_import;
 pub mod number;
+pub mod pair3_file;
 pub mod part_file;
 pub mod plan_file;
 
