@@ -17,10 +17,15 @@ fn expect(id: &str, status: &str) -> Evidence {
 }
 
 #[test]
+fn locus_lemma1_fixed_point_3d() {
+    // Part (c) fails as printed on a pair with a shared (datum) face.
+    let ev = expect("locus.lemma1.fixed-point-3d", "refuted");
+    assert!(ev.detail().contains("datum-face box"));
+}
+
+#[test]
 fn locus_thm2_largest_displacement_3d() {
-    let ev = expect("locus.thm2.largest-displacement-3d", "confirmed-exact");
-    // The rigid pair (P_I = P_E) is where part (c) fails as printed.
-    assert!(ev.detail().contains("fails as printed"));
+    expect("locus.thm2.largest-displacement-3d", "confirmed-exact");
 }
 
 #[test]

@@ -15,7 +15,9 @@ use crate::geom3::chord::max_chord_ratio;
 use crate::geom3::parallel_body::parallel_body_volume;
 use crate::geom3::steiner::{steiner_coefficients, steiner_volume};
 use crate::geom3::{ConvexPolytope, QPoint3};
-use crate::locus3d::{Lemma1Proof3, TolerancePair3, com_locus_3d, largest_displacement3_with, standard_directions};
+use crate::locus3d::{
+    Lemma1Proof3, TolerancePair3, com_locus_3d, largest_displacement3_with, standard_directions,
+};
 
 use super::locus_3d_thm5::check_thm5_3d;
 use super::registry::{Claim, ClaimContext, ClaimKind, Evidence};
@@ -26,13 +28,23 @@ const PAPER: &str = "com-locus-shape-variation.md";
 const BITS: u32 = 80;
 
 /// The registered 3D claims of the COM-locus paper, in paper order.
-pub(crate) static CLAIMS: [Claim; 6] = [
-    // Plucked from: papers/com-locus-shape-variation.md §3.1, Lemma 1 and Theorem 2 (d = 3).
+pub(crate) static CLAIMS: [Claim; 7] = [
+    // Plucked from: papers/com-locus-shape-variation.md §3.1, Lemma 1 (d = 3).
+    Claim {
+        id: "locus.lemma1.fixed-point-3d",
+        paper: PAPER,
+        section: "§3.1, Lemma 1 (d = 3)",
+        statement: "There is exactly one minmax object P*[m] (0 ≤ m ≤ X_r) that satisfies X_c(P*[m]) = m. Moreover x < X_c(P*[x]) ≤ m for all 0 ≤ x < m and X_c(P*[x]) < m for all m < x ≤ X_r.",
+        kind: ClaimKind::Lemma,
+        check: check_lemma1_3d,
+        test: "claims_locus_3d::locus_lemma1_fixed_point_3d",
+    },
+    // Plucked from: papers/com-locus-shape-variation.md §3.1, Theorem 2 (d = 3).
     Claim {
         id: "locus.thm2.largest-displacement-3d",
         paper: PAPER,
-        section: "§3.1, Lemma 1 and Theorem 2 (d = 3)",
-        statement: "There is exactly one minmax object P*[m] (0 ≤ m ≤ X_r) that satisfies X_c(P*[m]) = m. Moreover x < X_c(P*[x]) ≤ m for all 0 ≤ x < m and X_c(P*[x]) < m for all m < x ≤ X_r. … X_c(P) < X_c(P*[m]) for all P ∈ S(P_I, P_E), P ≠ P*[m].",
+        section: "§3.1, Theorem 2 (d = 3)",
+        statement: "Let P*[m] (0 ≤ m ≤ X_r) be the unique minmax object that satisfies X_c(P*[m]) = m. Then X_c(P) < X_c(P*[m]) for all P ∈ S(P_I, P_E), P ≠ P*[m].",
         kind: ClaimKind::Theorem,
         check: check_thm2_3d,
         test: "claims_locus_3d::locus_thm2_largest_displacement_3d",
@@ -94,7 +106,9 @@ pub(crate) fn q(n: i64, d: i64) -> Rational {
 }
 
 fn pts(v: &[[i64; 3]]) -> Vec<QPoint3> {
-    v.iter().map(|p| QPoint3::from_ints(p[0], p[1], p[2])).collect()
+    v.iter()
+        .map(|p| QPoint3::from_ints(p[0], p[1], p[2]))
+        .collect()
 }
 
 /// splitmix64, for seeded instances.
@@ -117,7 +131,11 @@ impl Rng {
 pub(crate) fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
     let mut out = Vec::new();
     while out.len() < n {
-        let c = [rng.int(-8 * r, 8 * r), rng.int(-8 * r, 8 * r), rng.int(-8 * r, 8 * r)];
+        let c = [
+            rng.int(-8 * r, 8 * r),
+            rng.int(-8 * r, 8 * r),
+            rng.int(-8 * r, 8 * r),
+        ];
         let n2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         if n2 <= 64 * r * r && n2 >= 36 * r * r {
             out.push(QPoint3::new(q(c[0], 8), q(c[1], 8), q(c[2], 8)));
@@ -129,15 +147,58 @@ pub(crate) fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
 /// Named exact convex polytopes: fixed shapes and seeded random hulls.
 pub(crate) fn polytopes(seed: u64, random: usize) -> Vec<(String, ConvexPolytope)> {
     let mut out: Vec<(String, Vec<QPoint3>)> = vec![
-        ("cube [-1,1]^3".into(), pts(&[[-1, -1, -1], [1, -1, -1], [-1, 1, -1], [1, 1, -1], [-1, -1, 1], [1, -1, 1], [-1, 1, 1], [1, 1, 1]])),
-        ("simplex".into(), pts(&[[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])),
-        ("square pyramid (cone)".into(), pts(&[[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0], [0, 0, 2]])),
-        ("octahedron".into(), pts(&[[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]])),
-        ("box 8×1×1".into(), pts(&[[0, 0, 0], [8, 0, 0], [0, 1, 0], [8, 1, 0], [0, 0, 1], [8, 0, 1], [0, 1, 1], [8, 1, 1]])),
+        (
+            "cube [-1,1]^3".into(),
+            pts(&[
+                [-1, -1, -1],
+                [1, -1, -1],
+                [-1, 1, -1],
+                [1, 1, -1],
+                [-1, -1, 1],
+                [1, -1, 1],
+                [-1, 1, 1],
+                [1, 1, 1],
+            ]),
+        ),
+        (
+            "simplex".into(),
+            pts(&[[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+        ),
+        (
+            "square pyramid (cone)".into(),
+            pts(&[[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0], [0, 0, 2]]),
+        ),
+        (
+            "octahedron".into(),
+            pts(&[
+                [1, 0, 0],
+                [-1, 0, 0],
+                [0, 1, 0],
+                [0, -1, 0],
+                [0, 0, 1],
+                [0, 0, -1],
+            ]),
+        ),
+        (
+            "box 8×1×1".into(),
+            pts(&[
+                [0, 0, 0],
+                [8, 0, 0],
+                [0, 1, 0],
+                [8, 1, 0],
+                [0, 0, 1],
+                [8, 0, 1],
+                [0, 1, 1],
+                [8, 1, 1],
+            ]),
+        ),
     ];
     let mut rng = Rng(seed);
     for i in 0..random {
-        out.push((format!("random hull #{i} (seed {seed})"), blob(&mut rng, 10, 3)));
+        out.push((
+            format!("random hull #{i} (seed {seed})"),
+            blob(&mut rng, 10, 3),
+        ));
     }
     out.into_iter()
         .filter_map(|(n, p)| ConvexPolytope::from_points(&p, &n).ok().map(|p| (n, p)))
@@ -145,11 +206,16 @@ pub(crate) fn polytopes(seed: u64, random: usize) -> Vec<(String, ConvexPolytope
 }
 
 pub(crate) fn poly_json(p: &ConvexPolytope) -> serde_json::Value {
-    json!(p
-        .vertices()
-        .iter()
-        .map(|v| [v.x.to_exact_string(), v.y.to_exact_string(), v.z.to_exact_string()])
-        .collect::<Vec<_>>())
+    json!(
+        p.vertices()
+            .iter()
+            .map(|v| [
+                v.x.to_exact_string(),
+                v.y.to_exact_string(),
+                v.z.to_exact_string()
+            ])
+            .collect::<Vec<_>>()
+    )
 }
 
 /// Seeded pairs `P_I ⊆ P_E`: `P_I` a fixed or random hull, `P_E` the hull of
@@ -161,7 +227,11 @@ pub(crate) fn pairs(seed: u64, random: usize) -> Vec<(String, TolerancePair3)> {
         .filter_map(|(name, pi)| {
             let mut outer: Vec<QPoint3> = pi.vertices().to_vec();
             for v in pi.vertices() {
-                let d = QPoint3::new(q(rng.int(-2, 2), 16), q(rng.int(-2, 2), 16), q(rng.int(-2, 2), 16));
+                let d = QPoint3::new(
+                    q(rng.int(-2, 2), 16),
+                    q(rng.int(-2, 2), 16),
+                    q(rng.int(-2, 2), 16),
+                );
                 outer.push(v.add(&d));
             }
             let pe = ConvexPolytope::from_points(&outer, "outer").ok()?;
@@ -174,47 +244,111 @@ fn pair_json(p: &TolerancePair3) -> serde_json::Value {
     json!({"inner": poly_json(p.inner()), "outer": poly_json(p.outer())})
 }
 
-fn check_thm2_3d(ctx: &ClaimContext) -> Evidence {
+/// A tolerance pair with a datum face: `P_I = [-1,1]³`, `P_E = [-1,2]×[-1,1]²`
+/// (the face `x = −1` is exact, the face `x = 1` may grow to `x = 2`).
+fn datum_pair() -> Option<TolerancePair3> {
+    let inner = pts(&[
+        [-1, -1, -1],
+        [1, -1, -1],
+        [-1, 1, -1],
+        [1, 1, -1],
+        [-1, -1, 1],
+        [1, -1, 1],
+        [-1, 1, 1],
+        [1, 1, 1],
+    ]);
+    let outer = pts(&[
+        [-1, -1, -1],
+        [2, -1, -1],
+        [-1, 1, -1],
+        [2, 1, -1],
+        [-1, -1, 1],
+        [2, -1, 1],
+        [-1, 1, 1],
+        [2, 1, 1],
+    ]);
+    TolerancePair3::from_points(&inner, &outer).ok()
+}
+
+/// Runs Theorem 2 / Lemma 1 (every piece, exact) on the instances; returns
+/// the case count and the cases where part (c) fails, or the refutation.
+fn lemma1_cases(
+    ctx: &ClaimContext,
+    with_datum: bool,
+    proof: Lemma1Proof3,
+) -> Result<(usize, Vec<String>, Option<TolerancePair3>), Evidence> {
     let mut checked = 0usize;
     let mut fails_c = Vec::new();
-    let mut instances = pairs(ctx.seed, 3);
-    if let Ok(rigid) = TolerancePair3::new(instances[0].1.inner().clone(), instances[0].1.inner().clone()) {
-        instances.push(("rigid cube (P_I = P_E)".into(), rigid));
+    let mut failing = None;
+    let mut instances = pairs(ctx.seed, 1);
+    if with_datum && let Some(d) = datum_pair() {
+        instances.push((
+            "datum-face box (P_I = [-1,1]³, P_E = [-1,2]×[-1,1]²)".into(),
+            d,
+        ));
     }
-    let Ok(dirs) = standard_directions(14) else {
-        return Evidence::NotCheckable { reason: "no direction set".into() };
-    };
+    let dirs = standard_directions(14).map_err(|e| Evidence::NotCheckable {
+        reason: e.to_string(),
+    })?;
     for (name, pair) in &instances {
         for u in &dirs {
-            match largest_displacement3_with(pair, u, Lemma1Proof3::Full) {
+            match largest_displacement3_with(pair, u, proof) {
                 Ok(ld) => {
                     checked += 1;
                     if !ld.witness.holds_as_stated() {
-                        fails_c.push(format!("{name}, u = {:?}", u.to_f64()));
+                        fails_c.push(format!(
+                            "{name}, u = {:?}, m = {:.6}",
+                            u.to_f64(),
+                            ld.m.to_f64()
+                        ));
+                        failing.get_or_insert_with(|| pair.clone());
                     }
                 }
                 Err(e) => {
-                    return Evidence::Refuted {
-                        detail: format!("{name}, u = {:?}: an exact fact of Lemma 1 failed: {e}", u.to_f64()),
+                    return Err(Evidence::Refuted {
+                        detail: format!(
+                            "{name}, u = {:?}: an exact fact of Lemma 1 failed: {e}",
+                            u.to_f64()
+                        ),
                         instance: pair_json(pair),
-                    };
+                    });
                 }
             }
         }
     }
-    let rigid_note = if fails_c.is_empty() {
-        String::new()
-    } else {
-        format!(
-            " Part (c) ('X_c(P*[x]) < m for m < x ≤ X_r') fails as printed in {} direction(s) ({}…): there the sections of P_I and P_E coincide just above m, so P*[x] = P*[m] up to a null set and X_c(P*[x]) = m (≤ holds; the strict < does not). This needs P_I = P_E near the facet, outside the paper's tolerance setting; Theorem 2's maximality is unaffected.",
-            fails_c.len(),
-            fails_c.first().cloned().unwrap_or_default()
-        )
+    Ok((checked, fails_c, failing))
+}
+
+const PIECE_FACTS: &str = "on every piece between vertex projections F = M − x·V was built from 5 exact clipped-volume samples (re-checked at a 6th), F′ = −V and M′ = x·V′ hold as polynomial identities, V > 0 (Sturm), the section density of Q is ≥ 0 (exact quadratic minimum), F(b_0) > 0 > F(X_r), F(⟨u, c(P_I)⟩) ≥ 0 and m < X_r, so m is the unique root (algebraic, Sturm-isolated)";
+
+fn check_lemma1_3d(ctx: &ClaimContext) -> Evidence {
+    let (checked, fails_c, failing) = match lemma1_cases(ctx, true, Lemma1Proof3::Full) {
+        Ok(x) => x,
+        Err(e) => return e,
+    };
+    match failing {
+        Some(pair) => Evidence::Refuted {
+            detail: format!(
+                "existence, uniqueness and 'x < X_c(P*[x]) ≤ m for x < m' hold exactly in all {checked} cases ({PIECE_FACTS}), but the last part 'X_c(P*[x]) < m for all m < x ≤ X_r' fails in {} case(s), e.g. {}: for u = −e_x the face x = −1 is shared by P_I and P_E, so Q has no volume beyond m = ⟨u, c(P_I)⟩ = 0, P*[x] = P_I for every x > m and X_c(P*[x]) = m exactly (≤ holds, < does not). The paper's proof divides by V(Q″) = 0 implicitly. It holds whenever Q has volume in every slab just above m.",
+                fails_c.len(),
+                fails_c.first().cloned().unwrap_or_default()
+            ),
+            instance: pair_json(&pair),
+        },
+        None => Evidence::ConfirmedExact {
+            detail: format!("{checked} cases: {PIECE_FACTS}; part (c) holds on each."),
+        },
+    }
+}
+
+fn check_thm2_3d(ctx: &ClaimContext) -> Evidence {
+    let (checked, _, _) = match lemma1_cases(ctx, false, Lemma1Proof3::Structural) {
+        Ok(x) => x,
+        Err(e) => return e,
     };
     Evidence::ConfirmedExact {
         detail: format!(
-            "{checked} (pair, direction) cases on {} exact 3D pairs × 14 directions: on every piece between vertex projections F = M − x·V was built from 5 exact clipped-volume samples (re-checked at a 6th), F′ = −V and M′ = x·V′ hold as polynomial identities, V > 0 (Sturm), the section density of Q is ≥ 0 (exact quadratic minimum), F(b_0) > 0 > F(X_r), F(⟨u, c(P_I)⟩) ≥ 0 and m < X_r; m is the unique root (algebraic, Sturm-isolated), and Theorem 2 follows from F(m) = 0.{rigid_note}",
-            instances.len()
+            "{checked} (pair, direction) cases on exact 3D pairs × 14 directions (root piece located by binary search on exact signs of F, as in §3.2; every piece is examined in locus.lemma1.fixed-point-3d): {PIECE_FACTS}. Theorem 2 follows from F(m) = 0: for every instance ∫_P (t − m) ≤ ∫_{{P_I}} (t − m) + ∫_{{Q⁺[m]}} (t − m) = F(m) = 0, with equality only when P agrees with P*[m] up to a null set (the strict '<' is for sets differing in volume). The witnesses' centroids (checked in locus.sec3-2.outer-approximation-3d and by the property tests) never pass m."
         ),
     }
 }
@@ -226,7 +360,11 @@ fn check_sec32_3d(ctx: &ClaimContext) -> Evidence {
         for k in [6, 14, 26] {
             let l = match com_locus_3d(pair, k) {
                 Ok(l) => l,
-                Err(e) => return Evidence::NotCheckable { reason: format!("{name}, k = {k}: {e}") },
+                Err(e) => {
+                    return Evidence::NotCheckable {
+                        reason: format!("{name}, k = {k}: {e}"),
+                    };
+                }
             };
             // Every facet holds a point of COM: the witness P*[m_j] has
             // <u_j, c> = m_j exactly (F(m_j) = 0 by construction, checked by
@@ -235,10 +373,20 @@ fn check_sec32_3d(ctx: &ClaimContext) -> Evidence {
             for f in &l.facets {
                 let ev = match crate::locus3d::MinmaxEval3::new(pair, &f.dir) {
                     Ok(e) => e,
-                    Err(e) => return Evidence::NotCheckable { reason: e.to_string() },
+                    Err(e) => {
+                        return Evidence::NotCheckable {
+                            reason: e.to_string(),
+                        };
+                    }
                 };
-                let (a, b) = (ev.f_at(&f.m_enclosure.lo).sign(), ev.f_at(&f.m_enclosure.hi).sign());
-                if a == Sign::Negative || b == Sign::Positive || f.dir.dot(&f.witness_centroid) >= f.bound {
+                let (a, b) = (
+                    ev.f_at(&f.m_enclosure.lo).sign(),
+                    ev.f_at(&f.m_enclosure.hi).sign(),
+                );
+                if a == Sign::Negative
+                    || b == Sign::Positive
+                    || f.dir.dot(&f.witness_centroid) >= f.bound
+                {
                     return Evidence::Refuted {
                         detail: format!("{name}, k = {k}: facet witness check failed"),
                         instance: pair_json(pair),
@@ -247,7 +395,10 @@ fn check_sec32_3d(ctx: &ClaimContext) -> Evidence {
             }
             if l.outer.faces().len() > k {
                 return Evidence::Refuted {
-                    detail: format!("{name}: the outer polytope has {} > k = {k} facets", l.outer.faces().len()),
+                    detail: format!(
+                        "{name}: the outer polytope has {} > k = {k} facets",
+                        l.outer.faces().len()
+                    ),
                     instance: pair_json(pair),
                 };
             }
@@ -285,7 +436,10 @@ fn check_lemma3_3d(_ctx: &ClaimContext) -> Evidence {
                 return Evidence::Refuted {
                     detail: format!(
                         "{name}, ε = {eps}: Steiner formula [{:.12}, {:.12}] and the decomposition [{:.12}, {:.12}] are disjoint",
-                        a.lo.to_f64(), a.hi.to_f64(), b.total.lo.to_f64(), b.total.hi.to_f64()
+                        a.lo.to_f64(),
+                        a.hi.to_f64(),
+                        b.total.lo.to_f64(),
+                        b.total.hi.to_f64()
                     ),
                     instance: json!({"polytope": poly_json(&p), "eps": eps.to_exact_string()}),
                 };
@@ -296,7 +450,8 @@ fn check_lemma3_3d(_ctx: &ClaimContext) -> Evidence {
                     instance: json!({"polytope": poly_json(&p)}),
                 };
             }
-            let w = (a.width().to_f64() + b.total.width().to_f64()) / a.hi.to_f64().abs().max(1e-300);
+            let w =
+                (a.width().to_f64() + b.total.width().to_f64()) / a.hi.to_f64().abs().max(1e-300);
             worst_width = worst_width.max(w);
             n += 1;
         }
@@ -348,7 +503,12 @@ fn check_lemma4_distance_3d(_ctx: &ClaimContext) -> Evidence {
     for (name, p) in polytopes(13, 8) {
         let d2 = p.diameter2();
         let c = p.centroid();
-        let far2 = p.vertices().iter().map(|v| v.dist2(c)).max().unwrap_or(Rational::ZERO);
+        let far2 = p
+            .vertices()
+            .iter()
+            .map(|v| v.dist2(c))
+            .max()
+            .unwrap_or(Rational::ZERO);
         let ratio2 = &far2 / &d2;
         if ratio2 > nine_sixteenths {
             return Evidence::Refuted {

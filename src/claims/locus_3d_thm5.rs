@@ -62,16 +62,30 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
         let fat = fatness_bounds(pin, BITS);
         let locus = match com_locus_3d(&pair, 14) {
             Ok(l) => l,
-            Err(e) => return Evidence::NotCheckable { reason: format!("{name}: {e}") },
+            Err(e) => {
+                return Evidence::NotCheckable {
+                    reason: format!("{name}: {e}"),
+                };
+            }
         };
         // Lemma 4: P_I ⊆ B(c, 3δ/4), exactly on squares.
-        let far2 = pin.vertices().iter().map(|v| v.dist2(c)).max().unwrap_or(Rational::ZERO);
+        let far2 = pin
+            .vertices()
+            .iter()
+            .map(|v| v.dist2(c))
+            .max()
+            .unwrap_or(Rational::ZERO);
         if far2 > &q(9, 16) * &d2 {
             return fail("P_I ⊆ B(c(P_I), 3δ/4)");
         }
         // P*[m] ⊆ B(c, 3δ/4 + ε): every vertex of P_E.
         let r34 = &delta.scale(&q(3, 4)) + &eps;
-        let pe_far2 = pex.vertices().iter().map(|v| v.dist2(c)).max().unwrap_or(Rational::ZERO);
+        let pe_far2 = pex
+            .vertices()
+            .iter()
+            .map(|v| v.dist2(c))
+            .max()
+            .unwrap_or(Rational::ZERO);
         if !le(&sqrt_enc(&pe_far2, BITS), &r34) {
             return fail("P*[m] ⊆ B(3δ/4 + ε)");
         }
@@ -79,7 +93,11 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
         let mut disp_max = RInterval::point(Rational::ZERO);
         for f in &locus.facets {
             let nu = sqrt_enc(&f.dir.norm2(), BITS);
-            let d = div_pos(&RInterval::point(&f.m_enclosure.hi - &f.dir.dot(c)).hull(&RInterval::point(Rational::ZERO)), &nu);
+            let d = div_pos(
+                &RInterval::point(&f.m_enclosure.hi - &f.dir.dot(c))
+                    .hull(&RInterval::point(Rational::ZERO)),
+                &nu,
+            );
             if !le(&d, &r34) {
                 return fail("X_c(P*[m]) ≤ 3δ/4 + ε");
             }
@@ -102,7 +120,10 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
         }
         // V(P_I) ≥ β·(4/3)πδ³ (β_lo: certified; β_hi: equality by definition).
         let ball = &pi.scale(&q(4, 3)) * &delta.scale(&d2);
-        if !le(&(&fat.lower * &ball), &RInterval::point(pin.volume().clone())) {
+        if !le(
+            &(&fat.lower * &ball),
+            &RInterval::point(pin.volume().clone()),
+        ) {
             return fail("V(P_I) ≥ β(4/3)πδ³");
         }
         let beta = &fat.upper;
@@ -111,7 +132,8 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
         let radius_bound = div_pos(&eps.scale(&q(3, 2)), beta);
         let case = if t2 >= q(9, 1936) {
             // 3δ/4 + ε ≤ 12ε ⇔ 9δ² ≤ 1936ε²; then β ≤ 1/8.
-            if &d2 * &Rational::from_int(9) > &eps2 * &Rational::from_int(1936) || beta.hi > q(1, 8) {
+            if &d2 * &Rational::from_int(9) > &eps2 * &Rational::from_int(1936) || beta.hi > q(1, 8)
+            {
                 return fail("case ε ≥ 3δ/44: 3δ/4 + ε ≤ 12ε ≤ (3/2)β⁻¹ε");
             }
             "ε ≥ 3δ/44".to_string()
@@ -119,13 +141,16 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
             let t = div_pos(&eps, &delta);
             let t2i = &t * &t;
             let t3i = &t2i * &t;
-            let poly = (&(&t.scale(&q(45, 16)) + &t2i.scale(&q(9, 4))) + &t3i).add_rational(&q(81, 64));
+            let poly =
+                (&(&t.scale(&q(45, 16)) + &t2i.scale(&q(9, 4))) + &t3i).add_rational(&q(81, 64));
             if poly.hi >= q(3, 2) {
                 return fail("81/64 + 45/16 t + 9/4 t² + t³ < 3/2 for t ≤ 3/44");
             }
             // The displayed bound (3δ/4 + ε)(9/4πδ²ε + 2πδε² + 4/3πε³)/(4/3βπδ³).
-            let chain = &(&pi.scale(&q(9, 4)) * &delta.scale(&d2)) * &eps;
-            let chain = &chain + &(&(&pi.scale(&Rational::from_int(2)) * &delta) * &RInterval::point(eps2.clone()));
+            let chain = &pi.scale(&(q(9, 4) * &d2)) * &eps;
+            let chain = &chain
+                + &(&(&pi.scale(&Rational::from_int(2)) * &delta)
+                    * &RInterval::point(eps2.clone()));
             let chain = &chain + &(&pi.scale(&q(4, 3)) * &eps.scale(&eps2));
             let bound = div_pos(&(&r34 * &chain), &(&ball * beta));
             if !le(&disp_max, &bound) {
@@ -137,7 +162,13 @@ pub(crate) fn check_thm5_3d(ctx: &ClaimContext) -> Evidence {
             format!("ε < 3δ/44, p(t) ≤ {:.4}", poly.hi.to_f64())
         };
         // COM ⊆ B(c(P_I), (3/2)β⁻¹ε): every vertex of the outer polytope.
-        let out_far2 = locus.outer.vertices().iter().map(|v| v.dist2(c)).max().unwrap_or(Rational::ZERO);
+        let out_far2 = locus
+            .outer
+            .vertices()
+            .iter()
+            .map(|v| v.dist2(c))
+            .max()
+            .unwrap_or(Rational::ZERO);
         let diam_hi = sqrt_enc(&locus.outer_diameter2(), BITS);
         let diam_lo = sqrt_enc(&locus.inner_diameter2(), BITS);
         let bound_hi_beta = div_pos(&eps.scale(&Rational::from_int(3)), beta);

@@ -41,11 +41,11 @@ pub fn clip_halfspace(
         }
     }
     ConvexPolytope::from_points_limited(&pts, "clipped polytope", usize::MAX).map_err(|e| match e {
-        Geom3Error::TooFewPoints { .. } | Geom3Error::Collinear { .. } | Geom3Error::Coplanar { .. } => {
-            Geom3Error::Empty {
-                what: "half-space clip".into(),
-            }
-        }
+        Geom3Error::TooFewPoints { .. }
+        | Geom3Error::Collinear { .. }
+        | Geom3Error::Coplanar { .. } => Geom3Error::Empty {
+            what: "half-space clip".into(),
+        },
         other => other,
     })
 }

@@ -30,10 +30,7 @@ pub fn dist2_point_triangle(p: &QPoint3, a: &QPoint3, b: &QPoint3, c: &QPoint3) 
         let (r1, r2) = (w.dot(&e1), w.dot(&e2));
         let s = (&g22 * &r1 - &g12 * &r2) * &r;
         let t = (&g11 * &r2 - &g12 * &r1) * &r;
-        if s.sign() != Sign::Negative
-            && t.sign() != Sign::Negative
-            && &s + &t <= Rational::ONE
-        {
+        if s.sign() != Sign::Negative && t.sign() != Sign::Negative && &s + &t <= Rational::ONE {
             let q = a.add(&e1.scale(&s)).add(&e2.scale(&t));
             return p.dist2(&q);
         }
@@ -59,7 +56,12 @@ pub fn dist2_point_polytope(p: &QPoint3, poly: &ConvexPolytope) -> Rational {
         }
         let k = f.vertices.len();
         for i in 1..k.saturating_sub(1) {
-            let d = dist2_point_triangle(p, &v[f.vertices[0]], &v[f.vertices[i]], &v[f.vertices[i + 1]]);
+            let d = dist2_point_triangle(
+                p,
+                &v[f.vertices[0]],
+                &v[f.vertices[i]],
+                &v[f.vertices[i + 1]],
+            );
             if best.as_ref().is_none_or(|b| &d < b) {
                 best = Some(d);
             }

@@ -16,7 +16,9 @@ pub enum Geom3Error {
         count: usize,
     },
     /// All points lie on one line.
-    #[error("{what}: all vertices are collinear; a 3D polytope needs 4 affinely independent vertices")]
+    #[error(
+        "{what}: all vertices are collinear; a 3D polytope needs 4 affinely independent vertices"
+    )]
     Collinear {
         /// Which object.
         what: String,

@@ -42,7 +42,10 @@ impl FastPolytope {
                 count: points.len(),
             });
         }
-        let pts: Vec<Vector> = points.iter().map(|p| Vector::new(p[0], p[1], p[2])).collect();
+        let pts: Vec<Vector> = points
+            .iter()
+            .map(|p| Vector::new(p[0], p[1], p[2]))
+            .collect();
         let (hv, tris) = try_convex_hull(&pts).map_err(|_| Geom3Error::Empty {
             what: format!("{what}: f64 hull (flat or degenerate input)"),
         })?;
@@ -64,10 +67,12 @@ impl FastPolytope {
 
     /// `(min, max)` of `⟨u, v⟩` over the vertices.
     pub fn support_range(&self, u: &[f64; 3]) -> (f64, f64) {
-        self.vertices.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            let t = dot(u, v);
-            (lo.min(t), hi.max(t))
-        })
+        self.vertices
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                let t = dot(u, v);
+                (lo.min(t), hi.max(t))
+            })
     }
 
     /// `(V, ⟨u, ∫ p dV⟩)` of the part with `⟨u, p⟩ ≤ x` (`below`) or `≥ x`.

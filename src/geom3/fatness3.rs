@@ -48,7 +48,8 @@ pub fn fatness_bounds(p: &ConvexPolytope, bits: u32) -> FatnessBounds {
     let lower = sqrt_enc(&r, bits).scale(&r);
     let delta = sqrt_enc(&diameter2, bits);
     let delta3 = delta.scale(&diameter2);
-    let ball = &enclosure::pi(bits).scale(&Rational::from_frac(4, 3).unwrap_or(Rational::ZERO)) * &delta3;
+    let ball =
+        &enclosure::pi(bits).scale(&Rational::from_frac(4, 3).unwrap_or(Rational::ZERO)) * &delta3;
     let upper = div_pos(&RInterval::point(p.volume().clone()), &ball);
     FatnessBounds {
         diameter2,

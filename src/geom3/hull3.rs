@@ -110,7 +110,10 @@ fn find(parent: &mut [usize], mut i: usize) -> usize {
 
 /// Merge coplanar adjacent triangles into polygonal faces and drop
 /// straight-through boundary vertices.
-pub(crate) fn merge_faces(pts: &[QPoint3], hull: &TriangleHull) -> Result<Vec<MergedFace>, Geom3Error> {
+pub(crate) fn merge_faces(
+    pts: &[QPoint3],
+    hull: &TriangleHull,
+) -> Result<Vec<MergedFace>, Geom3Error> {
     let tris = &hull.triangles;
     let mut edge_of: HashMap<(usize, usize), usize> = HashMap::new();
     for (t, &[x, y, z]) in tris.iter().enumerate() {
@@ -184,7 +187,11 @@ pub(crate) fn merge_faces(pts: &[QPoint3], hull: &TriangleHull) -> Result<Vec<Me
         // Drop vertices where the boundary runs straight on.
         let k = cycle.len();
         let straight = |i: usize| {
-            let (p, v, q) = (&pts[cycle[(i + k - 1) % k]], &pts[cycle[i]], &pts[cycle[(i + 1) % k]]);
+            let (p, v, q) = (
+                &pts[cycle[(i + k - 1) % k]],
+                &pts[cycle[i]],
+                &pts[cycle[(i + 1) % k]],
+            );
             p.sub(v).cross(&q.sub(v)).is_zero()
         };
         let keep: Vec<usize> = (0..k).filter(|&i| !straight(i)).map(|i| cycle[i]).collect();

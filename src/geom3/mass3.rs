@@ -167,5 +167,8 @@ pub fn clipped_volume_functional(
             s += &det;
         }
     }
-    (volume_from_sums(&s), m * Rational::from_frac(1, 24).unwrap_or(Rational::ZERO))
+    (
+        volume_from_sums(&s),
+        m * Rational::from_frac(1, 24).unwrap_or(Rational::ZERO),
+    )
 }

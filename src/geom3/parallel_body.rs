@@ -100,7 +100,11 @@ pub fn parallel_body_volume(p: &ConvexPolytope, eps: &Rational, bits: u32) -> Pa
     for f in faces {
         let k = f.vertices.len();
         for t in 0..k {
-            let (pv, cv, nv) = (f.vertices[(t + k - 1) % k], f.vertices[t], f.vertices[(t + 1) % k]);
+            let (pv, cv, nv) = (
+                f.vertices[(t + k - 1) % k],
+                f.vertices[t],
+                f.vertices[(t + 1) % k],
+            );
             let (e1, e2) = (v[pv].sub(&v[cv]), v[nv].sub(&v[cv]));
             let beta = angle_enc(&e1.dot(&e2), &sqrt_enc(&e1.cross(&e2).norm2(), bits), bits);
             angle_sum[cv] = &angle_sum[cv] + &beta;

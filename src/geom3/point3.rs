@@ -95,7 +95,10 @@ impl QPoint3 {
 
     /// Largest bit size of a coordinate.
     pub fn bit_size(&self) -> usize {
-        self.x.bit_size().max(self.y.bit_size()).max(self.z.bit_size())
+        self.x
+            .bit_size()
+            .max(self.y.bit_size())
+            .max(self.z.bit_size())
     }
 }
 

@@ -104,10 +104,14 @@ impl ConvexPolytope {
             other => other,
         })?;
         let merged = merge_faces(&pts, &hull)?;
-        let mut used: Vec<usize> = merged.iter().flat_map(|f| f.cycle.iter().copied()).collect();
+        let mut used: Vec<usize> = merged
+            .iter()
+            .flat_map(|f| f.cycle.iter().copied())
+            .collect();
         used.sort_unstable();
         used.dedup();
-        let new_index: HashMap<usize, usize> = used.iter().enumerate().map(|(k, &i)| (i, k)).collect();
+        let new_index: HashMap<usize, usize> =
+            used.iter().enumerate().map(|(k, &i)| (i, k)).collect();
         let vertices: Vec<QPoint3> = used.iter().map(|&i| pts[i].clone()).collect();
         let input_index: Vec<usize> = used.iter().map(|&i| distinct[i]).collect();
         let non_extreme: Vec<usize> = (0..pts.len())
@@ -192,7 +196,12 @@ impl ConvexPolytope {
     pub fn face_polygons(&self) -> Vec<Vec<QPoint3>> {
         self.faces
             .iter()
-            .map(|f| f.vertices.iter().map(|&i| self.vertices[i].clone()).collect())
+            .map(|f| {
+                f.vertices
+                    .iter()
+                    .map(|&i| self.vertices[i].clone())
+                    .collect()
+            })
             .collect()
     }
 
@@ -260,10 +269,7 @@ impl ConvexPolytope {
             self.support_range(&u)
         };
         let (x, y, z) = (ax(0), ax(1), ax(2));
-        (
-            QPoint3::new(x.0, y.0, z.0),
-            QPoint3::new(x.1, y.1, z.1),
-        )
+        (QPoint3::new(x.0, y.0, z.0), QPoint3::new(x.1, y.1, z.1))
     }
 
     /// The box `[lo, hi]` as a polytope (`lo < hi` in every coordinate).

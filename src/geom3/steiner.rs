@@ -52,7 +52,12 @@ pub(crate) fn angle_enc(x: &Rational, y: &RInterval, bits: u32) -> RInterval {
 /// Interval quotient `a / b` for `b > 0` (both ends positive).
 pub(crate) fn div_pos(a: &RInterval, b: &RInterval) -> RInterval {
     let r = |x: &Rational, y: &Rational| x / y;
-    let c = [r(&a.lo, &b.lo), r(&a.lo, &b.hi), r(&a.hi, &b.lo), r(&a.hi, &b.hi)];
+    let c = [
+        r(&a.lo, &b.lo),
+        r(&a.lo, &b.hi),
+        r(&a.hi, &b.lo),
+        r(&a.hi, &b.hi),
+    ];
     let lo = c.iter().min().cloned().unwrap_or(Rational::ZERO);
     let hi = c.iter().max().cloned().unwrap_or(Rational::ZERO);
     RInterval { lo, hi }
@@ -68,7 +73,8 @@ pub fn steiner_coefficients(p: &ConvexPolytope, bits: u32) -> SteinerCoefficient
         for w in f.vertices[1..].windows(2) {
             n = n.add(&v[w[0]].sub(o).cross(&v[w[1]].sub(o)));
         }
-        let a = sqrt_enc(&n.norm2(), bits).scale(&Rational::from_frac(1, 2).unwrap_or(Rational::ZERO));
+        let a =
+            sqrt_enc(&n.norm2(), bits).scale(&Rational::from_frac(1, 2).unwrap_or(Rational::ZERO));
         surface = &surface + &a;
     }
     let mut m = RInterval::point(Rational::ZERO);
@@ -93,7 +99,8 @@ pub fn steiner_coefficients(p: &ConvexPolytope, bits: u32) -> SteinerCoefficient
 pub fn steiner_volume(c: &SteinerCoefficients, eps: &Rational, bits: u32) -> RInterval {
     let e2 = eps * eps;
     let e3 = &e2 * eps;
-    let ball = enclosure::pi(bits).scale(&(Rational::from_frac(4, 3).unwrap_or(Rational::ZERO) * e3));
+    let ball =
+        enclosure::pi(bits).scale(&(Rational::from_frac(4, 3).unwrap_or(Rational::ZERO) * e3));
     let s = &c.surface.scale(eps) + &c.mean_curvature.scale(&e2);
     (&s + &ball).add_rational(&c.volume)
 }

@@ -125,9 +125,11 @@ fn read_list(v: &Value, file: &str, field: &'static str) -> Result<Vec<QPoint3>,
             }
         };
         let c = |k: usize| {
-            read_number(&a[k], &format!("{field}[{i}][{k}]")).map_err(|source| Pair3FileError::Number {
-                file: file.into(),
-                source,
+            read_number(&a[k], &format!("{field}[{i}][{k}]")).map_err(|source| {
+                Pair3FileError::Number {
+                    file: file.into(),
+                    source,
+                }
             })
         };
         out.push(QPoint3::new(c(0)?, c(1)?, c(2)?));

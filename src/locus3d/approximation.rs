@@ -79,7 +79,11 @@ fn rj(r: &Rational) -> serde_json::Value {
 }
 
 fn pj(p: &QPoint3) -> serde_json::Value {
-    serde_json::json!([p.x.to_exact_string(), p.y.to_exact_string(), p.z.to_exact_string()])
+    serde_json::json!([
+        p.x.to_exact_string(),
+        p.y.to_exact_string(),
+        p.z.to_exact_string()
+    ])
 }
 
 impl ComLocus3 {
@@ -168,11 +172,17 @@ pub fn com_locus_3d_with(
             // A short rational inside the enclosure (any x gives a valid
             // instance; short numbers keep the centroid small).
             let short = enc.lo.ceil_dyadic(bits + 2);
-            let witness_x = if short <= enc.hi { short } else { enc.lo.clone() };
+            let witness_x = if short <= enc.hi {
+                short
+            } else {
+                enc.lo.clone()
+            };
             let ev = MinmaxEval3::new(pair, u)?;
-            let witness_centroid = ev.centroid_at(&witness_x).ok_or_else(|| Locus3dError::Internal {
-                what: "witness instance has no volume".into(),
-            })?;
+            let witness_centroid =
+                ev.centroid_at(&witness_x)
+                    .ok_or_else(|| Locus3dError::Internal {
+                        what: "witness instance has no volume".into(),
+                    })?;
             // Theorem 2 on the witness, exactly: <u, c> <= m.
             let t = u.dot(&witness_centroid);
             if ld.m.cmp_rational(&t) == std::cmp::Ordering::Less {
@@ -200,17 +210,26 @@ pub fn com_locus_3d_with(
     let inner_points: Vec<QPoint3> = facets.iter().map(|f| f.witness_centroid.clone()).collect();
     if let Some(p) = inner_points.iter().find(|p| !outer.contains(p)) {
         return Err(Locus3dError::Internal {
-            what: format!("witness centroid {:?} is outside the outer polytope", p.to_f64()),
+            what: format!(
+                "witness centroid {:?} is outside the outer polytope",
+                p.to_f64()
+            ),
         });
     }
-    let inner = match ConvexPolytope::from_points_limited(&inner_points, "inner approximation", usize::MAX) {
-        Ok(p) => Some(p),
-        Err(
-            Geom3Error::TooFewPoints { .. } | Geom3Error::Collinear { .. } | Geom3Error::Coplanar { .. },
-        ) => None,
-        Err(e) => return Err(e.into()),
-    };
-    let inner_volume = inner.as_ref().map_or(Rational::ZERO, |p| p.volume().clone());
+    let inner =
+        match ConvexPolytope::from_points_limited(&inner_points, "inner approximation", usize::MAX)
+        {
+            Ok(p) => Some(p),
+            Err(
+                Geom3Error::TooFewPoints { .. }
+                | Geom3Error::Collinear { .. }
+                | Geom3Error::Coplanar { .. },
+            ) => None,
+            Err(e) => return Err(e.into()),
+        };
+    let inner_volume = inner
+        .as_ref()
+        .map_or(Rational::ZERO, |p| p.volume().clone());
     let mut gap_squared = Rational::ZERO;
     for v in outer.vertices() {
         let d = match &inner {
@@ -221,7 +240,8 @@ pub fn com_locus_3d_with(
             gap_squared = d;
         }
     }
-    let gap = enclosure::sqrt(&gap_squared, bits).unwrap_or_else(|| RInterval::point(Rational::ZERO));
+    let gap =
+        enclosure::sqrt(&gap_squared, bits).unwrap_or_else(|| RInterval::point(Rational::ZERO));
     let outer_volume = outer.volume().clone();
     if outer_volume.sign() != Sign::Positive || inner_volume > outer_volume {
         return Err(Locus3dError::Internal {

@@ -193,7 +193,10 @@ fn piece_facts(ev: &MinmaxEval3, piece: &MinmaxPiece3) -> Result<PieceFacts3, Lo
 }
 
 /// `m` in direction `u` with Lemma 1 proven on the root piece.
-pub fn largest_displacement3(pair: &TolerancePair3, u: &QPoint3) -> Result<LargestDisplacement3, Locus3dError> {
+pub fn largest_displacement3(
+    pair: &TolerancePair3,
+    u: &QPoint3,
+) -> Result<LargestDisplacement3, Locus3dError> {
     largest_displacement3_with(pair, u, Lemma1Proof3::Structural)
 }
 
@@ -261,7 +264,11 @@ pub fn largest_displacement3_with(
     }
     // Part (c): the piece just above m.
     let above = if m.exact() == Some(&b[j + 1]) {
-        if j + 2 < n { Some(ev.piece(j + 1)?) } else { None }
+        if j + 2 < n {
+            Some(ev.piece(j + 1)?)
+        } else {
+            None
+        }
     } else {
         Some(piece.clone())
     };

@@ -37,7 +37,9 @@ pub enum Locus3dError {
     },
     /// The given directions do not positively span ℝ³ (the origin is not in
     /// the interior of their convex hull).
-    #[error("the directions do not positively span ℝ³ ({reason}); add directions on the missing side")]
+    #[error(
+        "the directions do not positively span ℝ³ ({reason}); add directions on the missing side"
+    )]
     NotPositivelySpanning {
         /// Why.
         reason: String,

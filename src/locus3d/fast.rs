@@ -104,7 +104,10 @@ impl FastPair3 {
     pub fn centroid_at(&self, u: &[f64; 3], x: f64) -> [f64; 3] {
         let mut c = [0.0; 3];
         let mut vol = 0.0;
-        for (k, e) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].iter().enumerate() {
+        for (k, e) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+            .iter()
+            .enumerate()
+        {
             // Moment along each axis of the split by u: clip along u, moment
             // along e via the same tetra sums with functional e.
             let (vi, mi) = clipped_along(&self.inner, u, x, true, e);
@@ -141,7 +144,11 @@ fn clipped_along(p: &FastPolytope, u: &[f64; 3], x: f64, below: bool, e: &[f64; 
             }
             if (sa < 0.0 && sb > 0.0) || (sa > 0.0 && sb < 0.0) {
                 let r = sa / (sa - sb);
-                poly.push([a[0] + r * (b[0] - a[0]), a[1] + r * (b[1] - a[1]), a[2] + r * (b[2] - a[2])]);
+                poly.push([
+                    a[0] + r * (b[0] - a[0]),
+                    a[1] + r * (b[1] - a[1]),
+                    a[2] + r * (b[2] - a[2]),
+                ]);
             }
         }
         if poly.len() < 3 {

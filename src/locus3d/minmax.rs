@@ -98,7 +98,9 @@ impl MinmaxEval3 {
         breakpoints.dedup();
         let (inner_faces, outer_faces) = (pi.face_polygons(), pe.face_polygons());
         let ts = |fs: &[Vec<QPoint3>]| -> Vec<Vec<Rational>> {
-            fs.iter().map(|f| f.iter().map(|v| u.dot(v)).collect()).collect()
+            fs.iter()
+                .map(|f| f.iter().map(|v| u.dot(v)).collect())
+                .collect()
         };
         Ok(MinmaxEval3 {
             u: u.clone(),
@@ -158,8 +160,10 @@ impl MinmaxEval3 {
         if x >= self.x_r() {
             return (self.inner_volume.clone(), self.inner_moment.clone());
         }
-        let (vi, mi) = clipped_volume_functional(&self.inner_faces, &self.inner_t, &self.u, x, true);
-        let (ve, me) = clipped_volume_functional(&self.outer_faces, &self.outer_t, &self.u, x, false);
+        let (vi, mi) =
+            clipped_volume_functional(&self.inner_faces, &self.inner_t, &self.u, x, true);
+        let (ve, me) =
+            clipped_volume_functional(&self.outer_faces, &self.outer_t, &self.u, x, false);
         (vi + ve, mi + me)
     }
 

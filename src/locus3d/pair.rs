@@ -1,7 +1,7 @@
 //! A pair of convex polytopes `P_I ⊆ P_E` in ℝ³, validated exactly.
 
-use crate::geom3::{ConvexPolytope, QPoint3};
 use crate::exact::Rational;
+use crate::geom3::{ConvexPolytope, QPoint3};
 
 use super::error::Locus3dError;
 
@@ -16,14 +16,20 @@ pub struct TolerancePair3 {
 
 impl TolerancePair3 {
     /// Hulls of the two vertex lists, validated, with `P_I ⊆ P_E` checked.
-    pub fn from_points(inner: &[QPoint3], outer: &[QPoint3]) -> Result<TolerancePair3, Locus3dError> {
+    pub fn from_points(
+        inner: &[QPoint3],
+        outer: &[QPoint3],
+    ) -> Result<TolerancePair3, Locus3dError> {
         let pi = ConvexPolytope::from_points(inner, "inner").map_err(Locus3dError::Inner)?;
         let pe = ConvexPolytope::from_points(outer, "outer").map_err(Locus3dError::Outer)?;
         TolerancePair3::new(pi, pe)
     }
 
     /// The pair, with `P_I ⊆ P_E` checked.
-    pub fn new(inner: ConvexPolytope, outer: ConvexPolytope) -> Result<TolerancePair3, Locus3dError> {
+    pub fn new(
+        inner: ConvexPolytope,
+        outer: ConvexPolytope,
+    ) -> Result<TolerancePair3, Locus3dError> {
         for (k, v) in inner.vertices().iter().enumerate() {
             if let Some(face) = outer.violated_face(v) {
                 return Err(Locus3dError::InnerVertexOutside {
