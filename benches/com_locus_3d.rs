@@ -1,7 +1,8 @@
 //! The 3D centre-of-mass locus: exact (14 directions: hull + Theorem 2 per
 //! direction + certified outer/inner polytopes + gap) and the f64 path (14
 //! directions), for n = 100 and 1 000 total vertices (P_E = a random hull on
-//! a 1/64 grid, P_I = P_E scaled by 7/10 about the origin).
+//! a 1/64 grid, P_I = P_E scaled by 7/10 about the origin). The exact
+//! n = 1000 case runs with `PUSHPROOF_BENCH_FULL=1`.
 
 use std::time::Duration;
 
@@ -72,8 +73,10 @@ fn benches(c: &mut Criterion) {
                 com_locus_3d_f64(&p, &fd).expect("locus")
             })
         });
-        if total <= 1000 {
-            g.sample_size(10);
+        // The exact run at n = 1000 takes ~25 s per iteration (10 samples
+        // minimum): only with PUSHPROOF_BENCH_FULL=1, to keep the default
+        // bench under 2 minutes.
+        if total <= 100 || std::env::var_os("PUSHPROOF_BENCH_FULL").is_some() {
             g.bench_with_input(BenchmarkId::new("exact_k14", total), &total, |b, _| {
                 b.iter(|| {
                     let p = TolerancePair3::from_points(&inner, &outer).expect("pair");
