@@ -38,6 +38,8 @@ pub mod generate;
 mod locus_section3;
 mod locus_section4;
 mod locus_section4_examples;
+mod locus_3d;
+mod locus_3d_thm5;
 pub mod registry;
 
 use thiserror::Error;

@@ -8,6 +8,7 @@ use serde::Serialize;
 
 use super::ClaimsError;
 use super::eccentricity;
+use super::locus_3d;
 use super::locus_section4;
 
 /// What kind of statement a claim is.
@@ -206,6 +207,7 @@ pub fn all_claims() -> Vec<Claim> {
         &eccentricity::CLAIMS[..],
         &super::locus_section3::CLAIMS[..],
         &locus_section4::CLAIMS[..],
+        &locus_3d::CLAIMS[..],
     ]
     .concat()
 }

@@ -90,6 +90,21 @@ fn exact_rows(locus: &ComLocus) -> Vec<serde_json::Value> {
 /// Run `com-locus`: exit 0 when computed (and certified with `-o`), 2 on unusable input.
 pub fn run(args: &ComLocusArgs, as_json: bool) -> Result<u8, Exit> {
     let label = args.pair.display().to_string();
+    // A 3D pair (vertex lists of 3-vectors) goes to the 3D locus.
+    if let Ok(text) = std::fs::read_to_string(&args.pair)
+        && let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
+        && super::com_locus_3d::is_3d(&v)
+    {
+        if args.exact || args.svg.is_some() || args.o.is_some() {
+            return Err(Exit(
+                2,
+                anyhow::anyhow!(
+                    "{label}: a 3D pair is always computed exactly; --exact, --svg and -o are 2D-only (no 3D certificate kind yet)"
+                ),
+            ));
+        }
+        return super::com_locus_3d::run(&label, &v, args.k, as_json);
+    }
     let (inner, outer) = load_pair(&args.pair)?;
     let locus = com_locus(&inner, &outer, args.k)
         .with_context(|| label.clone())

@@ -4,3 +4,4 @@
 //! exit code; `main.rs` adds one `Cmd` variant and one match arm per family.
 
 pub mod com_locus;
+pub mod com_locus_3d;
