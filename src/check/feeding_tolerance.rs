@@ -1,0 +1,373 @@
+//! Trusted checker of `feeding-tolerance` certificates: "the left
+//! Chen–Ierardi plan with basic rotation ρ orients every member of
+//! Δ(P, ε)" (shape-tolerance paper, §3.1 and §3.3–§3.5).
+//!
+//! The checker re-derives everything from the part itself with its own
+//! code: the centre-of-mass frame, the exact signs `a_k = sign(w_k·d_k)` and
+//! `b_k = sign(w_{k+1}·d_k)` that fix the push structure (stable edges
+//! `a_k < 0 < b_k`, equilibrium vertices `b_{k−1} > 0 > a_k`, the vertex
+//! `v_j` bounding each left half-interval), and the list of conditions that
+//! imply the claim (convexity at every vertex, every sign unchanged, every
+//! left half-interval in `(0, π)`, `|l(e'_1)| > ρ` and `|l(e'_k)| < ρ` for
+//! the other stable edges). For each condition it replays the certificate's
+//! subdivision tree over the product of the condition's vertex disks in
+//! offset coordinates `w + ε·(s, t)`: a leaf `X` must have a box missing the
+//! unit disk (decided exactly on the dyadic box), a leaf `P` must have the
+//! condition's sign decided by outward-rounded interval arithmetic, a digit
+//! halves that coordinate. A tree that is malformed, ends early or has
+//! trailing tokens is rejected. Conditions in the proof are relaxed (the
+//! vertices range independently, origin fixed), so the claim covers every
+//! member, whose own centre of mass is the origin.
+//!
+//! With the structure unchanged and ρ strictly inside every member's
+//! pushing-angle set, the basic action fixes the rest of `e_1` and moves
+//! every other rest to an earlier step without passing `e_1`'s step, so
+//! `m` actions (`m` stable edges) orient the part: the checker requires the
+//! plan to have at least `m` actions, its angles `β_t = −t·ρ`.
+
+use serde_json::{Value, json};
+
+use crate::exact::enclosure::sin_cos_interval;
+use crate::exact::{Interval, Rational, Sign};
+use crate::geom::{Part, QPoint};
+use crate::io::parse_part_json;
+
+use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
+
+/// Largest subdivision depth accepted.
+pub const MAX_TREE_DEPTH: usize = 200;
+/// Largest number of tokens per tree accepted.
+pub const MAX_TREE_TOKENS: usize = 10_000_000;
+
+const KIND: &str = "feeding-tolerance";
+
+fn malformed(reason: String) -> DocumentError {
+    DocumentError::Malformed {
+        kind: KIND.into(),
+        reason,
+    }
+}
+
+type IvPoint = (Interval, Interval);
+
+/// What a condition says (the checker's own list).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Convex,
+    EdgeA,
+    EdgeB,
+    HalfOpen,
+    HalfRho,
+}
+
+struct Cond {
+    id: String,
+    kind: Kind,
+    at: usize,
+    j: usize,
+    need: Sign,
+    vars: Vec<usize>,
+}
+
+fn distinct(v: &[usize]) -> Vec<usize> {
+    let mut out = Vec::new();
+    for &x in v {
+        if !out.contains(&x) {
+            out.push(x);
+        }
+    }
+    out
+}
+
+fn strictly_convex(w: &[QPoint]) -> bool {
+    let n = w.len();
+    if n < 3 {
+        return false;
+    }
+    let mut wraps = 0;
+    for i in 0..n {
+        let d0 = &w[(i + 1) % n] - &w[i];
+        let d1 = &w[(i + 2) % n] - &w[(i + 1) % n];
+        if d0.cross(&d1).sign() != Sign::Positive {
+            return false;
+        }
+        let upper = |d: &QPoint| {
+            d.y.sign() == Sign::Positive || (d.y.is_zero() && d.x.sign() == Sign::Positive)
+        };
+        if upper(&d1) && !upper(&d0) {
+            wraps += 1;
+        }
+    }
+    wraps == 1
+}
+
+fn enclose(c: &Cond, w: &[IvPoint], eps: Interval, sc: (Interval, Interval), bx: &[[f64; 4]]) -> Interval {
+    let n = w.len();
+    let pos = |v: usize| -> IvPoint {
+        let slot = c.vars.iter().position(|&x| x == v).unwrap_or(0);
+        let b = bx[slot];
+        (
+            w[v].0 + eps * Interval::new_unchecked(b[0], b[1]),
+            w[v].1 + eps * Interval::new_unchecked(b[2], b[3]),
+        )
+    };
+    let sub = |a: IvPoint, b: IvPoint| (a.0 - b.0, a.1 - b.1);
+    let cross = |a: IvPoint, b: IvPoint| a.0 * b.1 - a.1 * b.0;
+    let dot = |a: IvPoint, b: IvPoint| a.0 * b.0 + a.1 * b.1;
+    let k = c.at;
+    match c.kind {
+        Kind::Convex => {
+            let (p, m, q) = (pos((k + n - 1) % n), pos(k), pos((k + 1) % n));
+            cross(sub(m, p), sub(q, m))
+        }
+        Kind::EdgeA => dot(pos(k), sub(pos((k + 1) % n), pos(k))),
+        Kind::EdgeB => dot(pos((k + 1) % n), sub(pos((k + 1) % n), pos(k))),
+        Kind::HalfOpen | Kind::HalfRho => {
+            let d = sub(pos((k + 1) % n), pos(k));
+            let nk = (d.1, -d.0);
+            let u = pos(c.j);
+            let u = if c.kind == Kind::HalfRho {
+                (sc.1 * u.0 - sc.0 * u.1, sc.0 * u.0 + sc.1 * u.1)
+            } else {
+                u
+            };
+            cross(u, nk)
+        }
+    }
+}
+
+/// Exact: does some variable's dyadic box miss the closed unit disk?
+fn misses_disk(bx: &[[f64; 4]]) -> bool {
+    bx.iter().any(|b| {
+        let m = |lo: f64, hi: f64| -> Rational {
+            let (l, h) = (
+                Rational::from_f64(lo).unwrap_or(Rational::ZERO),
+                Rational::from_f64(hi).unwrap_or(Rational::ZERO),
+            );
+            if l.sign() == Sign::Positive {
+                l
+            } else if h.sign() == Sign::Negative {
+                -h
+            } else {
+                Rational::ZERO
+            }
+        };
+        let (s, t) = (m(b[0], b[1]), m(b[2], b[3]));
+        &s.square() + &t.square() > Rational::ONE
+    })
+}
+
+struct Replay<'a> {
+    c: &'a Cond,
+    w: &'a [IvPoint],
+    eps: Interval,
+    sc: (Interval, Interval),
+    tokens: &'a [u8],
+    pos: usize,
+}
+
+impl Replay<'_> {
+    fn node(&mut self, bx: &mut Vec<[f64; 4]>, depth: usize) -> Result<(), String> {
+        let Some(&t) = self.tokens.get(self.pos) else {
+            return Err(format!("tree ends early at token {}", self.pos));
+        };
+        let at = self.pos;
+        self.pos += 1;
+        match t {
+            b'X' => {
+                if misses_disk(bx) {
+                    Ok(())
+                } else {
+                    Err(format!("token {at}: box {bx:?} meets every disk; it cannot be pruned"))
+                }
+            }
+            b'P' => {
+                let v = enclose(self.c, self.w, self.eps, self.sc, bx);
+                if v.sign() == Some(self.c.need) {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "token {at}: the enclosure [{:e}, {:e}] over box {bx:?} does not have the required sign",
+                        v.lo, v.hi
+                    ))
+                }
+            }
+            b'0'..=b'9' => {
+                let d = usize::from(t - b'0');
+                if d >= 2 * bx.len() {
+                    return Err(format!("token {at}: split coordinate {d} does not exist"));
+                }
+                if depth >= MAX_TREE_DEPTH {
+                    return Err(format!("token {at}: deeper than {MAX_TREE_DEPTH}"));
+                }
+                let (slot, half) = (d / 2, d % 2);
+                let (lo, hi) = (bx[slot][2 * half], bx[slot][2 * half + 1]);
+                let mid = (lo + hi) / 2.0;
+                bx[slot][2 * half + 1] = mid;
+                self.node(bx, depth + 1)?;
+                bx[slot][2 * half + 1] = hi;
+                bx[slot][2 * half] = mid;
+                self.node(bx, depth + 1)?;
+                bx[slot][2 * half] = lo;
+                Ok(())
+            }
+            other => Err(format!("token {at}: unknown token '{}'", char::from(other))),
+        }
+    }
+}
+
+/// Check a `feeding-tolerance` certificate.
+pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentError> {
+    let text = serde_json::to_string(&v["part"]).map_err(|e| malformed(e.to_string()))?;
+    let part: Part = parse_part_json(&text, "certificate field `part`")
+        .map_err(|e| malformed(format!("field `part`: {e}")))?;
+    let claim = &v["claim"];
+    let rat = |key: &str| -> Result<Rational, DocumentError> {
+        claim[key]
+            .as_str()
+            .and_then(|s| Rational::parse(s).ok())
+            .ok_or_else(|| malformed(format!("field `claim.{key}`: expected an exact number string")))
+    };
+    let int = |key: &str| -> Result<usize, DocumentError> {
+        claim[key]
+            .as_u64()
+            .map(|x| x as usize)
+            .ok_or_else(|| malformed(format!("field `claim.{key}`: expected a nonnegative integer")))
+    };
+    let (eps, rho) = (rat("eps")?, rat("rho")?);
+    let (anchor, actions) = (int("anchor_edge")?, int("actions")?);
+    let trees = v["conditions"]
+        .as_array()
+        .ok_or_else(|| malformed("field `conditions`: expected an array".into()))?;
+    let mut viol = Vec::new();
+    let mut bad = |location: &str, reason: String| {
+        viol.push(DocumentViolation {
+            location: location.into(),
+            severity: Severity::Invalid,
+            reason,
+        })
+    };
+    let w: Vec<QPoint> = part.hull.iter().map(|p| p - &part.com).collect();
+    let n = w.len();
+    if part.hull.len() != part.region.outline.len() || !part.region.holes.is_empty() || !strictly_convex(&w) {
+        bad("part", "the part is not a strictly convex polygon".into());
+        return Ok(report(viol, json!({})));
+    }
+    if eps.sign() != Sign::Positive {
+        bad("claim.eps", "ε must be positive".into());
+    }
+    let rho_f = rho.to_f64_exact();
+    if rho.sign() != Sign::Positive || rho >= Rational::from_int(3) || rho_f.is_none() {
+        bad("claim.rho", "ρ must be an exact f64 value in (0, 3)".into());
+    }
+    let mut a = Vec::with_capacity(n);
+    let mut b = Vec::with_capacity(n);
+    for k in 0..n {
+        let d = &w[(k + 1) % n] - &w[k];
+        a.push(w[k].dot(&d).sign());
+        b.push(w[(k + 1) % n].dot(&d).sign());
+    }
+    if let Some(k) = (0..n).find(|&k| a[k] == Sign::Zero || b[k] == Sign::Zero) {
+        bad(&format!("edge {k}"), "semi-stable (degenerate) push structure".into());
+        return Ok(report(viol, json!({})));
+    }
+    let stable: Vec<usize> = (0..n).filter(|&k| a[k] == Sign::Negative && b[k] == Sign::Positive).collect();
+    let eq: Vec<bool> = (0..n).map(|k| b[(k + n - 1) % n] == Sign::Positive && a[k] == Sign::Negative).collect();
+    if !stable.contains(&anchor) {
+        bad("claim.anchor_edge", format!("edge {anchor} is not a stable edge of the part"));
+    }
+    if actions < stable.len() {
+        bad("claim.actions", format!("{actions} actions cannot orient {} stable edges", stable.len()));
+    }
+    if let Some(angles) = claim["angles"].as_array() {
+        if angles.len() != actions {
+            bad("claim.angles", format!("{} angles for {actions} actions", angles.len()));
+        }
+        for (t, x) in angles.iter().enumerate() {
+            let exact = x.as_f64().and_then(Rational::from_f64);
+            if exact != Some(-(&rho * &Rational::from_int(t as i64))) {
+                bad(&format!("claim.angles[{t}]"), "expected exactly −t·ρ".into());
+            }
+        }
+    }
+    let mut conds = Vec::new();
+    for k in 0..n {
+        let (p, q) = ((k + n - 1) % n, (k + 1) % n);
+        conds.push(Cond { id: format!("convex v{k}"), kind: Kind::Convex, at: k, j: k, need: Sign::Positive, vars: distinct(&[p, k, q]) });
+    }
+    for k in 0..n {
+        let q = (k + 1) % n;
+        conds.push(Cond { id: format!("edge-a e{k}"), kind: Kind::EdgeA, at: k, j: k, need: a[k], vars: vec![k, q] });
+        conds.push(Cond { id: format!("edge-b e{k}"), kind: Kind::EdgeB, at: k, j: k, need: b[k], vars: vec![k, q] });
+    }
+    for &k in &stable {
+        let Some(j) = (0..n).map(|s| (k + n - s) % n).find(|&j| eq[j]) else { continue };
+        let vars = distinct(&[j, k, (k + 1) % n]);
+        conds.push(Cond { id: format!("half-open e{k}"), kind: Kind::HalfOpen, at: k, j, need: Sign::Positive, vars: vars.clone() });
+        let need = if k == anchor { Sign::Positive } else { Sign::Negative };
+        conds.push(Cond { id: format!("half-rho e{k}"), kind: Kind::HalfRho, at: k, j, need, vars });
+    }
+    let wenc: Vec<IvPoint> = w.iter().map(|p| (p.x.enclosure(), p.y.enclosure())).collect();
+    let sc = rho_f.and_then(sin_cos_interval);
+    let mut tokens_total = 0usize;
+    for c in &conds {
+        let found: Vec<&Value> = trees.iter().filter(|t| t["id"].as_str() == Some(c.id.as_str())).collect();
+        let loc = format!("condition {}", c.id);
+        let tree = match found.as_slice() {
+            [one] => one["tree"].as_str().unwrap_or(""),
+            [] => {
+                bad(&loc, "no subdivision tree for this condition".into());
+                continue;
+            }
+            _ => {
+                bad(&loc, "several trees for this condition".into());
+                continue;
+            }
+        };
+        if tree.len() > MAX_TREE_TOKENS {
+            bad(&loc, format!("tree longer than {MAX_TREE_TOKENS} tokens"));
+            continue;
+        }
+        tokens_total += tree.len();
+        let Some(sc) = sc else { continue };
+        let mut r = Replay { c, w: &wenc, eps: eps.enclosure(), sc, tokens: tree.as_bytes(), pos: 0 };
+        let mut bx = vec![[-1.0, 1.0, -1.0, 1.0]; c.vars.len()];
+        match r.node(&mut bx, 0) {
+            Ok(()) if r.pos == tree.len() => {}
+            Ok(()) => bad(&loc, format!("trailing tokens after position {}", r.pos)),
+            Err(e) => bad(&loc, e),
+        }
+    }
+    for t in trees {
+        let id = t["id"].as_str().unwrap_or("");
+        if !conds.iter().any(|c| c.id == id) {
+            bad(&format!("condition {id}"), "not a condition of this part and plan".into());
+        }
+    }
+    let details = json!({
+        "eps": eps.to_exact_string(),
+        "rho": rho.to_exact_string(),
+        "anchor_edge": anchor,
+        "actions": actions,
+        "stable_edges": stable,
+        "conditions": conds.len(),
+        "tree_tokens": tokens_total,
+    });
+    let mut rep = report(viol, details);
+    if rep.is_valid() {
+        rep.summary.push(format!(
+            "every member of Δ(P, ε = {} ≈ {:.6e}) is fed onto edge {anchor} by the {actions}-action left plan with ρ = {} ≈ {:.9} rad ({} conditions, {} tree tokens)",
+            eps.to_exact_string(), eps.to_f64(), rho.to_exact_string(), rho.to_f64(), conds.len(), tokens_total
+        ));
+    }
+    Ok(rep)
+}
+
+fn report(violations: Vec<DocumentViolation>, details: Value) -> DocumentReport {
+    DocumentReport {
+        kind: KIND.into(),
+        violations,
+        summary: Vec::new(),
+        details,
+    }
+}

@@ -1,0 +1,358 @@
+//! The feeding tolerance class Δ(P, ε) of §3.1, exactly.
+//!
+//! **Definition (as used here).** The nominal part `P` is a strictly convex
+//! polygon `v_1 … v_n` (counter-clockwise) with centre of mass `c`; every
+//! vertex is expressed in the *centre-of-mass frame* of `P` (origin `c`). A
+//! candidate `P'` with vertices `v'_1 … v'_n` (same assignment, same count)
+//! is a member of Δ(P, ε) iff
+//!
+//! 1. `P'` is a strictly convex counter-clockwise polygon (the paper assumes
+//!    the hull topology of all members is that of `P`), and
+//! 2. expressed in **its own centre-of-mass frame** — origin at the centroid
+//!    `c'` of `P'` as a uniform-density polygon, computed exactly — some
+//!    rotation `ω` about the origin puts every `v'_i − c'` into the closed
+//!    disk of radius `ε` about `v_i`.
+//!
+//! The frame of a member is therefore fixed by the member alone: translate
+//! it so that its own centroid is the origin; only the rotation `ω` is free
+//! (§3.1: "position and orient P' such that c' is aligned with c").
+//!
+//! **Membership test (§3.1).** For each vertex the set `Ω'_i` of rotations
+//! moving `u_i = v'_i − c'` into the disk about `v_i` is an arc:
+//! `|R(ω)u_i − v_i|² ≤ ε²` ⇔ `cos ω (u_i·v_i) + sin ω (u_i×v_i) ≥ K_i` with
+//! `K_i = (|u_i|² + |v_i|² − ε²)/2`, a closed half-plane in the plane of
+//! `w = (cos ω, sin ω)`. `P' ∈ Δ(P, ε)` iff the **intersection** `∩ Ω'_i` is
+//! nonempty, i.e. iff the unit circle meets the convex polygon
+//! `H = [−1, 1]² ∩ ⋂ {half-planes}`: `min_H |w|² ≤ 1 ≤ max_H |w|²` (both
+//! exact rationals: the minimum is a projection onto an edge, the maximum is
+//! at a vertex). The paper prints "if `∪_i Ω'_i ≠ ∅`"; that is wrong (claim
+//! `tol.feed.sec3-1.membership-test`), the union is nonempty as soon as one
+//! vertex fits.
+//!
+//! **Sampling.** [`FeedingClass::sample_member`] draws vertices uniformly in
+//! the disks (the paper's protocol), rounds them to a dyadic grid, moves the
+//! polygon into its own centre-of-mass frame and keeps it only if the exact
+//! test says it is a member: every sampled "member" is a verified member.
+
+use crate::exact::Rational;
+use crate::geom::{Part, QPoint, Region, area_centroid};
+
+use super::feeding_error::FeedingError;
+
+/// The nominal part of a feeding tolerance class, in its centre-of-mass frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FeedingClass {
+    /// Part label.
+    pub name: String,
+    /// Nominal vertices `v_1 … v_n` minus the centre of mass (counter-clockwise).
+    pub nominal: Vec<QPoint>,
+}
+
+/// The verdict of the membership test.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Membership {
+    /// `P' ∈ Δ(P, ε)`.
+    pub member: bool,
+    /// `P'` is strictly convex, counter-clockwise, with the right count.
+    pub shape_ok: bool,
+    /// The identity rotation already puts every vertex in its disk.
+    pub identity_fits: bool,
+    /// The printed test's union `∪ Ω'_i` is nonempty.
+    pub union_nonempty: bool,
+    /// Vertices whose own arc `Ω'_i` is empty.
+    pub empty_arcs: Vec<usize>,
+}
+
+/// Exact centroid of a simple polygon (uniform density); `None` for zero area.
+pub fn centroid(poly: &[QPoint]) -> Option<QPoint> {
+    area_centroid(&Region::simple(poly.to_vec())).map(|(_, c)| c)
+}
+
+/// The polygon translated into its own centre-of-mass frame.
+pub fn own_frame(poly: &[QPoint]) -> Option<Vec<QPoint>> {
+    let c = centroid(poly)?;
+    Some(poly.iter().map(|p| p - &c).collect())
+}
+
+/// `true` iff the polygon is strictly convex and counter-clockwise (every
+/// turn strictly left and the edge directions wind exactly once).
+pub fn is_strictly_convex_ccw(poly: &[QPoint]) -> bool {
+    let n = poly.len();
+    if n < 3 {
+        return false;
+    }
+    let edges: Vec<QPoint> = (0..n).map(|i| &poly[(i + 1) % n] - &poly[i]).collect();
+    let mut dirs = Vec::with_capacity(n);
+    for e in &edges {
+        match e.dir() {
+            Some(d) => dirs.push(d),
+            None => return false,
+        }
+    }
+    let mut descents = 0;
+    for i in 0..n {
+        let j = (i + 1) % n;
+        if edges[i].cross(&edges[j]).sign() != crate::exact::Sign::Positive {
+            return false;
+        }
+        if dirs[j].cmp_angle(&dirs[i]) != std::cmp::Ordering::Greater {
+            descents += 1;
+        }
+    }
+    descents == 1
+}
+
+/// Clip a convex polygon by the closed half-plane `a·p ≥ k`.
+fn clip(poly: &[QPoint], a: &QPoint, k: &Rational) -> Vec<QPoint> {
+    let n = poly.len();
+    let mut out = Vec::with_capacity(n + 1);
+    for i in 0..n {
+        let (p, q) = (&poly[i], &poly[(i + 1) % n]);
+        let fp = &a.dot(p) - k;
+        let fq = &a.dot(q) - k;
+        let sp = fp.sign();
+        let sq = fq.sign();
+        if sp != crate::exact::Sign::Negative {
+            out.push(p.clone());
+        }
+        let crosses = (sp == crate::exact::Sign::Positive && sq == crate::exact::Sign::Negative)
+            || (sp == crate::exact::Sign::Negative && sq == crate::exact::Sign::Positive);
+        if crosses {
+            let t = &fp / &(&fp - &fq);
+            out.push(p + &(q - p).scale(&t));
+        }
+    }
+    out.dedup();
+    if out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+    out
+}
+
+/// Squared distance from the origin to the segment `ab`.
+fn dist2_segment(a: &QPoint, b: &QPoint) -> Rational {
+    let d = b - a;
+    let dd = d.norm2();
+    if dd.is_zero() {
+        return a.norm2();
+    }
+    let t = -(a.dot(&d)) / &dd;
+    if t.sign() != crate::exact::Sign::Positive {
+        a.norm2()
+    } else if t >= Rational::ONE {
+        b.norm2()
+    } else {
+        (a + &d.scale(&t)).norm2()
+    }
+}
+
+/// `true` iff the unit circle meets the convex polygon (exact).
+fn circle_meets(poly: &[QPoint]) -> bool {
+    if poly.is_empty() {
+        return false;
+    }
+    let one = Rational::ONE;
+    let max = poly
+        .iter()
+        .map(|p| p.norm2())
+        .fold(Rational::from_int(0), |a, b| Rational::max(&a, &b));
+    if max < one {
+        return false;
+    }
+    let n = poly.len();
+    let inside = n >= 3
+        && (0..n).all(|i| {
+            let (p, q) = (&poly[i], &poly[(i + 1) % n]);
+            p.cross(q).sign() != crate::exact::Sign::Negative
+        });
+    if inside {
+        return true;
+    }
+    (0..n).any(|i| dist2_segment(&poly[i], &poly[(i + 1) % n]) <= one)
+}
+
+impl FeedingClass {
+    /// The class of a convex part: its hull vertices minus its centre of mass
+    /// (the override, when the part file gives one).
+    pub fn from_part(part: &Part) -> Result<FeedingClass, FeedingError> {
+        let outline = &part.region.outline;
+        if !part.region.holes.is_empty()
+            || part.hull.len() != outline.len()
+            || !is_strictly_convex_ccw(&part.hull)
+        {
+            let vertex = outline
+                .iter()
+                .position(|p| !part.hull.contains(p))
+                .unwrap_or(0);
+            return Err(FeedingError::NotConvex {
+                part: part.label().to_string(),
+                vertex,
+            });
+        }
+        Ok(FeedingClass {
+            name: part.label().to_string(),
+            nominal: part.hull.iter().map(|p| p - &part.com).collect(),
+        })
+    }
+
+    /// A class from vertices already in the centre-of-mass frame (checked:
+    /// strictly convex, counter-clockwise, centroid at the origin).
+    pub fn from_com_frame(name: &str, nominal: Vec<QPoint>) -> Result<FeedingClass, FeedingError> {
+        let zero = QPoint::from_ints(0, 0);
+        if !is_strictly_convex_ccw(&nominal) || centroid(&nominal).as_ref() != Some(&zero) {
+            return Err(FeedingError::NotConvex {
+                part: name.to_string(),
+                vertex: 0,
+            });
+        }
+        Ok(FeedingClass {
+            name: name.to_string(),
+            nominal,
+        })
+    }
+
+    /// Number of vertices.
+    pub fn len(&self) -> usize {
+        self.nominal.len()
+    }
+
+    /// Never empty (a class has ≥ 3 vertices).
+    pub fn is_empty(&self) -> bool {
+        self.nominal.is_empty()
+    }
+
+    /// The exact membership test of §3.1 (with the intersection of the
+    /// arcs). `candidate` may be given in any frame: it is moved into its
+    /// own centre-of-mass frame first.
+    pub fn membership(
+        &self,
+        eps: &Rational,
+        candidate: &[QPoint],
+    ) -> Result<Membership, FeedingError> {
+        let n = self.nominal.len();
+        if candidate.len() != n {
+            return Err(FeedingError::VertexCount {
+                expected: n,
+                found: candidate.len(),
+            });
+        }
+        if eps.sign() == crate::exact::Sign::Negative {
+            return Err(FeedingError::BadRadius {
+                eps: eps.to_exact_string(),
+                reason: "must be ≥ 0".into(),
+            });
+        }
+        let shape_ok = is_strictly_convex_ccw(candidate);
+        let u = match (shape_ok, own_frame(candidate)) {
+            (true, Some(u)) => u,
+            _ => {
+                return Ok(Membership {
+                    member: false,
+                    shape_ok: false,
+                    identity_fits: false,
+                    union_nonempty: false,
+                    empty_arcs: vec![],
+                });
+            }
+        };
+        let e2 = eps.square();
+        let two = Rational::from_int(2);
+        let identity_fits = (0..n).all(|i| (&u[i] - &self.nominal[i]).norm2() <= e2);
+        let mut h = vec![
+            QPoint::from_ints(-1, -1),
+            QPoint::from_ints(1, -1),
+            QPoint::from_ints(1, 1),
+            QPoint::from_ints(-1, 1),
+        ];
+        let mut empty_arcs = Vec::new();
+        for i in 0..n {
+            let (ui, vi) = (&u[i], &self.nominal[i]);
+            let a = QPoint::new(ui.dot(vi), ui.cross(vi));
+            let k = (&(&ui.norm2() + &vi.norm2()) - &e2) / &two;
+            let fits_alone = k.sign() != crate::exact::Sign::Positive || k.square() <= a.norm2();
+            if !fits_alone {
+                empty_arcs.push(i);
+            }
+            if !identity_fits && !h.is_empty() {
+                h = clip(&h, &a, &k);
+            }
+        }
+        let member = identity_fits || (empty_arcs.is_empty() && circle_meets(&h));
+        Ok(Membership {
+            member,
+            shape_ok,
+            identity_fits,
+            union_nonempty: empty_arcs.len() < n,
+            empty_arcs,
+        })
+    }
+
+    /// Draw a verified member of Δ(P, ε): vertices uniform in the disks of
+    /// radius `eps`, rounded to multiples of `2^-grid_bits`, moved into the
+    /// member's own centre-of-mass frame, kept iff the exact test accepts.
+    /// Returns the member (own frame) and the number of draws used, or
+    /// `None` after `max_draws` rejected draws.
+    pub fn sample_member(
+        &self,
+        eps: &Rational,
+        rng: &mut SplitMix,
+        grid_bits: i32,
+        max_draws: usize,
+    ) -> Option<(Vec<QPoint>, usize)> {
+        let ef = eps.to_f64();
+        let approx: Vec<(f64, f64)> = self
+            .nominal
+            .iter()
+            .map(|p| (p.x.to_f64(), p.y.to_f64()))
+            .collect();
+        let scale = (grid_bits as f64).exp2();
+        for draw in 1..=max_draws {
+            let poly: Vec<QPoint> = approx
+                .iter()
+                .map(|&(x, y)| {
+                    let (dx, dy) = rng.in_unit_disk();
+                    let q = |v: f64| Rational::from_dyadic((v * scale).round() as i64, -grid_bits);
+                    QPoint::new(q(x + ef * dx), q(y + ef * dy))
+                })
+                .collect();
+            if let Ok(m) = self.membership(eps, &poly)
+                && m.member
+                && let Some(own) = own_frame(&poly)
+            {
+                return Some((own, draw));
+            }
+        }
+        None
+    }
+}
+
+/// A small seeded generator (SplitMix64) for reproducible sampling.
+#[derive(Clone, Debug)]
+pub struct SplitMix(pub u64);
+
+impl SplitMix {
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in the unit disk (rejection from the square).
+    pub fn in_unit_disk(&mut self) -> (f64, f64) {
+        loop {
+            let x = 2.0 * self.unit() - 1.0;
+            let y = 2.0 * self.unit() - 1.0;
+            if x * x + y * y <= 1.0 {
+                return (x, y);
+            }
+        }
+    }
+}

@@ -1,0 +1,32 @@
+//! Shape tolerance (Chen, Goldberg, Overmars, Halperin, Böhringer, Zhuang,
+//! *Shape tolerance in feeding and fixturing*,
+//! `papers/shape-tolerance-feeding-fixturing.md`).
+//!
+//! Feeding (§3), one concept per file:
+//!
+//! * [`feeding_class`]: the tolerance class Δ(P, ε) (§3.1): vertex disks in
+//!   the centre-of-mass frame, the exact membership test, verified sampling.
+//! * [`feeding_push`]: the exact push structure of a convex polygon about
+//!   its centre of mass (stable edges, equilibrium vertices, left
+//!   half-intervals |l(e_i)|), the left Chen–Ierardi plan and an exact judge
+//!   of that plan on a member.
+//! * [`feeding_radius`]: the certified tolerance radius: the branch-and-bound
+//!   proof over the vertex disks, the `feeding-tolerance` certificate, and the
+//!   exact failing member just outside (ε_hi).
+//! * [`feeding_lemmas`]: Lemmas 1–3 (Eqs. 2–4) as printed, the paper-style ε
+//!   (§3.5), and the certified truth they are compared with.
+//! * [`feeding_fig10`]: the §3.6 Fig. 10 construction (convexity fails).
+//! * [`feeding_fast`]: interval-filtered sampling and judging (Monte Carlo speed).
+//! * [`feeding_table`]: the Monte Carlo reproduction of Table 1.
+//! * [`feeding_witness`]: the exact failing member just outside (ε_hi).
+//! * [`feeding_error`]: the error type of the feeding modules.
+
+pub mod feeding_class;
+pub mod feeding_error;
+pub mod feeding_fast;
+pub mod feeding_fig10;
+pub mod feeding_lemmas;
+pub mod feeding_push;
+pub mod feeding_radius;
+pub mod feeding_table;
+pub mod feeding_witness;
