@@ -94,6 +94,11 @@ enum Cmd {
         #[arg(long)]
         svg: Option<PathBuf>,
     },
+    /// Shape tolerance: certified tolerance radii (shape-tolerance paper).
+    Tolerance {
+        #[command(subcommand)]
+        cmd: ToleranceCmd,
+    },
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -104,6 +109,15 @@ enum Cmd {
         #[arg(long, default_value = ".")]
         root: PathBuf,
     },
+}
+
+#[derive(Subcommand)]
+enum ToleranceCmd {
+    /// Certified feeding tolerance radius [ε_lo, ε_hi] of the nominal left
+    /// Chen–Ierardi plan (§3), with a feeding-tolerance certificate.
+    Feed(cli::tolerance_feed::FeedArgs),
+    /// The Monte Carlo reproduction of Table 1 (§3.7) on our nine parts.
+    Table1(cli::tolerance_feed::Table1Args),
 }
 
 /// The error chain as one line, leaving out a cause whose text the message
@@ -195,6 +209,10 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Check { cert } => cmd_check(cert, cli.json),
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
         Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
+        Cmd::Tolerance { cmd } => match cmd {
+            ToleranceCmd::Feed(a) => cli::tolerance_feed::run_feed(a, cli.json),
+            ToleranceCmd::Table1(a) => cli::tolerance_feed::run_table1(a, cli.json),
+        },
         Cmd::ComLocus { pair, k, svg } => cmd_com_locus(pair, *k, svg.as_deref(), cli.json),
     }
 }

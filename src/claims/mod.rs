@@ -25,6 +25,8 @@
 //!   sets, one-sided derivative signs) and exact minimum-width boxes.
 //! * `circle`: certified angles on `ℝ / (2π/k)`, half-steps, `⌈L/α⌉`, and a
 //!   certified executor of plans on the exact step function.
+//! * `tolerance_feed`: the feeding claims (§3) of *Shape tolerance in
+//!   feeding and fixturing* (checks in `tolerance_feed_checks`).
 //! * `eccentricity`: the claims of *Geometric eccentricity and the
 //!   complexity of manipulation plans* and their checks.
 
@@ -36,6 +38,8 @@ mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
 pub mod registry;
+pub mod tolerance_feed;
+mod tolerance_feed_checks;
 
 use thiserror::Error;
 

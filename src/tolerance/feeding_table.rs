@@ -24,6 +24,7 @@ use super::feeding_fast::{certified_member, judge_iv};
 use super::feeding_error::FeedingError;
 use super::feeding_push::{LeftPlan, PushStructure, Verdict, judge, nominal_plan};
 use super::feeding_radius::{RadiusOptions, certified_radius};
+
 use super::feeding_witness::failing_member;
 
 /// Edge counts of the paper's Table 1.
@@ -95,6 +96,40 @@ pub struct Table1Row {
     pub undecided: Vec<usize>,
 }
 
+/// A nominal part with its plan, certified radius and failing member.
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    /// The part.
+    pub part: Part,
+    /// Its class.
+    pub class: FeedingClass,
+    /// Its push structure.
+    pub structure: PushStructure,
+    /// The nominal left Chen–Ierardi plan.
+    pub plan: LeftPlan,
+    /// The certified radius.
+    pub proof: super::feeding_radius::RadiusProof,
+    /// The failing member just outside, when found.
+    pub hi: Option<super::feeding_witness::FailingMember>,
+}
+
+/// Plan, certify the radius and search the failing member.
+pub fn prepare(part: &Part) -> Result<Prepared, FeedingError> {
+    let class = FeedingClass::from_part(part)?;
+    let structure = PushStructure::of(&class.nominal)?;
+    let plan: LeftPlan = nominal_plan(&class.nominal, &structure)?;
+    let proof = certified_radius(&class, &plan, &RadiusOptions::default())?;
+    let hi = failing_member(&class, &plan, &proof.eps_lo).ok();
+    Ok(Prepared {
+        part: part.clone(),
+        class,
+        structure,
+        plan,
+        proof,
+        hi,
+    })
+}
+
 /// Run the protocol on one part: `trials` verified members per level.
 pub fn table1_row(
     part: &Part,
@@ -102,11 +137,17 @@ pub fn table1_row(
     seed: u64,
     progress: Option<&indicatif::ProgressBar>,
 ) -> Result<Table1Row, FeedingError> {
-    let class = FeedingClass::from_part(part)?;
-    let s = PushStructure::of(&class.nominal)?;
-    let plan: LeftPlan = nominal_plan(&class.nominal, &s)?;
-    let proof = certified_radius(&class, &plan, &RadiusOptions::default())?;
-    let hi = failing_member(&class, &plan, &proof.eps_lo).ok();
+    Ok(run_levels(&prepare(part)?, trials, seed, progress))
+}
+
+/// Run the protocol on a prepared part.
+pub fn run_levels(
+    prep: &Prepared,
+    trials: usize,
+    seed: u64,
+    progress: Option<&indicatif::ProgressBar>,
+) -> Table1Row {
+    let (class, plan, proof, hi) = (&prep.class, &prep.plan, &prep.proof, &prep.hi);
     let wenc: Vec<(Interval, Interval)> = class
         .nominal
         .iter()
@@ -122,7 +163,7 @@ pub fn table1_row(
             .map(|t| {
                 let mut rng =
                     SplitMix(seed ^ ((li as u64) << 40) ^ (t as u64).wrapping_mul(0x9E37_79B9));
-                let r = trial(&class, &wenc, &eps, &plan, &mut rng);
+                let r = trial(class, &wenc, &eps, plan, &mut rng);
                 if let Some(b) = progress {
                     b.inc(1);
                 }
@@ -134,7 +175,7 @@ pub fn table1_row(
         draws.push(results.iter().map(|r| r.2).sum());
         undecided.push(results.iter().filter(|r| r.1).count());
     }
-    Ok(Table1Row {
+    Table1Row {
         part: class.name.clone(),
         edges: class.len(),
         eps_lo: proof.eps_lo.to_exact_string(),
@@ -145,7 +186,7 @@ pub fn table1_row(
         trials,
         draws,
         undecided,
-    })
+    }
 }
 
 /// Largest number of draws per trial before the trial counts as undecided.
