@@ -62,7 +62,11 @@ fn tol_feed_lemma3_case2_bounds() {
 fn tol_feed_sec3_5_max_eps() {
     let (_, ev) = run_claim("tol.feed.sec3-5.max-eps").expect("claim");
     eprintln!("{}: {}", ev.status(), ev.detail());
-    assert!(matches!(ev.status(), "refuted" | "not-checkable"), "{}", ev.detail());
+    assert!(
+        matches!(ev.status(), "refuted" | "not-checkable"),
+        "{}",
+        ev.detail()
+    );
     assert!(ev.detail().contains("ε_lo"));
 }
 
@@ -139,7 +143,11 @@ fn members_inside_eps_lo_are_fed_and_the_eps_hi_member_is_not() {
         let mut seen = 0;
         for _ in 0..25 {
             if let Some((m, _)) = p.class.sample_member(&p.proof.eps_lo, &mut rng, 24, 100) {
-                assert_eq!(judge(&m, &p.plan), Verdict::Oriented, "{n}-gon member {m:?}");
+                assert_eq!(
+                    judge(&m, &p.plan),
+                    Verdict::Oriented,
+                    "{n}-gon member {m:?}"
+                );
                 seen += 1;
             }
         }
@@ -147,7 +155,10 @@ fn members_inside_eps_lo_are_fed_and_the_eps_hi_member_is_not() {
         let hi = p.hi.as_ref().expect("failing member");
         assert!(hi.eps_hi > p.proof.eps_lo);
         assert!(p.class.membership(&hi.eps_hi, &hi.vertices).unwrap().member);
-        assert!(matches!(judge(&hi.vertices, &p.plan), Verdict::Fails { .. }));
+        assert!(matches!(
+            judge(&hi.vertices, &p.plan),
+            Verdict::Fails { .. }
+        ));
         assert_eq!(perfect_part_check_fails(&hi.drawn, &p.plan), Ok(true));
     }
 }

@@ -101,7 +101,13 @@ fn strictly_convex(w: &[QPoint]) -> bool {
     wraps == 1
 }
 
-fn enclose(c: &Cond, w: &[IvPoint], eps: Interval, sc: (Interval, Interval), bx: &[[f64; 4]]) -> Interval {
+fn enclose(
+    c: &Cond,
+    w: &[IvPoint],
+    eps: Interval,
+    sc: (Interval, Interval),
+    bx: &[[f64; 4]],
+) -> Interval {
     let n = w.len();
     let pos = |v: usize| -> IvPoint {
         let slot = c.vars.iter().position(|&x| x == v).unwrap_or(0);
@@ -178,7 +184,9 @@ impl Replay<'_> {
                 if misses_disk(bx) {
                     Ok(())
                 } else {
-                    Err(format!("token {at}: box {bx:?} meets every disk; it cannot be pruned"))
+                    Err(format!(
+                        "token {at}: box {bx:?} meets every disk; it cannot be pruned"
+                    ))
                 }
             }
             b'P' => {
@@ -226,13 +234,18 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         claim[key]
             .as_str()
             .and_then(|s| Rational::parse(s).ok())
-            .ok_or_else(|| malformed(format!("field `claim.{key}`: expected an exact number string")))
+            .ok_or_else(|| {
+                malformed(format!(
+                    "field `claim.{key}`: expected an exact number string"
+                ))
+            })
     };
     let int = |key: &str| -> Result<usize, DocumentError> {
-        claim[key]
-            .as_u64()
-            .map(|x| x as usize)
-            .ok_or_else(|| malformed(format!("field `claim.{key}`: expected a nonnegative integer")))
+        claim[key].as_u64().map(|x| x as usize).ok_or_else(|| {
+            malformed(format!(
+                "field `claim.{key}`: expected a nonnegative integer"
+            ))
+        })
     };
     let (eps, rho) = (rat("eps")?, rat("rho")?);
     let (anchor, actions) = (int("anchor_edge")?, int("actions")?);
@@ -249,7 +262,10 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     };
     let w: Vec<QPoint> = part.hull.iter().map(|p| p - &part.com).collect();
     let n = w.len();
-    if part.hull.len() != part.region.outline.len() || !part.region.holes.is_empty() || !strictly_convex(&w) {
+    if part.hull.len() != part.region.outline.len()
+        || !part.region.holes.is_empty()
+        || !strictly_convex(&w)
+    {
         bad("part", "the part is not a strictly convex polygon".into());
         return Ok(report(viol, json!({})));
     }
@@ -268,50 +284,119 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         b.push(w[(k + 1) % n].dot(&d).sign());
     }
     if let Some(k) = (0..n).find(|&k| a[k] == Sign::Zero || b[k] == Sign::Zero) {
-        bad(&format!("edge {k}"), "semi-stable (degenerate) push structure".into());
+        bad(
+            &format!("edge {k}"),
+            "semi-stable (degenerate) push structure".into(),
+        );
         return Ok(report(viol, json!({})));
     }
-    let stable: Vec<usize> = (0..n).filter(|&k| a[k] == Sign::Negative && b[k] == Sign::Positive).collect();
-    let eq: Vec<bool> = (0..n).map(|k| b[(k + n - 1) % n] == Sign::Positive && a[k] == Sign::Negative).collect();
+    let stable: Vec<usize> = (0..n)
+        .filter(|&k| a[k] == Sign::Negative && b[k] == Sign::Positive)
+        .collect();
+    let eq: Vec<bool> = (0..n)
+        .map(|k| b[(k + n - 1) % n] == Sign::Positive && a[k] == Sign::Negative)
+        .collect();
     if !stable.contains(&anchor) {
-        bad("claim.anchor_edge", format!("edge {anchor} is not a stable edge of the part"));
+        bad(
+            "claim.anchor_edge",
+            format!("edge {anchor} is not a stable edge of the part"),
+        );
     }
     if actions < stable.len() {
-        bad("claim.actions", format!("{actions} actions cannot orient {} stable edges", stable.len()));
+        bad(
+            "claim.actions",
+            format!(
+                "{actions} actions cannot orient {} stable edges",
+                stable.len()
+            ),
+        );
     }
     if let Some(angles) = claim["angles"].as_array() {
         if angles.len() != actions {
-            bad("claim.angles", format!("{} angles for {actions} actions", angles.len()));
+            bad(
+                "claim.angles",
+                format!("{} angles for {actions} actions", angles.len()),
+            );
         }
         for (t, x) in angles.iter().enumerate() {
             let exact = x.as_f64().and_then(Rational::from_f64);
             if exact != Some(-(&rho * &Rational::from_int(t as i64))) {
-                bad(&format!("claim.angles[{t}]"), "expected exactly −t·ρ".into());
+                bad(
+                    &format!("claim.angles[{t}]"),
+                    "expected exactly −t·ρ".into(),
+                );
             }
         }
     }
     let mut conds = Vec::new();
     for k in 0..n {
         let (p, q) = ((k + n - 1) % n, (k + 1) % n);
-        conds.push(Cond { id: format!("convex v{k}"), kind: Kind::Convex, at: k, j: k, need: Sign::Positive, vars: distinct(&[p, k, q]) });
+        conds.push(Cond {
+            id: format!("convex v{k}"),
+            kind: Kind::Convex,
+            at: k,
+            j: k,
+            need: Sign::Positive,
+            vars: distinct(&[p, k, q]),
+        });
     }
     for k in 0..n {
         let q = (k + 1) % n;
-        conds.push(Cond { id: format!("edge-a e{k}"), kind: Kind::EdgeA, at: k, j: k, need: a[k], vars: vec![k, q] });
-        conds.push(Cond { id: format!("edge-b e{k}"), kind: Kind::EdgeB, at: k, j: k, need: b[k], vars: vec![k, q] });
+        conds.push(Cond {
+            id: format!("edge-a e{k}"),
+            kind: Kind::EdgeA,
+            at: k,
+            j: k,
+            need: a[k],
+            vars: vec![k, q],
+        });
+        conds.push(Cond {
+            id: format!("edge-b e{k}"),
+            kind: Kind::EdgeB,
+            at: k,
+            j: k,
+            need: b[k],
+            vars: vec![k, q],
+        });
     }
     for &k in &stable {
-        let Some(j) = (0..n).map(|s| (k + n - s) % n).find(|&j| eq[j]) else { continue };
+        let Some(j) = (0..n).map(|s| (k + n - s) % n).find(|&j| eq[j]) else {
+            continue;
+        };
         let vars = distinct(&[j, k, (k + 1) % n]);
-        conds.push(Cond { id: format!("half-open e{k}"), kind: Kind::HalfOpen, at: k, j, need: Sign::Positive, vars: vars.clone() });
-        let need = if k == anchor { Sign::Positive } else { Sign::Negative };
-        conds.push(Cond { id: format!("half-rho e{k}"), kind: Kind::HalfRho, at: k, j, need, vars });
+        conds.push(Cond {
+            id: format!("half-open e{k}"),
+            kind: Kind::HalfOpen,
+            at: k,
+            j,
+            need: Sign::Positive,
+            vars: vars.clone(),
+        });
+        let need = if k == anchor {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        };
+        conds.push(Cond {
+            id: format!("half-rho e{k}"),
+            kind: Kind::HalfRho,
+            at: k,
+            j,
+            need,
+            vars,
+        });
     }
-    let wenc: Vec<IvPoint> = w.iter().map(|p| (p.x.enclosure(), p.y.enclosure())).collect();
+    let wenc: Vec<IvPoint> = w
+        .iter()
+        .map(|p| (p.x.enclosure(), p.y.enclosure()))
+        .collect();
     let sc = rho_f.and_then(sin_cos_interval);
     let mut tokens_total = 0usize;
     for c in &conds {
-        let found: Vec<&Value> = trees.iter().filter(|t| t["id"].as_str() == Some(c.id.as_str())).collect();
+        let found: Vec<&Value> = trees
+            .iter()
+            .filter(|t| t["id"].as_str() == Some(c.id.as_str()))
+            .collect();
         let loc = format!("condition {}", c.id);
         let tree = match found.as_slice() {
             [one] => one["tree"].as_str().unwrap_or(""),
@@ -330,7 +415,14 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         }
         tokens_total += tree.len();
         let Some(sc) = sc else { continue };
-        let mut r = Replay { c, w: &wenc, eps: eps.enclosure(), sc, tokens: tree.as_bytes(), pos: 0 };
+        let mut r = Replay {
+            c,
+            w: &wenc,
+            eps: eps.enclosure(),
+            sc,
+            tokens: tree.as_bytes(),
+            pos: 0,
+        };
         let mut bx = vec![[-1.0, 1.0, -1.0, 1.0]; c.vars.len()];
         match r.node(&mut bx, 0) {
             Ok(()) if r.pos == tree.len() => {}
@@ -341,7 +433,10 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     for t in trees {
         let id = t["id"].as_str().unwrap_or("");
         if !conds.iter().any(|c| c.id == id) {
-            bad(&format!("condition {id}"), "not a condition of this part and plan".into());
+            bad(
+                &format!("condition {id}"),
+                "not a condition of this part and plan".into(),
+            );
         }
     }
     let details = json!({

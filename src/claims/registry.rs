@@ -201,7 +201,11 @@ impl Claim {
 /// Every registered claim, in registry order.
 pub fn all_claims() -> Vec<Claim> {
     // One slice per paper family; ids are prefixed `ecc.`, `locus.`, `tol.`, `orient.`.
-    [&eccentricity::CLAIMS[..], &super::tolerance_feed::CLAIMS[..]].concat()
+    [
+        &eccentricity::CLAIMS[..],
+        &super::tolerance_feed::CLAIMS[..],
+    ]
+    .concat()
 }
 
 /// The claim with this id.

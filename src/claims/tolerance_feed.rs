@@ -139,11 +139,16 @@ pub(crate) static CLAIMS: [Claim; 11] = [
 /// the 3- and 5-edge Table 1 parts for the claims that rest on the certified
 /// radius.
 pub(crate) fn certificates(claim: &Claim, _ctx: &ClaimContext) -> Vec<FamilyCertificate> {
-    let wanted = matches!(claim.id, "tol.feed.sec3-4.common-push-angle" | "tol.feed.sec3-5.max-eps" | "tol.feed.table1");
+    let wanted = matches!(
+        claim.id,
+        "tol.feed.sec3-4.common-push-angle" | "tol.feed.sec3-5.max-eps" | "tol.feed.table1"
+    );
     if !wanted {
         return Vec::new();
     }
-    let Ok(rows) = checks::prepared() else { return Vec::new() };
+    let Ok(rows) = checks::prepared() else {
+        return Vec::new();
+    };
     rows.iter()
         .filter(|p| p.class.len() <= 5)
         .map(|p| FamilyCertificate {

@@ -33,13 +33,21 @@ pub(crate) fn prepared() -> &'static Result<Vec<Prepared>, String> {
     P.get_or_init(|| {
         TABLE1_EDGES
             .iter()
-            .map(|&n| table1_part(n).and_then(|p| prepare(&p)).map_err(|e| e.to_string()))
+            .map(|&n| {
+                table1_part(n)
+                    .and_then(|p| prepare(&p))
+                    .map_err(|e| e.to_string())
+            })
             .collect()
     })
 }
 
 fn pts(v: &[QPoint]) -> Value {
-    json!(v.iter().map(|p| [p.x.to_exact_string(), p.y.to_exact_string()]).collect::<Vec<_>>())
+    json!(
+        v.iter()
+            .map(|p| [p.x.to_exact_string(), p.y.to_exact_string()])
+            .collect::<Vec<_>>()
+    )
 }
 
 fn not_checkable(e: impl std::fmt::Display) -> Evidence {
@@ -51,7 +59,9 @@ fn not_checkable(e: impl std::fmt::Display) -> Evidence {
 /// §3.1 membership test: the printed union test is wrong; the intersection
 /// test is exact.
 pub(crate) fn check_membership(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let prep = &rows[2];
     let class = &prep.class;
     let eps = prep.proof.eps_lo.clone();
@@ -89,61 +99,106 @@ pub(crate) fn check_membership(_ctx: &ClaimContext) -> Evidence {
 
 /// §3.2 stable-edge condition vs the exact push function of `mech`.
 pub(crate) fn check_stable_edges(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let mut edges = 0;
     for p in rows {
-        let tf = match TransferFunction::new(Action::Push, p.part.hull.clone(), p.part.com.clone()) {
+        let tf = match TransferFunction::new(Action::Push, p.part.hull.clone(), p.part.com.clone())
+        {
             Ok(t) => t,
             Err(e) => return not_checkable(e),
         };
         let stable = p.structure.stable_edges();
-        let normals: Vec<QPoint> = stable.iter().map(|&k| edge_normal(&p.class.nominal, k)).collect();
+        let normals: Vec<QPoint> = stable
+            .iter()
+            .map(|&k| edge_normal(&p.class.nominal, k))
+            .collect();
         let same = tf.steps.rests.len() == normals.len()
-            && tf.steps.rests.iter().all(|r| normals.iter().any(|n| same_direction(r, n)));
+            && tf
+                .steps
+                .rests
+                .iter()
+                .all(|r| normals.iter().any(|n| same_direction(r, n)));
         if !same {
             return Evidence::Refuted {
-                detail: format!("{}: the edges with α_r > 0 and α_l > 0 are {:?} but the exact push function has {} rests", p.class.name, stable, tf.steps.rests.len()),
+                detail: format!(
+                    "{}: the edges with α_r > 0 and α_l > 0 are {:?} but the exact push function has {} rests",
+                    p.class.name,
+                    stable,
+                    tf.steps.rests.len()
+                ),
                 instance: json!({"part": part_to_json(&p.part)}),
             };
         }
         edges += normals.len();
     }
     Evidence::ConfirmedExact {
-        detail: format!("On the nine Table 1 parts the edges with α_r > 0 and α_l > 0 (exact signs of w_k·d_k and w_(k+1)·d_k) are exactly the {edges} stable rests of the exact push function (mech::TransferFunction)."),
+        detail: format!(
+            "On the nine Table 1 parts the edges with α_r > 0 and α_l > 0 (exact signs of w_k·d_k and w_(k+1)·d_k) are exactly the {edges} stable rests of the exact push function (mech::TransferFunction)."
+        ),
     }
 }
 
 /// §3.3: m + 1 basic actions orient the nominal part onto e_1 (perfect-part checker).
 pub(crate) fn check_m_plus_1(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let mut lines = Vec::new();
     for p in rows {
-        let c = match certify(&p.part, part_to_json(&p.part), Action::Push, &p.plan.angles(), None) {
+        let c = match certify(
+            &p.part,
+            part_to_json(&p.part),
+            Action::Push,
+            &p.plan.angles(),
+            None,
+        ) {
             Ok(c) => c,
             Err(e) => {
                 return Evidence::Refuted {
-                    detail: format!("{}: the {}-action left plan with ρ = {} is not certified: {e}", p.class.name, p.plan.actions, p.plan.rho.to_exact_string()),
+                    detail: format!(
+                        "{}: the {}-action left plan with ρ = {} is not certified: {e}",
+                        p.class.name,
+                        p.plan.actions,
+                        p.plan.rho.to_exact_string()
+                    ),
                     instance: json!({"part": part_to_json(&p.part), "angles": p.plan.angles()}),
                 };
             }
         };
         let n = edge_normal(&p.class.nominal, p.plan.anchor);
-        if !c.report.final_rest.as_ref().is_some_and(|r| same_direction(r, &n)) {
+        if !c
+            .report
+            .final_rest
+            .as_ref()
+            .is_some_and(|r| same_direction(r, &n))
+        {
             return Evidence::Refuted {
                 detail: format!("{}: the plan ends on another edge than e_1", p.class.name),
                 instance: json!({"part": part_to_json(&p.part), "angles": p.plan.angles()}),
             };
         }
-        lines.push(format!("{}: m = {}, {} actions", p.class.name, p.structure.stable_edges().len(), p.plan.actions));
+        lines.push(format!(
+            "{}: m = {}, {} actions",
+            p.class.name,
+            p.structure.stable_edges().len(),
+            p.plan.actions
+        ));
     }
     Evidence::ConfirmedCertified {
-        detail: format!("The left plan p_(α−μ)∘…∘p_(α−μ) with m + 1 actions (ρ = α − μ the midpoint of Ψ, a dyadic) is certified by the perfect-part checker to end on e_1 for all nine Table 1 parts: {}.", lines.join("; ")),
+        detail: format!(
+            "The left plan p_(α−μ)∘…∘p_(α−μ) with m + 1 actions (ρ = α − μ the midpoint of Ψ, a dyadic) is certified by the perfect-part checker to end on e_1 for all nine Table 1 parts: {}.",
+            lines.join("; ")
+        ),
     }
 }
 
 /// §3.4: a common push angle for Δ(P, ε) — the certified radius.
 pub(crate) fn check_common_push_angle(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let mut lines = Vec::new();
     let mut checked = 0;
     for p in rows {
@@ -153,17 +208,27 @@ pub(crate) fn check_common_push_angle(_ctx: &ClaimContext) -> Evidence {
             if let Some((m, _)) = p.class.sample_member(&p.proof.eps_lo, &mut rng, 24, 200) {
                 if judge(&m, &p.plan) != Verdict::Oriented {
                     return Evidence::Refuted {
-                        detail: format!("{}: a verified member of Δ(P, ε_lo) is not oriented — the proof is wrong", p.class.name),
+                        detail: format!(
+                            "{}: a verified member of Δ(P, ε_lo) is not oriented — the proof is wrong",
+                            p.class.name
+                        ),
                         instance: json!({"member": pts(&m)}),
                     };
                 }
                 checked += 1;
             }
         }
-        lines.push(format!("{} ε_lo = {:.6}", p.class.name, p.proof.eps_lo.to_f64()));
+        lines.push(format!(
+            "{} ε_lo = {:.6}",
+            p.class.name,
+            p.proof.eps_lo.to_f64()
+        ));
     }
     Evidence::ConfirmedCertified {
-        detail: format!("For every Table 1 part, a feeding-tolerance certificate (conditions: convexity, no topological change, ρ inside every member's Ψ', each proved by branch and bound with interval arithmetic over the vertex disks) shows that the nominal plan feeds every member of Δ(P, ε_lo): {}. Certificates in proofs/ are re-checked by `pushproof check`; {checked} sampled verified members were judged oriented.", lines.join(", ")),
+        detail: format!(
+            "For every Table 1 part, a feeding-tolerance certificate (conditions: convexity, no topological change, ρ inside every member's Ψ', each proved by branch and bound with interval arithmetic over the vertex disks) shows that the nominal plan feeds every member of Δ(P, ε_lo): {}. Certificates in proofs/ are re-checked by `pushproof check`; {checked} sampled verified members were judged oriented.",
+            lines.join(", ")
+        ),
     }
 }
 
@@ -185,7 +250,11 @@ fn case1_edge(rows: &[Prepared], lemma2: bool) -> Option<(&Prepared, usize)> {
             if b.min <= 0.05 || tmin.0 <= 0.05 {
                 continue;
             }
-            let gap = if lemma2 { b.max - tmax.0 } else { tmin.0 - b.min };
+            let gap = if lemma2 {
+                b.max - tmax.0
+            } else {
+                tmin.0 - b.min
+            };
             if best.is_none_or(|x| gap > x.2) {
                 best = Some((p, k, gap));
             }
@@ -204,8 +273,20 @@ fn prove_threshold(p: &Prepared, k: usize, eps: &Rational, tau: f64, need: Sign)
     if vars.len() == 3 && vars[2] == vars[0] {
         vars.pop();
     }
-    let open = Condition { kind: CondKind::HalfOpen, at: k, j, need: Sign::Positive, vars: vars.clone() };
-    let c = Condition { kind: CondKind::HalfRho, at: k, j, need, vars };
+    let open = Condition {
+        kind: CondKind::HalfOpen,
+        at: k,
+        j,
+        need: Sign::Positive,
+        vars: vars.clone(),
+    };
+    let c = Condition {
+        kind: CondKind::HalfRho,
+        at: k,
+        j,
+        need,
+        vars,
+    };
     let rho = dyadic_near(tau);
     prove_condition(&open, &p.class.nominal, eps, &rho, 200_000).is_some()
         && prove_condition(&c, &p.class.nominal, eps, &rho, 200_000).is_some()
@@ -213,20 +294,47 @@ fn prove_threshold(p: &Prepared, k: usize, eps: &Rational, tau: f64, need: Sign)
 
 /// Lemmas 1 and 2 (Eqs. 2–3) against the certified truth.
 pub(crate) fn check_lemma12(lemma2: bool) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
-    let Some((p, k)) = case1_edge(rows, lemma2) else { return not_checkable("no case-1 edge") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
+    let Some((p, k)) = case1_edge(rows, lemma2) else {
+        return not_checkable("no case-1 edge");
+    };
     let ef = 30.0;
     let eps = Rational::from_int(30);
-    let Some(b) = printed_bounds(&p.class.nominal, &p.structure, k, ef) else { return not_checkable("no bounds") };
-    let Some((tmin, tmax)) = true_range(&p.class.nominal, &p.structure, k, ef) else { return not_checkable("no range") };
-    let Some(th) = eq23_argmax(&p.class.nominal, &p.structure, k, ef) else { return not_checkable("no θ") };
+    let Some(b) = printed_bounds(&p.class.nominal, &p.structure, k, ef) else {
+        return not_checkable("no bounds");
+    };
+    let Some((tmin, tmax)) = true_range(&p.class.nominal, &p.structure, k, ef) else {
+        return not_checkable("no range");
+    };
+    let Some(th) = eq23_argmax(&p.class.nominal, &p.structure, k, ef) else {
+        return not_checkable("no θ");
+    };
     let theta0 = dyadic_near(th);
-    let Some(term) = eq23_term_enclosure(&p.class.nominal, k, &eps, &theta0, 128) else { return not_checkable("term enclosure failed") };
+    let Some(term) = eq23_term_enclosure(&p.class.nominal, k, &eps, &theta0, 128) else {
+        return not_checkable("term enclosure failed");
+    };
     let n = p.class.len();
-    let Some(l) = certified_half(&p.class.nominal[k], &p.class.nominal[k], &p.class.nominal[(k + 1) % n], 128) else { return not_checkable("no half") };
-    let (printed, truth) = if lemma2 { (b.max, tmax.0) } else { (b.min, tmin.0) };
+    let Some(l) = certified_half(
+        &p.class.nominal[k],
+        &p.class.nominal[k],
+        &p.class.nominal[(k + 1) % n],
+        128,
+    ) else {
+        return not_checkable("no half");
+    };
+    let (printed, truth) = if lemma2 {
+        (b.max, tmax.0)
+    } else {
+        (b.min, tmin.0)
+    };
     // Certified: printed max ≥ |l| + term(θ0) ≥ bound_lo; printed min ≤ |l| − term(θ0) ≤ bound_hi.
-    let printed_cert = if lemma2 { (&l.lo + &term.lo).to_f64() } else { (&l.hi - &term.lo).to_f64() };
+    let printed_cert = if lemma2 {
+        (&l.lo + &term.lo).to_f64()
+    } else {
+        (&l.hi - &term.lo).to_f64()
+    };
     let tau = (printed_cert + truth) / 2.0;
     let proved = if lemma2 {
         tau < printed_cert && prove_threshold(p, k, &eps, tau, Sign::Negative)
@@ -239,14 +347,22 @@ pub(crate) fn check_lemma12(lemma2: bool) -> Evidence {
         Evidence::Refuted {
             detail: format!(
                 "Eq. {} is not the {what} of |l(e'_i)|: on {} (edge {k}, Case 1, ε = 30), the printed {what} over θ is {printed:.9} (f64, θ grid {}), certified {} {:.9} by evaluating the printed right-hand side at θ₀ = {} with rational interval arithmetic; branch and bound proves |l(e'_i)| {} τ = {:.9} for every placement of v'_i, v'_(i+1) in their disks, and the true {what} found by optimisation is {truth:.9}. The printed formula is conservative by {:.2e} rad (it combines δ + λ into asin(ε(1 + sin θ)/L), and the proof's figure fixes the edge tangent to one disk) — a valid bound here, but not the value the lemma states.",
-                if lemma2 { 3 } else { 2 }, p.class.name, THETA_GRID_TEXT,
-                if lemma2 { "≥" } else { "≤" }, printed_cert, theta0.to_exact_string(),
-                if lemma2 { "<" } else { ">" }, dyadic_near(tau).to_f64(), (printed - truth).abs()
+                if lemma2 { 3 } else { 2 },
+                p.class.name,
+                THETA_GRID_TEXT,
+                if lemma2 { "≥" } else { "≤" },
+                printed_cert,
+                theta0.to_exact_string(),
+                if lemma2 { "<" } else { ">" },
+                dyadic_near(tau).to_f64(),
+                (printed - truth).abs()
             ),
             instance,
         }
     } else {
-        not_checkable(format!("printed {what} {printed:.9} vs true {truth:.9}: the difference could not be certified"))
+        not_checkable(format!(
+            "printed {what} {printed:.9} vs true {truth:.9}: the difference could not be certified"
+        ))
     }
 }
 
@@ -255,26 +371,45 @@ pub(crate) const THETA_GRID_TEXT: &str = "20 000 points + golden refinement";
 
 /// Lemma 3 (Eq. 4): refuted by an exact relaxed instance below the printed minimum.
 pub(crate) fn check_lemma3(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let eps = Rational::from_int(30);
     for p in rows {
         for k in p.structure.stable_edges() {
-            let Some(b) = printed_bounds(&p.class.nominal, &p.structure, k, 30.0) else { continue };
-            let LemmaCase::Two { j } = b.case else { continue };
-            let Some(((tmin, o), _)) = true_range(&p.class.nominal, &p.structure, k, 30.0) else { continue };
+            let Some(b) = printed_bounds(&p.class.nominal, &p.structure, k, 30.0) else {
+                continue;
+            };
+            let LemmaCase::Two { j } = b.case else {
+                continue;
+            };
+            let Some(((tmin, o), _)) = true_range(&p.class.nominal, &p.structure, k, 30.0) else {
+                continue;
+            };
             let w = &p.class.nominal;
             let n = w.len();
             let (Some(vj), Some(vk), Some(vk1)) = (
                 exact_offset_point(&w[j], o[0], &eps),
                 exact_offset_point(&w[k], o[1], &eps),
                 exact_offset_point(&w[(k + 1) % n], o[2], &eps),
-            ) else { continue };
-            let (Some(h), Some(lower)) = (certified_half(&vj, &vk, &vk1, 128), lemma3_printed_min_lower(w, j, k, &eps, 128)) else { continue };
+            ) else {
+                continue;
+            };
+            let (Some(h), Some(lower)) = (
+                certified_half(&vj, &vk, &vk1, 128),
+                lemma3_printed_min_lower(w, j, k, &eps, 128),
+            ) else {
+                continue;
+            };
             if h.hi < lower {
                 return Evidence::Refuted {
                     detail: format!(
                         "Eq. 4 (Lemma 3) understates the variation: on {} (stable edge {k}, Case 2, v_j = v_{j}, ε = 30) the printed minimum |l(e_i)| − atan(ε/|cv_j|) − atan(2ε/|e_i|) is ≥ {:.9} (certified), but placing v'_j, v'_i, v'_(i+1) exactly inside their ε disks (instance) gives |l(e'_i)| ≤ {:.9} (certified), below it by {:.3e} rad. A disk of radius ε at distance r turns the ray cv_j by up to asin(ε/r) > atan(ε/r), and a line through two ε disks at distance L turns by up to asin(2ε/L) > atan(2ε/L); the f64 optimum is {tmin:.9} vs printed {:.9}.",
-                        p.class.name, lower.to_f64(), h.hi.to_f64(), (&lower - &h.hi).to_f64(), b.min
+                        p.class.name,
+                        lower.to_f64(),
+                        h.hi.to_f64(),
+                        (&lower - &h.hi).to_f64(),
+                        b.min
                     ),
                     instance: json!({"part": part_to_json(&p.part), "nominal_com_frame": pts(w), "edge": k, "j": j, "eps": "30", "v'_j": pts(std::slice::from_ref(&vj)), "v'_i": pts(std::slice::from_ref(&vk)), "v'_i+1": pts(std::slice::from_ref(&vk1)), "half_interval_hi": h.hi.to_exact_string(), "printed_min_lower_bound": lower.to_exact_string()}),
                 };
@@ -286,7 +421,9 @@ pub(crate) fn check_lemma3(_ctx: &ClaimContext) -> Evidence {
 
 /// §3.5: the largest ε — the certified bracket against the paper-style value.
 pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
     let mut lines = Vec::new();
     let mut refuting = None;
     for p in rows {
@@ -296,8 +433,11 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
             "{}: [ε_lo, ε_hi] = [{:.6}, {}], paper-style (Eqs. 2–4, before topology) {}",
             p.class.name,
             p.proof.eps_lo.to_f64(),
-            hi.map(|h| format!("{:.6} ({})", h.eps_hi.to_f64(), h.condition)).unwrap_or_else(|| "none found".into()),
-            paper.map(|x| format!("{x:.6}")).unwrap_or_else(|| "undefined".into())
+            hi.map(|h| format!("{:.6} ({})", h.eps_hi.to_f64(), h.condition))
+                .unwrap_or_else(|| "none found".into()),
+            paper
+                .map(|x| format!("{x:.6}"))
+                .unwrap_or_else(|| "undefined".into())
         ));
         if let (Some(pe), Some(h)) = (paper, hi)
             && refuting.is_none()
@@ -312,7 +452,11 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
         Some((p, h, pe)) => Evidence::Refuted {
             detail: format!(
                 "The ε computed from Eqs. 2–4 is not a valid radius: on {} it is {pe:.6}, but an exact member of Δ(P, ε_hi = {} ≈ {:.6}) (own centre-of-mass frame, membership verified exactly, no topological change: the violated condition is {}) is not fed by the plan, verified by the perfect-part checker. All parts: {}.",
-                p.class.name, h.eps_hi.to_exact_string(), h.eps_hi.to_f64(), h.condition, lines.join("; ")
+                p.class.name,
+                h.eps_hi.to_exact_string(),
+                h.eps_hi.to_f64(),
+                h.condition,
+                lines.join("; ")
             ),
             instance: json!({"part": part_to_json(&p.part), "angles": p.plan.angles(), "member_drawn": pts(&h.drawn), "eps_hi": h.eps_hi.to_exact_string(), "paper_style_eps": pe}),
         },
@@ -329,13 +473,31 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
 pub(crate) fn check_fig10(_ctx: &ClaimContext) -> Evidence {
     let (samples, ends, shrinks, grows) = fig10_analysis();
     let eq = samples.iter().all(|s| s.equilibrium);
-    let list: Vec<String> = samples.iter().map(|s| format!("t={}: {:.9}", s.t.to_exact_string(), (s.half.0.to_f64() + s.half.1.to_f64()) / 2.0)).collect();
+    let list: Vec<String> = samples
+        .iter()
+        .map(|s| {
+            format!(
+                "t={}: {:.9}",
+                s.t.to_exact_string(),
+                (s.half.0.to_f64() + s.half.1.to_f64()) / 2.0
+            )
+        })
+        .collect();
     if ends && shrinks && grows && eq {
         Evidence::ConfirmedExact {
-            detail: format!("With c = (0,0), v_i = (−2,−3), v_(i+1) = (1,−3), v''_(i+1) = (3,−3), v_(i+2) = (4,0) (c v_(i+2) ∥ v_i v_(i+1), an isosceles trapezoid), exact angle comparisons show |l(e_(i+1))| equal at both ends and strictly decreasing then increasing at t = k/8 along v_(i+1) → v''_(i+1), with v'_(i+1) an equilibrium vertex throughout: {}.", list.join(", ")),
+            detail: format!(
+                "With c = (0,0), v_i = (−2,−3), v_(i+1) = (1,−3), v''_(i+1) = (3,−3), v_(i+2) = (4,0) (c v_(i+2) ∥ v_i v_(i+1), an isosceles trapezoid), exact angle comparisons show |l(e_(i+1))| equal at both ends and strictly decreasing then increasing at t = k/8 along v_(i+1) → v''_(i+1), with v'_(i+1) an equilibrium vertex throughout: {}.",
+                list.join(", ")
+            ),
         }
     } else {
-        Evidence::Refuted { detail: format!("ends equal {ends}, shrinks {shrinks}, grows {grows}, case 1 {eq}: {}", list.join(", ")), instance: fig10_instance() }
+        Evidence::Refuted {
+            detail: format!(
+                "ends equal {ends}, shrinks {shrinks}, grows {grows}, case 1 {eq}: {}",
+                list.join(", ")
+            ),
+            instance: fig10_instance(),
+        }
     }
 }
 
@@ -346,7 +508,9 @@ pub(crate) fn check_convexity(_ctx: &ClaimContext) -> Evidence {
         let end = (samples[0].half.0.to_f64() + samples[0].half.1.to_f64()) / 2.0;
         let mid = (samples[4].half.0.to_f64() + samples[4].half.1.to_f64()) / 2.0;
         Evidence::Refuted {
-            detail: format!("The condition |l(e_(i+1))| ≥ τ with τ = its value at the extremes holds at both ends of the segment v_(i+1) → v''_(i+1) and fails in between (exactly: the angle is strictly smaller at every interior sample t = k/8): ends {end:.9} rad, midpoint {mid:.9} rad (Fig. 10, relaxed model with c fixed, as in §3.6). Checking extrema of the tolerance zone is not enough."),
+            detail: format!(
+                "The condition |l(e_(i+1))| ≥ τ with τ = its value at the extremes holds at both ends of the segment v_(i+1) → v''_(i+1) and fails in between (exactly: the angle is strictly smaller at every interior sample t = k/8): ends {end:.9} rad, midpoint {mid:.9} rad (Fig. 10, relaxed model with c fixed, as in §3.6). Checking extrema of the tolerance zone is not enough."
+            ),
             instance: fig10_instance(),
         }
     } else {
@@ -356,8 +520,12 @@ pub(crate) fn check_convexity(_ctx: &ClaimContext) -> Evidence {
 
 /// Table 1 (Monte Carlo), with a documented smaller count.
 pub(crate) fn check_table1(ctx: &ClaimContext) -> Evidence {
-    let Ok(rows) = prepared() else { return not_checkable("parts not prepared") };
-    let mut table = String::from("| edges | ε_lo | ε_hi | 1.0ε | 1.1ε | 1.2ε | 1.3ε | 1.4ε |\n|---|---|---|---|---|---|---|---|\n");
+    let Ok(rows) = prepared() else {
+        return not_checkable("parts not prepared");
+    };
+    let mut table = String::from(
+        "| edges | ε_lo | ε_hi | 1.0ε | 1.1ε | 1.2ε | 1.3ε | 1.4ε |\n|---|---|---|---|---|---|---|---|\n",
+    );
     let mut inside_failures = 0usize;
     let mut samples = 0;
     for p in rows {
@@ -368,15 +536,25 @@ pub(crate) fn check_table1(ctx: &ClaimContext) -> Evidence {
             "| {} | {:.4} | {} | {} |\n",
             r.edges,
             r.eps_lo_approx,
-            r.eps_hi_approx.map(|x| format!("{x:.4}")).unwrap_or_else(|| "—".into()),
-            r.failure_percent.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(" | ")
+            r.eps_hi_approx
+                .map(|x| format!("{x:.4}"))
+                .unwrap_or_else(|| "—".into()),
+            r.failure_percent
+                .iter()
+                .map(|x| format!("{x:.2}"))
+                .collect::<Vec<_>>()
+                .join(" | ")
         ));
     }
     if inside_failures > 0 {
-        return not_checkable(format!("{inside_failures} failures inside ε_lo: the proof would be wrong\n{table}"));
+        return not_checkable(format!(
+            "{inside_failures} failures inside ε_lo: the proof would be wrong\n{table}"
+        ));
     }
     Evidence::ConfirmedNumerical {
-        detail: format!("Table 1 protocol on our nine parts (3…10 and 17 edges), ε = certified ε_lo, {CLAIM_TRIALS} verified members per level (the full 5 000 is `pushproof tolerance table1`), each judged exactly; percentages of members the nominal plan cannot feed. 0 failures at 1.0ε (by the proof), small failure rates above, as in the paper:\n\n{table}"),
+        detail: format!(
+            "Table 1 protocol on our nine parts (3…10 and 17 edges), ε = certified ε_lo, {CLAIM_TRIALS} verified members per level (the full 5 000 is `pushproof tolerance table1`), each judged exactly; percentages of members the nominal plan cannot feed. 0 failures at 1.0ε (by the proof), small failure rates above, as in the paper:\n\n{table}"
+        ),
         samples,
     }
 }

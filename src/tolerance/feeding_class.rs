@@ -265,6 +265,7 @@ impl FeedingClass {
             QPoint::from_ints(-1, 1),
         ];
         let mut empty_arcs = Vec::new();
+        #[allow(clippy::needless_range_loop)] // i indexes u and the nominal together
         for i in 0..n {
             let (ui, vi) = (&u[i], &self.nominal[i]);
             let a = QPoint::new(ui.dot(vi), ui.cross(vi));

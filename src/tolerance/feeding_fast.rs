@@ -43,7 +43,10 @@ pub fn centroid_iv(q: &[(f64, f64)]) -> Option<IvPoint> {
     let n = q.len();
     let (mut a2, mut mx, mut my) = (ip(0.0), ip(0.0), ip(0.0));
     for i in 0..n {
-        let (a, b) = ((ip(q[i].0), ip(q[i].1)), (ip(q[(i + 1) % n].0), ip(q[(i + 1) % n].1)));
+        let (a, b) = (
+            (ip(q[i].0), ip(q[i].1)),
+            (ip(q[(i + 1) % n].0), ip(q[(i + 1) % n].1)),
+        );
         let c = cross(a, b);
         a2 = a2 + c;
         mx = mx + (a.0 + b.0) * c;
@@ -187,7 +190,8 @@ pub fn judge_iv(u: &[IvPoint], plan: &LeftPlan) -> Option<Verdict> {
             let (p, q) = (breaks[t], breaks[(t + 1) % m]);
             let inside = match cross(p, q).sign()? {
                 Sign::Positive => {
-                    cross(p, psi).sign()? == Sign::Positive && cross(psi, q).sign()? == Sign::Positive
+                    cross(p, psi).sign()? == Sign::Positive
+                        && cross(psi, q).sign()? == Sign::Positive
                 }
                 Sign::Negative => {
                     !(cross(q, psi).sign()? != Sign::Negative

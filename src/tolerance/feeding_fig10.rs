@@ -37,7 +37,10 @@ pub fn fig10_points() -> [QPoint; 4] {
 
 /// The moving vertex at parameter `t`.
 pub fn fig10_vertex(t: &Rational) -> QPoint {
-    QPoint::new(&Rational::ONE + &(t * &Rational::from_int(2)), Rational::from_int(-3))
+    QPoint::new(
+        &Rational::ONE + &(t * &Rational::from_int(2)),
+        Rational::from_int(-3),
+    )
 }
 
 /// One sample along the segment.
@@ -64,9 +67,15 @@ pub fn fig10_analysis() -> (Vec<Fig10Sample>, bool, bool, bool) {
         let eq = (&p - &c).dot(&(&p - &vi)).sign() == Sign::Positive
             && (&p - &c).dot(&(&p - &v2)).sign() == Sign::Positive;
         let half = certified_half(&p, &p, &v2, 64).map(|r| (r.lo, r.hi));
-        let d = edge_normal(&[p.clone(), v2.clone()], 0).dir().and_then(|n| p.dir().map(|u| n.div(&u)));
+        let d = edge_normal(&[p.clone(), v2.clone()], 0)
+            .dir()
+            .and_then(|n| p.dir().map(|u| n.div(&u)));
         if let (Some(h), Some(d)) = (half, d) {
-            samples.push(Fig10Sample { t, half: h, equilibrium: eq });
+            samples.push(Fig10Sample {
+                t,
+                half: h,
+                equilibrium: eq,
+            });
             dirs.push(d);
         }
     }
@@ -113,20 +122,38 @@ pub fn fig10_svg() -> Result<String, String> {
             .build_cartesian_2d(-2.5f64..4.5, -4.0f64..1.5)
             .map_err(|e| perr(&e))?;
         let pts = [f(&vi), f(&v1), f(&v1b), (4.0, 0.0)];
-        ch.draw_series(std::iter::once(PathElement::new(vec![pts[0], pts[2]], BLACK.stroke_width(2))))
-            .map_err(|e| perr(&e))?;
+        ch.draw_series(std::iter::once(PathElement::new(
+            vec![pts[0], pts[2]],
+            BLACK.stroke_width(2),
+        )))
+        .map_err(|e| perr(&e))?;
         for (p, col) in [(f(&v1), BLUE), ((2.0, -3.0), RED), (f(&v1b), GREEN)] {
-            ch.draw_series(std::iter::once(PathElement::new(vec![p, f(&v2)], col.stroke_width(1))))
-                .map_err(|e| perr(&e))?;
-            ch.draw_series(std::iter::once(PathElement::new(vec![p, (0.0, 0.0)], col.mix(0.5).stroke_width(1))))
-                .map_err(|e| perr(&e))?;
+            ch.draw_series(std::iter::once(PathElement::new(
+                vec![p, f(&v2)],
+                col.stroke_width(1),
+            )))
+            .map_err(|e| perr(&e))?;
+            ch.draw_series(std::iter::once(PathElement::new(
+                vec![p, (0.0, 0.0)],
+                col.mix(0.5).stroke_width(1),
+            )))
+            .map_err(|e| perr(&e))?;
         }
         ch.draw_series(
-            [((0.0, 0.0), "c"), (f(&vi), "v_i"), (f(&v1), "v_i+1"), ((2.0, -3.0), "v'_i+1"), (f(&v1b), "v''_i+1"), (f(&v2), "v_i+2")]
-                .into_iter()
-                .map(|(p, name)| {
-                    EmptyElement::at(p) + Circle::new((0, 0), 3, BLACK.filled()) + Text::new(name.to_string(), (5, -12), ("sans-serif", 12))
-                }),
+            [
+                ((0.0, 0.0), "c"),
+                (f(&vi), "v_i"),
+                (f(&v1), "v_i+1"),
+                ((2.0, -3.0), "v'_i+1"),
+                (f(&v1b), "v''_i+1"),
+                (f(&v2), "v_i+2"),
+            ]
+            .into_iter()
+            .map(|(p, name)| {
+                EmptyElement::at(p)
+                    + Circle::new((0, 0), 3, BLACK.filled())
+                    + Text::new(name.to_string(), (5, -12), ("sans-serif", 12))
+            }),
         )
         .map_err(|e| perr(&e))?;
         let curve: Vec<(f64, f64)> = (0..=200)
@@ -138,7 +165,11 @@ pub fn fig10_svg() -> Result<String, String> {
                 (t, (p.0 * n.1 - p.1 * n.0).atan2(p.0 * n.0 + p.1 * n.1))
             })
             .collect();
-        let (lo, hi) = curve.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, c| (a.0.min(c.1), a.1.max(c.1)));
+        let (lo, hi) = curve
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, c| {
+                (a.0.min(c.1), a.1.max(c.1))
+            });
         let pad = 0.1 * (hi - lo);
         let mut ch2 = ChartBuilder::on(&right)
             .caption("|l(e_i+1)| along v_i+1 -> v''_i+1", ("sans-serif", 15))
@@ -147,11 +178,20 @@ pub fn fig10_svg() -> Result<String, String> {
             .y_label_area_size(50)
             .build_cartesian_2d(0f64..1.0, (lo - pad)..(hi + pad))
             .map_err(|e| perr(&e))?;
-        ch2.configure_mesh().x_desc("t").y_desc("rad").draw().map_err(|e| perr(&e))?;
-        ch2.draw_series(LineSeries::new(curve, BLUE.stroke_width(2))).map_err(|e| perr(&e))?;
+        ch2.configure_mesh()
+            .x_desc("t")
+            .y_desc("rad")
+            .draw()
+            .map_err(|e| perr(&e))?;
+        ch2.draw_series(LineSeries::new(curve, BLUE.stroke_width(2)))
+            .map_err(|e| perr(&e))?;
         let (samples, ..) = fig10_analysis();
         ch2.draw_series(samples.iter().map(|s| {
-            Circle::new((s.t.to_f64(), (s.half.0.to_f64() + s.half.1.to_f64()) / 2.0), 3, RED.filled())
+            Circle::new(
+                (s.t.to_f64(), (s.half.0.to_f64() + s.half.1.to_f64()) / 2.0),
+                3,
+                RED.filled(),
+            )
         }))
         .map_err(|e| perr(&e))?;
         root.present().map_err(|e| perr(&e))?;

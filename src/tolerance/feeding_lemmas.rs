@@ -80,7 +80,8 @@ pub const THETA_GRID: usize = 20_000;
 fn eq23_deviation(cv: f64, e: f64, beta: f64, eps: f64, sign: f64) -> f64 {
     let term = |th: f64| {
         let a = beta - th;
-        let g = (eps * a.sin() / ((cv - eps * a.cos()).powi(2) + (eps * a.sin()).powi(2)).sqrt()).asin();
+        let g = (eps * a.sin() / ((cv - eps * a.cos()).powi(2) + (eps * a.sin()).powi(2)).sqrt())
+            .asin();
         let l = ((e - eps * th.cos()).powi(2) + (eps * th.sin()).powi(2)).sqrt();
         g + (eps * (1.0 + th.sin()) / l).asin()
     };
@@ -110,7 +111,12 @@ fn eq23_deviation(cv: f64, e: f64, beta: f64, eps: f64, sign: f64) -> f64 {
 }
 
 /// Eqs. 2–4 as printed for stable edge `k` of the nominal `w` at radius `eps`.
-pub fn printed_bounds(w: &[QPoint], s: &PushStructure, k: usize, eps: f64) -> Option<PrintedBounds> {
+pub fn printed_bounds(
+    w: &[QPoint],
+    s: &PushStructure,
+    k: usize,
+    eps: f64,
+) -> Option<PrintedBounds> {
     let n = w.len();
     let j = s.left_vertex[k]?;
     let (wj, wk, wk1) = (f2(&w[j]), f2(&w[k]), f2(&w[(k + 1) % n]));
@@ -214,7 +220,13 @@ pub fn certified_half(u: &QPoint, a: &QPoint, b: &QPoint, bits: u32) -> Option<R
 
 /// A certified lower bound of Lemma 3's printed minimum
 /// `|l(e_k)| − atan(ε/|cv_j|) − atan(2ε/|e_k|)` (exact nominal, rational ε).
-pub fn lemma3_printed_min_lower(w: &[QPoint], j: usize, k: usize, eps: &Rational, bits: u32) -> Option<Rational> {
+pub fn lemma3_printed_min_lower(
+    w: &[QPoint],
+    j: usize,
+    k: usize,
+    eps: &Rational,
+    bits: u32,
+) -> Option<Rational> {
     let n = w.len();
     let l = certified_half(&w[j], &w[k], &w[(k + 1) % n], bits)?;
     let cv = sqrt(&w[j].norm2(), bits)?;
@@ -226,7 +238,13 @@ pub fn lemma3_printed_min_lower(w: &[QPoint], j: usize, k: usize, eps: &Rational
 }
 
 /// A certified upper bound of Lemma 3's printed maximum.
-pub fn lemma3_printed_max_upper(w: &[QPoint], j: usize, k: usize, eps: &Rational, bits: u32) -> Option<Rational> {
+pub fn lemma3_printed_max_upper(
+    w: &[QPoint],
+    j: usize,
+    k: usize,
+    eps: &Rational,
+    bits: u32,
+) -> Option<Rational> {
     let n = w.len();
     let l = certified_half(&w[j], &w[k], &w[(k + 1) % n], bits)?;
     let cv = sqrt(&w[j].norm2(), bits)?;
@@ -250,7 +268,10 @@ pub fn exact_offset_point(w: &QPoint, o: F2, eps: &Rational) -> Option<QPoint> {
 /// ignoring topological changes (the paper handles them afterwards), and
 /// the common push angle there. `None` if no such ε > 0 exists.
 pub fn paper_style_eps(w: &[QPoint], s: &PushStructure, anchor: usize) -> Option<(f64, f64)> {
-    let scale = w.iter().map(|p| f2(p).0.hypot(f2(p).1)).fold(f64::INFINITY, f64::min);
+    let scale = w
+        .iter()
+        .map(|p| f2(p).0.hypot(f2(p).1))
+        .fold(f64::INFINITY, f64::min);
     let ok = |eps: f64| -> Option<(bool, f64)> {
         let a = printed_bounds(w, s, anchor, eps)?;
         let mut other = f64::NEG_INFINITY;
@@ -324,7 +345,10 @@ pub fn eq23_term_enclosure(
     let nk = edge_normal(&[wk.clone(), wk1.clone()], 0);
     let d = nk.dir()?.div(&wk.dir()?);
     let dn = sqrt(&(&d.x().square() + &d.y().square()), bits)?;
-    let (cl, sl) = (rdiv_pos(&RInterval::point(d.x().clone()), &dn)?, rdiv_pos(&RInterval::point(d.y().clone()), &dn)?);
+    let (cl, sl) = (
+        rdiv_pos(&RInterval::point(d.x().clone()), &dn)?,
+        rdiv_pos(&RInterval::point(d.y().clone()), &dn)?,
+    );
     let (st, ct) = sin_cos(theta0, bits);
     // β − θ₀ = π/2 − (|l| + θ₀): sin(β−θ₀) = cos(|l|+θ₀), cos(β−θ₀) = sin(|l|+θ₀).
     let sin_bt = &(&cl * &ct) - &(&sl * &st);
@@ -360,7 +384,8 @@ pub fn eq23_argmax(w: &[QPoint], s: &PushStructure, k: usize, eps: f64) -> Optio
     let (cv, beta) = (wk.0.hypot(wk.1), std::f64::consts::FRAC_PI_2 - nominal);
     let term = |th: f64| {
         let a = beta - th;
-        let g = (eps * a.sin() / ((cv - eps * a.cos()).powi(2) + (eps * a.sin()).powi(2)).sqrt()).asin();
+        let g = (eps * a.sin() / ((cv - eps * a.cos()).powi(2) + (eps * a.sin()).powi(2)).sqrt())
+            .asin();
         let l = ((e - eps * th.cos()).powi(2) + (eps * th.sin()).powi(2)).sqrt();
         g + (eps * (1.0 + th.sin()) / l).asin()
     };

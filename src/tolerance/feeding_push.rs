@@ -121,7 +121,12 @@ impl PushStructure {
 }
 
 /// `|l(e_k)|` enclosed (radians) at `bits` of precision.
-pub fn left_half_enclosure(w: &[QPoint], s: &PushStructure, k: usize, bits: u32) -> Option<RInterval> {
+pub fn left_half_enclosure(
+    w: &[QPoint],
+    s: &PushStructure,
+    k: usize,
+    bits: u32,
+) -> Option<RInterval> {
     let j = s.left_vertex[k]?;
     let u = w[j].dir()?;
     let nk = edge_normal(w, k).dir()?;
@@ -149,11 +154,7 @@ impl LeftPlan {
 }
 
 /// The nominal half-intervals: `(edge, enclosure of |l(e_k)|)` per stable edge.
-pub fn left_halves(
-    w: &[QPoint],
-    s: &PushStructure,
-    bits: u32,
-) -> Vec<(usize, RInterval)> {
+pub fn left_halves(w: &[QPoint], s: &PushStructure, bits: u32) -> Vec<(usize, RInterval)> {
     s.stable_edges()
         .into_iter()
         .filter_map(|k| left_half_enclosure(w, s, k, bits).map(|e| (k, e)))
@@ -192,7 +193,9 @@ pub fn pushing_angle_set(
     let three = Rational::from_int(3);
     if alpha.hi >= three {
         return Err(FeedingError::NoLeftPlan {
-            reason: format!("the left half-interval of edge {anchor} is ≥ 3 rad; only half-intervals below π are handled"),
+            reason: format!(
+                "the left half-interval of edge {anchor} is ≥ 3 rad; only half-intervals below π are handled"
+            ),
         });
     }
     Ok((anchor, alpha, second))
@@ -262,7 +265,10 @@ fn locate_exact(n: &Dir, rho: &Rational, breaks: &[Dir]) -> Option<usize> {
         let (plo, phi) = (n.rotate(&lo), n.rotate(&hi));
         for t in 0..m {
             let (a, b) = (&breaks[t], &breaks[(t + 1) % m]);
-            if plo.strictly_between(a, b) && phi.strictly_between(a, b) && !a.strictly_between(&plo, &phi) {
+            if plo.strictly_between(a, b)
+                && phi.strictly_between(a, b)
+                && !a.strictly_between(&plo, &phi)
+            {
                 return Some(t);
             }
         }
@@ -277,7 +283,11 @@ fn locate_exact(n: &Dir, rho: &Rational, breaks: &[Dir]) -> Option<usize> {
 pub fn judge(w: &[QPoint], plan: &LeftPlan) -> Verdict {
     let s = match PushStructure::of(w) {
         Ok(s) => s,
-        Err(e) => return Verdict::Undecided { reason: e.to_string() },
+        Err(e) => {
+            return Verdict::Undecided {
+                reason: e.to_string(),
+            };
+        }
     };
     let rests = s.stable_edges();
     let eq = s.equilibrium_vertices();
@@ -290,7 +300,9 @@ pub fn judge(w: &[QPoint], plan: &LeftPlan) -> Verdict {
     }
     let rho_f = plan.rho.to_f64();
     let Some((sn, cs)) = sin_cos_interval(-rho_f) else {
-        return Verdict::Undecided { reason: "ρ out of range".into() };
+        return Verdict::Undecided {
+            reason: "ρ out of range".into(),
+        };
     };
     let enc = |p: &QPoint| (p.x.enclosure(), p.y.enclosure());
     let breaks_iv: Vec<(Interval, Interval)> = eq.iter().map(|&j| enc(&w[j])).collect();
@@ -313,9 +325,8 @@ pub fn judge(w: &[QPoint], plan: &LeftPlan) -> Verdict {
         let t = match locate_iv(psi, &breaks_iv) {
             Some(t) => t,
             None => {
-                let be = breaks_exact.get_or_insert_with(|| {
-                    eq.iter().filter_map(|&j| w[j].dir()).collect()
-                });
+                let be = breaks_exact
+                    .get_or_insert_with(|| eq.iter().filter_map(|&j| w[j].dir()).collect());
                 match nk.dir().and_then(|d| locate_exact(&d, &plan.rho, be)) {
                     Some(t) => t,
                     None => {

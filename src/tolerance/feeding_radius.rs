@@ -219,7 +219,10 @@ pub fn misses_disk(bx: &OffsetBox) -> bool {
                 0.0
             }
         };
-        let (a, b2) = (Interval::point(m(b[0], b[1])), Interval::point(m(b[2], b[3])));
+        let (a, b2) = (
+            Interval::point(m(b[0], b[1])),
+            Interval::point(m(b[2], b[3])),
+        );
         (a.square() + b2.square()).lo > 1.0
     })
 }

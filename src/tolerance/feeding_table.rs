@@ -20,8 +20,8 @@ use crate::exact::{Interval, Rational};
 use crate::geom::{Part, QPoint, Region};
 
 use super::feeding_class::{FeedingClass, SplitMix, own_frame};
-use super::feeding_fast::{certified_member, judge_iv};
 use super::feeding_error::FeedingError;
+use super::feeding_fast::{certified_member, judge_iv};
 use super::feeding_push::{LeftPlan, PushStructure, Verdict, judge, nominal_plan};
 use super::feeding_radius::{RadiusOptions, certified_radius};
 
@@ -42,7 +42,8 @@ pub fn table1_part(n: usize) -> Result<Part, FeedingError> {
         let phase = rng.unit();
         let pts: Vec<QPoint> = (0..n)
             .map(|k| {
-                let t = std::f64::consts::TAU * (k as f64 + 0.3 * (rng.unit() - 0.5) + phase) / n as f64;
+                let t = std::f64::consts::TAU * (k as f64 + 0.3 * (rng.unit() - 0.5) + phase)
+                    / n as f64;
                 let wobble = 0.25 * (6.0 / n as f64).min(1.0);
                 let r = 1000.0 * (1.0 + wobble * (rng.unit() - 0.5));
                 QPoint::from_ints(
@@ -51,12 +52,20 @@ pub fn table1_part(n: usize) -> Result<Part, FeedingError> {
                 )
             })
             .collect();
-        let Ok(part) = Part::new(Region::simple(pts), None, Some(format!("table1-{n}-gon")), None)
-        else {
+        let Ok(part) = Part::new(
+            Region::simple(pts),
+            None,
+            Some(format!("table1-{n}-gon")),
+            None,
+        ) else {
             continue;
         };
-        let Ok(class) = FeedingClass::from_part(&part) else { continue };
-        let Ok(s) = PushStructure::of(&class.nominal) else { continue };
+        let Ok(class) = FeedingClass::from_part(&part) else {
+            continue;
+        };
+        let Ok(s) = PushStructure::of(&class.nominal) else {
+            continue;
+        };
         if s.stable_edges().len() >= 2 && nominal_plan(&class.nominal, &s).is_ok() {
             return Ok(part);
         }

@@ -67,12 +67,14 @@ fn margin(c: &Condition, u: &[F2], rho: f64) -> f64 {
         Sign::Zero => 0.0,
     };
     match c.kind {
-        CondKind::Convex => {
-            need * cross(sub(u[k], u[(k + n - 1) % n]), sub(u[(k + 1) % n], u[k]))
-        }
+        CondKind::Convex => need * cross(sub(u[k], u[(k + n - 1) % n]), sub(u[(k + 1) % n], u[k])),
         CondKind::EdgeA | CondKind::EdgeB => {
             let d = sub(u[(k + 1) % n], u[k]);
-            let p = if c.kind == CondKind::EdgeA { u[k] } else { u[(k + 1) % n] };
+            let p = if c.kind == CondKind::EdgeA {
+                u[k]
+            } else {
+                u[(k + 1) % n]
+            };
             need * dot(p, d)
         }
         CondKind::HalfOpen | CondKind::HalfRho => {
@@ -204,7 +206,9 @@ pub fn failing_member(
             if m >= 0.0 {
                 continue;
             }
-            let Some((q, u, e)) = exact_member(class, &w, &o, e0 * t) else { continue };
+            let Some((q, u, e)) = exact_member(class, &w, &o, e0 * t) else {
+                continue;
+            };
             if let Verdict::Fails { rests } = judge(&u, plan) {
                 return Some(FailingMember {
                     vertices: u,
@@ -217,7 +221,9 @@ pub fn failing_member(
         }
         None
     };
-    let ts = [1.02, 1.05, 1.1, 1.2, 1.4, 1.7, 2.0, 3.0, 5.0, 8.0, 16.0, 32.0];
+    let ts = [
+        1.02, 1.05, 1.1, 1.2, 1.4, 1.7, 2.0, 3.0, 5.0, 8.0, 16.0, 32.0,
+    ];
     let mut prev = 1.0;
     for &t in &ts {
         if let Some(mut found) = attempt(t, &mut rng) {
@@ -249,12 +255,27 @@ pub fn failing_member(
 /// (`certify` reports it not oriented, or its checked outcome is another
 /// rest), `Ok(false)` when it is certified to work.
 pub fn perfect_part_check_fails(vertices: &[QPoint], plan: &LeftPlan) -> Result<bool, String> {
-    let part = Part::new(Region::simple(vertices.to_vec()), None, Some("member".into()), None)
-        .map_err(|e| e.to_string())?;
-    match certify(&part, part_to_json(&part), Action::Push, &plan.angles(), None) {
+    let part = Part::new(
+        Region::simple(vertices.to_vec()),
+        None,
+        Some("member".into()),
+        None,
+    )
+    .map_err(|e| e.to_string())?;
+    match certify(
+        &part,
+        part_to_json(&part),
+        Action::Push,
+        &plan.angles(),
+        None,
+    ) {
         Ok(c) => {
             let normal = edge_normal(vertices, plan.anchor);
-            Ok(!c.report.final_rest.as_ref().is_some_and(|r| same_direction(r, &normal)))
+            Ok(!c
+                .report
+                .final_rest
+                .as_ref()
+                .is_some_and(|r| same_direction(r, &normal)))
         }
         Err(CertifyError::NotOriented { .. }) => Ok(true),
         Err(e) => Err(e.to_string()),
