@@ -319,7 +319,7 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             );
         }
         for (t, x) in angles.iter().enumerate() {
-            let exact = x.as_f64().and_then(Rational::from_f64);
+            let exact = x.as_str().and_then(|t| Rational::parse(t).ok());
             if exact != Some(-(&rho * &Rational::from_int(t as i64))) {
                 bad(
                     &format!("claim.angles[{t}]"),

@@ -428,7 +428,12 @@ pub fn certificate(part_json: Value, plan: &LeftPlan, proof: &RadiusProof) -> Va
             "rho_approx": plan.rho.to_f64(),
             "anchor_edge": plan.anchor,
             "actions": plan.actions,
-            "angles": plan.angles(),
+            "angles": plan
+                .angles()
+                .iter()
+                .filter_map(|a| Rational::from_f64(*a).map(|r| r.to_exact_string()))
+                .collect::<Vec<_>>(),
+            "angles_approx": plan.angles(),
         },
         "conditions": proof.trees.iter().map(|(id, t)| json!({"id": id, "tree": t})).collect::<Vec<_>>(),
     })
