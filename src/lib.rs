@@ -16,3 +16,4 @@ pub mod locus3d;
 pub mod mech;
 pub mod plan;
 pub mod report;
+pub mod tolerance;

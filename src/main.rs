@@ -85,6 +85,11 @@ enum Cmd {
     /// Certified outer and inner approximations of the centre-of-mass locus
     /// COM(P_I, P_E) of a part with shape variation (2D).
     ComLocus(cli::com_locus::ComLocusArgs),
+    /// Shape tolerance: certified tolerance radii (shape-tolerance paper).
+    Tolerance {
+        #[command(subcommand)]
+        cmd: ToleranceCmd,
+    },
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -95,6 +100,15 @@ enum Cmd {
         #[arg(long, default_value = ".")]
         root: PathBuf,
     },
+}
+
+#[derive(Subcommand)]
+enum ToleranceCmd {
+    /// Certified feeding tolerance radius [ε_lo, ε_hi] of the nominal left
+    /// Chen–Ierardi plan (§3), with a feeding-tolerance certificate.
+    Feed(cli::tolerance_feed::FeedArgs),
+    /// The Monte Carlo reproduction of Table 1 (§3.7) on our nine parts.
+    Table1(cli::tolerance_feed::Table1Args),
 }
 
 /// The error chain as one line, leaving out a cause whose text the message
@@ -187,6 +201,10 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
         Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
         Cmd::ComLocus(args) => cli::com_locus::run(args, cli.json),
+        Cmd::Tolerance { cmd } => match cmd {
+            ToleranceCmd::Feed(a) => cli::tolerance_feed::run_feed(a, cli.json),
+            ToleranceCmd::Table1(a) => cli::tolerance_feed::run_table1(a, cli.json),
+        },
     }
 }
 

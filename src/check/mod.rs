@@ -9,6 +9,7 @@
 
 pub mod com_locus;
 mod document;
+pub mod feeding_tolerance;
 pub mod landing;
 pub mod rederive;
 mod verify;

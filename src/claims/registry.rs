@@ -208,6 +208,7 @@ pub fn all_claims() -> Vec<Claim> {
         &super::locus_section3::CLAIMS[..],
         &locus_section4::CLAIMS[..],
         &locus_3d::CLAIMS[..],
+        &super::tolerance_feed::CLAIMS[..],
     ]
     .concat()
 }
