@@ -113,6 +113,8 @@ fn check_never_imports_plan_mech_or_certify() {
                 "crate::certify",
                 "crate::claims",
                 "crate::report",
+                "crate::locus",
+                "super::super::locus",
                 "pushproof::plan",
                 "pushproof::mech",
             ] {

@@ -283,10 +283,20 @@ proptest! {
             let d = largest_displacement(&pair, u).unwrap();
             let extent = (d.eval.x_max() - d.eval.x_min()).to_f64();
             let bound = 4.0 * n * f64::EPSILON * extent * ratio;
-            let mf = fast.largest_displacement(Point::new(u.x().to_f64(), u.y().to_f64())).unwrap();
+            let uf = Point::new(u.x().to_f64(), u.y().to_f64());
             let enc = d.enclosure(80);
-            let err = (Rational::from_f64(mf).unwrap() - enc.mid()).abs().to_f64();
-            prop_assert!(err <= bound, "m error {err:e} over bound {bound:e}");
+            // Both f64 paths: the fixed-point iteration (default) and the sweep.
+            for mf in [fast.largest_displacement(uf.clone()).unwrap(), fast.largest_displacement_sweep(uf.clone()).unwrap()] {
+                let err = (Rational::from_f64(mf).unwrap() - enc.mid()).abs().to_f64();
+                prop_assert!(err <= bound, "m error {err:e} over bound {bound:e}");
+            }
+            // The f64 witness (the centroid of P*[x] at the last iterate x)
+            // attains its facet within the same bound.
+            let (_, wc) = fast.largest_displacement_and_witness(uf.clone()).unwrap();
+            let wc = wc.unwrap();
+            let proj = Rational::from_f64(uf.x * wc.x + uf.y * wc.y).unwrap();
+            let err = (proj - enc.mid()).abs().to_f64();
+            prop_assert!(err <= 2.0 * bound, "witness facet error {err:e} over {bound:e}");
         }
     }
 }

@@ -1,23 +1,49 @@
-//! The f64 fast path of the locus algorithm: the same sweep as
-//! [`super::minmax`] in floating point, `O(n log n)` per direction (one sort
-//! of the vertex projections, difference arrays and prefix sums over the
-//! pieces, a safeguarded Newton step on one piece). **Untrusted**: nothing
-//! here decides anything on the exact path; the tests compare it with the
-//! exact path.
+//! The f64 fast path of the locus algorithm. **Untrusted**: nothing here
+//! decides anything on the exact path; the tests compare it with the exact
+//! path.
+//!
+//! # Algorithm (per direction `u`)
+//!
+//! With `t = ⟨u, p⟩`, `F(x) = ∫_{P*[x]} (t − x)` and `A(x) = area(P*[x])`,
+//! `F′ = −A` and `F″ = δ_Q ≥ 0` (see
+//! [`super::largest_displacement`](mod@super::largest_displacement)): `F` is
+//! convex and strictly decreasing, and its Newton step from `x` is
+//! `x + F(x)/A(x) = X_c(P*[x])`. So Newton's method on `F` is the
+//! fixed-point iteration `x ← X_c(P*[x])`, started at `x_0 = t(c(P_I))`
+//! where `F ≥ 0` (Lemma 1): on a convex decreasing function it increases
+//! monotonically to the root `m` without overshooting, and it converges
+//! quadratically because `G′(m) = δ_Q(m)·F(m)/A(m)² = 0`. Each step is one
+//! `O(n)` pass over the edges (no sort): by Green's theorem in the rotated
+//! frame `(t, s)`, `s = cross(u, p)`, with potentials that vanish on the
+//! cutting line `t = x` (`e = t − x`; `Φ = e` for the area, `e²/2` for
+//! `∫ e`, `e·s` for `∫ s`), the integrals over `P_I ∩ {t ≤ x}` and
+//! `P_E ∩ {t ≥ x}` are sums over the kept parts of their boundary edges
+//! only — the cut segment contributes nothing. A pass also yields the
+//! centroid of `P*[x]` (the witness). Typically 3–5 passes (the last one is
+//! skipped when the quadratic rate predicts a step far below the tolerance); if the
+//! iteration has not converged after [`MAX_FIXED_POINT_STEPS`] the sweep
+//! below is used.
+//!
+//! The sweep ([`FastPair::largest_displacement_sweep`], kept as a second,
+//! independent f64 path) is the same algorithm as [`super::minmax`] in
+//! floating point, `O(n log n)` per direction: one sort of the vertex
+//! projections, difference arrays and prefix sums over the pieces, a
+//! safeguarded Newton step on one piece. Its sort dominates at large `n`
+//! (it is what made the 64-direction locus cost ~0.25 s at n = 10 000 on
+//! the shared machine), which is why the default path does not sort.
 //!
 //! # Numerics
 //!
 //! Coordinates are taken relative to the centroid of `P_I` (so functional
-//! values are `O(D)`, `D` the size of `P_E`). An edge nearly parallel to the
-//! level lines has a huge slope `ds/dt` that is added to the prefix sums at
-//! one vertex and removed at another; the difference arrays and prefix sums
-//! are kept in double-double (error-free `TwoSum`), so the removal is exact
-//! to `O(ε²)` and does not pollute the other pieces. On the pieces where such
-//! an edge is active the density is evaluated at both ends, and the area of
-//! the piece is a trapezoid, so its error is `O(ε·D²)` per edge. The
-//! resulting error of `m` is about `n·ε·D·area(P_E)/area(P_I)`; the tests
-//! check `|m_f64 − m| ≤ 4·n·ε·D·(area(P_E)/area(P_I))` with `D` the extent
-//! of `P_E` in units of the functional `⟨u, ·⟩`.
+//! values are `O(D)`, `D` the size of `P_E`). In the sweep an edge nearly
+//! parallel to the level lines has a huge slope `ds/dt` that is added to
+//! the prefix sums at one vertex and removed at another; the difference
+//! arrays and prefix sums are kept in double-double (error-free `TwoSum`),
+//! so the removal is exact to `O(ε²)`. The Green sums of the fixed-point
+//! path have no such slopes (they integrate along `s`); their rounding error
+//! is `O(ε·Σ|Δs|·D²)`, so `m` is off by `O(ε·perimeter·D²/area(P_I))`. The
+//! tests check `|m_f64 − m| ≤ 4·n·ε·D·(area(P_E)/area(P_I))` with `D` the
+//! extent of `P_E` in units of the functional `⟨u, ·⟩`.
 
 use rayon::prelude::*;
 
@@ -26,6 +52,10 @@ use crate::geom::{
 };
 
 use super::error::LocusError;
+
+/// Largest number of fixed-point (Newton) passes before the f64 path falls
+/// back to the sweep.
+pub const MAX_FIXED_POINT_STEPS: usize = 100;
 
 /// `a + b` as an unevaluated sum (Knuth's TwoSum).
 fn two_sum(a: f64, b: f64) -> (f64, f64) {
@@ -67,6 +97,11 @@ pub struct FastPair {
     rings: Vec<(Vec<Point<f64>>, f64)>,
     /// The reference point (centroid of `P_I`).
     origin: Point<f64>,
+    /// Every ring's vertices (relative coordinates), `P_E`'s then `P_I`'s.
+    pts: Vec<Point<f64>>,
+    /// Per ring: `pts[start..end]`, orientation weight `±1` (`+1` when the
+    /// region is on the left), and `true` for `P_I` (kept below the cut).
+    ring_ranges: Vec<(usize, usize, f64, bool)>,
     inner: Region<f64>,
     outer: Region<f64>,
     inner_area: f64,
@@ -118,21 +153,31 @@ impl FastPair {
                 .collect()
         };
         let mut rings = Vec::new();
+        let mut pts = Vec::new();
+        let mut ring_ranges = Vec::new();
         for (region, w) in [(outer, 1.0), (inner, -1.0)] {
             let left = if signed_area(&region.outline) > 0.0 {
                 1.0
             } else {
                 -1.0
             };
-            rings.push((rel(&region.outline), w * left));
+            let mut push = |r: Vec<Point<f64>>, left: f64| {
+                let start = pts.len();
+                pts.extend(r.iter().cloned());
+                ring_ranges.push((start, pts.len(), left, w < 0.0));
+                rings.push((r, w * left));
+            };
+            push(rel(&region.outline), left);
             for h in &region.holes {
                 let left = if signed_area(h) < 0.0 { 1.0 } else { -1.0 };
-                rings.push((rel(h), w * left));
+                push(rel(h), left);
             }
         }
         Ok(FastPair {
             rings,
             origin,
+            pts,
+            ring_ranges,
             inner: inner.clone(),
             outer: outer.clone(),
             inner_area,
@@ -151,8 +196,90 @@ impl FastPair {
     }
 
     /// The largest displacement `m` for direction `u` (any nonzero vector;
-    /// the functional `⟨u, p⟩` is used as is).
+    /// the functional `⟨u, p⟩` is used as is), by the fixed-point iteration
+    /// (see the [module docs](self)).
     pub fn largest_displacement(&self, u: Point<f64>) -> Result<f64, LocusError> {
+        self.largest_displacement_and_witness(u).map(|(m, _)| m)
+    }
+
+    /// `m` and the centroid of `P*[m]` (absolute coordinates) by the
+    /// fixed-point iteration, falling back to the sweep and clipping.
+    pub fn largest_displacement_and_witness(
+        &self,
+        u: Point<f64>,
+    ) -> Result<(f64, Option<Point<f64>>), LocusError> {
+        let n2 = u.x * u.x + u.y * u.y;
+        if !(n2 > 0.0 && n2.is_finite()) {
+            return Err(LocusError::Degenerate {
+                what: "zero or non-finite direction".into(),
+            });
+        }
+        let ts: Vec<(f64, f64)> = self
+            .pts
+            .iter()
+            .map(|p| (u.x * p.x + u.y * p.y, u.x * p.y - u.y * p.x))
+            .collect();
+        let (lo, hi) = ts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
+            (a.0.min(p.0), a.1.max(p.0))
+        });
+        let shift = u.x * self.origin.x + u.y * self.origin.y;
+        let extent = hi - lo;
+        let mut x = 0.0;
+        let mut prev_step = f64::INFINITY;
+        for pass in 0..MAX_FIXED_POINT_STEPS {
+            let (a, ie, is) = self.green_sums(&ts, x);
+            if !(a > 0.0 && a.is_finite()) {
+                break;
+            }
+            let step = ie / a;
+            let tol = 4.0 * f64::EPSILON * (x.abs() + extent);
+            // Quadratic convergence: the next step would be about
+            // C·step² with C ≈ step/prev_step²; stop a pass early when that
+            // is far below the tolerance, once the steps visibly contract
+            // (from the third pass on, each step < 1/1024 of the previous).
+            // The witness is P*[x] itself, whose centroid projects to
+            // x + step = X_c(P*[x]).
+            let ratio = step / prev_step;
+            let early = pass >= 2 && (0.0..1.0 / 1024.0).contains(&ratio) && {
+                let predicted = step * ratio * ratio;
+                predicted.is_finite() && 16.0 * predicted <= tol
+            };
+            if step <= tol || early {
+                let (tb, sb) = (x + step, is / a);
+                let c = Point::new(
+                    (tb * u.x - sb * u.y) / n2 + self.origin.x,
+                    (tb * u.y + sb * u.x) / n2 + self.origin.y,
+                );
+                return Ok((x + step.max(0.0) + shift, Some(c)));
+            }
+            x += step;
+            prev_step = step;
+        }
+        let m = self.largest_displacement_sweep(u.clone())?;
+        Ok((m, self.minmax_centroid(u, m)))
+    }
+
+    /// `(A, ∫ e, ∫ s)` of `P*[x]` in the `(t, s)` frame (all scaled by
+    /// `|u|²`, which cancels in every ratio), `e = t − x`: Green sums over
+    /// the kept parts of the boundary edges (see the [module docs](self)).
+    fn green_sums(&self, ts: &[(f64, f64)], x: f64) -> (f64, f64, f64) {
+        let (mut a, mut ie, mut is) = (0.0, 0.0, 0.0);
+        for &(start, end, w, below) in &self.ring_ranges {
+            let Some(ring) = ts.get(start..end) else {
+                continue;
+            };
+            let (ra, re, rs) = ring_green_sums(ring, x, if below { 1.0 } else { -1.0 });
+            a += w * ra * 0.5;
+            ie += w * re / 6.0;
+            is += w * rs / 6.0;
+        }
+        (a, ie, is)
+    }
+
+    /// The largest displacement `m` for direction `u` by the `O(n log n)`
+    /// sweep (sort, difference arrays, prefix sums; see the [module
+    /// docs](self)).
+    pub fn largest_displacement_sweep(&self, u: Point<f64>) -> Result<f64, LocusError> {
         let n2 = u.x * u.x + u.y * u.y;
         if !(n2 > 0.0 && n2.is_finite()) {
             return Err(LocusError::Degenerate {
@@ -308,6 +435,42 @@ impl FastPair {
     }
 }
 
+/// Twice the area, 6·∫e and 6·∫s of `ring ∩ {σ·(t − x) ≤ 0}` by Green sums
+/// over the kept parts of its edges (`ring` in `(t, s)` coordinates, region
+/// on its left; see the [module docs](self)). The cut segment on `t = x`
+/// contributes nothing because every potential vanishes there.
+fn ring_green_sums(ring: &[(f64, f64)], x: f64, sigma: f64) -> (f64, f64, f64) {
+    let Some(&(mut t0, mut s0)) = ring.last() else {
+        return (0.0, 0.0, 0.0);
+    };
+    let (mut ra, mut re, mut rs) = (0.0, 0.0, 0.0);
+    let mut e0 = t0 - x;
+    let mut k0 = sigma * e0 <= 0.0;
+    for &(t1, s1) in ring {
+        let e1 = t1 - x;
+        let k1 = sigma * e1 <= 0.0;
+        if k0 || k1 {
+            let (ea, sa, eb, sb) = if k0 && k1 {
+                (e0, s0, e1, s1)
+            } else {
+                let sc = s0 + (s1 - s0) * (e0 / (e0 - e1));
+                if k0 {
+                    (e0, s0, 0.0, sc)
+                } else {
+                    (0.0, sc, e1, s1)
+                }
+            };
+            let ds = sb - sa;
+            ra += ds * (ea + eb);
+            re += ds * (ea * (ea + eb) + eb * eb);
+            rs += ds * (ea * (sa + sa + sb) + eb * (sa + sb + sb));
+        }
+        (t0, s0, e0, k0) = (t1, s1, e1, k1);
+    }
+    let _ = t0;
+    (ra, re, rs)
+}
+
 /// The largest displacement in direction `u` by the f64 path.
 pub fn largest_displacement_f64(
     inner: &Region<f64>,
@@ -407,10 +570,7 @@ pub fn com_locus_f64_dirs(
     // Directions are independent: computed in parallel (rayon).
     let per_dir: Vec<(f64, Option<Point<f64>>)> = dirs
         .par_iter()
-        .map(|u| {
-            let mj = pair.largest_displacement(u.clone())?;
-            Ok((mj, pair.minmax_centroid(u.clone(), mj)))
-        })
+        .map(|u| pair.largest_displacement_and_witness(u.clone()))
         .collect::<Result<Vec<_>, LocusError>>()?;
     let m: Vec<f64> = per_dir.iter().map(|x| x.0).collect();
     let cents: Vec<Point<f64>> = per_dir.iter().filter_map(|x| x.1.clone()).collect();
