@@ -394,3 +394,23 @@ fn bad_input_gets_typed_errors() {
     );
     assert!(err.to_string().contains("hole 0"));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    /// Generated pairs (convex, non-convex, with holes): the certificate of
+    /// the exact locus is accepted by the trusted checker, which brackets
+    /// every m_j by its own exact clipping, decides P_I ⊆ P_E with its own
+    /// code and recomputes every witness centroid.
+    #[test]
+    fn generated_locus_certificates_pass_the_trusted_checker(spec in pair_spec(), k in 3usize..12) {
+        let Some((inner, outer)) = build(&spec) else { return Ok(()) };
+        if TolerancePair::new(&inner, &outer).is_err() {
+            return Ok(());
+        }
+        let locus = com_locus(&inner, &outer, k).unwrap();
+        let cert = pushproof::locus::locus_certificate(&inner, &outer, &locus);
+        let r = pushproof::check::check_document(&cert).unwrap();
+        prop_assert!(r.is_valid(), "{:?}", r.violations);
+    }
+}
