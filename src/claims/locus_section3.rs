@@ -489,7 +489,8 @@ fn check_thm2(ctx: &ClaimContext) -> Evidence {
     match r {
         Ok(n) => Evidence::ConfirmedExact {
             detail: format!(
-                "Proof per instance: F(m) = 0 exactly (m the algebraic root of the piece's cubic) gives, for every P_I ⊆ P ⊆ P_E, ∫_P (t − m) ≤ ∫_{{P_I}} (t − m) + ∫_{{Q⁺[m]}} (t − m) = F(m) = 0, with equality iff P = P*[m] up to a null set (so strictly for every regular closed instance P ≠ P*[m]; an instance differing from P*[m] by a null set, e.g. an added segment, has the same centroid). Checked on {n} (pair, direction) instances against {strict} exact instance centroids (P_I, P_E, P*[x] for 12 directions × 3 split values, P*[b] at every breakpoint b): all strictly below m; {equal} instances reach m and each equals P*[m] as a set (P*[x] for x in a gap of Q above m, or P_E in the notch pair)."
+                "Proof per instance: F(m) = 0 exactly (m the algebraic root of the piece's cubic) gives, for every P_I ⊆ P ⊆ P_E, ∫_P (t − m) ≤ ∫_{{P_I}} (t − m) + ∫_{{Q⁺[m]}} (t − m) = F(m) = 0, with equality iff P = P*[m] up to a null set (so strictly for every regular closed instance P ≠ P*[m]; an instance differing from P*[m] by a null set, e.g. an added segment, has the same centroid). Checked on {n} (pair, direction) instances against {} exact instance centroids (P_I, P_E, P*[x] for 12 directions × 3 split values, P*[b] at every breakpoint b): {strict} strictly below m, {equal} reach m and each equals P*[m] as a set (P*[x] for x in a gap of Q above m, or P_E in the notch pair).",
+                strict + equal
             ),
         },
         Err(e) => not_checkable(e),
@@ -542,18 +543,14 @@ fn check_outer_encloses(ctx: &ClaimContext) -> Evidence {
             rows += 1;
         }
     }
-    let all_k = facet_counts
+    let full = facet_counts
         .iter()
         .zip([4usize, 8, 16].iter().cycle())
-        .all(|(n, k)| n == k);
+        .filter(|(n, k)| n == k)
+        .count();
     Evidence::ConfirmedExact {
         detail: format!(
-            "{rows} outer polygons (survey pairs × k ∈ {{4, 8, 16}}): each is ∩_j {{⟨u_j, p⟩ ≤ h_j}} with h_j ≥ m_j, bounded because the directions positively span the plane, and each was re-verified by the trusted `com-locus-approximation` checker (m_j bracketed by exact signs of F = ∫_{{P*[x]}} (t − x), which bound ⟨u_j, c(P)⟩ for every instance, P_I ⊆ P_E decided, the vertex list equal to the intersection); {centroids} further exact instance centroids all inside. Facet count: the certified (outward-rounded) polygons have exactly k facets {}; the exact polytope ∩ {{⟨u_j, p⟩ ≤ m_j}} can have fewer (for P_I = P_E it is the single point c(P_I): every facet degenerates).",
-            if all_k {
-                "on every instance"
-            } else {
-                "except where a facet was redundant"
-            }
+            "{rows} outer polygons (survey pairs × k ∈ {{4, 8, 16}}): each is ∩_j {{⟨u_j, p⟩ ≤ h_j}} with h_j ≥ m_j, bounded because the directions positively span the plane, and each was re-verified by the trusted `com-locus-approximation` checker (m_j bracketed by exact signs of F = ∫_{{P*[x]}} (t − x), which bound ⟨u_j, c(P)⟩ for every instance, P_I ⊆ P_E decided, the vertex list equal to the intersection); {centroids} further exact instance centroids all inside. Facet count: {full} of the {rows} certified (outward-rounded) polygons have exactly k facets, the others fewer (a facet line only touching the intersection at a vertex is redundant); the exact polytope ∩ {{⟨u_j, p⟩ ≤ m_j}} can have fewer (for P_I = P_E it is the single point c(P_I): every facet degenerates; COM has a corner wherever one instance P*[m] is extremal for a range of directions)."
         ),
     }
 }
@@ -588,10 +585,14 @@ fn check_facet_holds_a_com(ctx: &ClaimContext) -> Evidence {
             n += 1;
         }
     }
+    // The smallest e with worst ≤ 2^(−2e): every defect ≤ 2^−e, exactly.
+    let mut e = 0i32;
+    while e < 400 && worst <= Rational::pow2(-2 * (e + 1)) {
+        e += 1;
+    }
     Evidence::ConfirmedCertified {
         detail: format!(
-            "On {n} facets (survey pairs, k = 16): the facet line ⟨u_j, p⟩ = m_j holds the centroid of P*[m_j], a valid instance (P_I ⊆ P*[x] ⊆ P_E for every x), because F(m_j) = 0 ⇔ X_c(P*[m_j]) = m_j, and that centroid satisfies every other facet by Theorem 2. Certified with rational witnesses x̃_j in a 2^-64 enclosure of m_j: {exact} witnesses lie exactly on their facet (m_j rational), and every witness centroid is a true centre of mass within distance √{} ≈ {:.3e} (length units) of its exact facet line; the certificates re-verified by the trusted checker recompute each centroid exactly.",
-            worst.to_exact_string().chars().take(60).collect::<String>(),
+            "On {n} facets (survey pairs, k = 16): the facet line ⟨u_j, p⟩ = m_j holds the centroid of P*[m_j], a valid instance (P_I ⊆ P*[x] ⊆ P_E for every x), because F(m_j) = 0 ⇔ X_c(P*[m_j]) = m_j, and that centroid satisfies every other facet by Theorem 2. Certified with rational witnesses x̃_j in a 2^-64 enclosure of m_j: {exact} witnesses lie exactly on their facet (m_j rational), and every witness centroid is a true centre of mass within distance 2^-{e} (exact bound; ≈ {:.3e}, length units) of its exact facet line; the certificates re-verified by the trusted checker recompute each centroid exactly.",
             worst.to_f64().sqrt()
         ),
     }
