@@ -14,3 +14,4 @@ pub mod locus;
 pub mod mech;
 pub mod plan;
 pub mod report;
+pub mod tolerance;

@@ -8,6 +8,7 @@
 //! step of a certificate is a local exact test at the place its hints name.
 
 mod document;
+pub mod fixture_tolerance;
 pub mod landing;
 pub mod rederive;
 mod verify;
