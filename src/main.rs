@@ -94,6 +94,16 @@ enum Cmd {
         #[arg(long)]
         svg: Option<PathBuf>,
     },
+    /// Shape tolerance of plans (Chen et al.): `tolerance fixture`.
+    Tolerance {
+        #[command(subcommand)]
+        cmd: ToleranceCmd,
+    },
+    /// List every valid right-angle-fixel + clamp design of a convex part,
+    /// ranked by certified shape tolerance (paper §4, Fig. 19).
+    FixtureDesign(cli::tolerance_fixture::FixtureDesignArgs),
+    /// Run the §4.5 Table 2 Monte Carlo (paper protocol, default 5000 trials per level).
+    FixtureTable2(cli::tolerance_fixture::FixtureTable2Args),
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -104,6 +114,12 @@ enum Cmd {
         #[arg(long, default_value = ".")]
         root: PathBuf,
     },
+}
+
+#[derive(Subcommand)]
+enum ToleranceCmd {
+    /// Certified tolerance ε of a right-angle fixel + clamp design (paper §4).
+    Fixture(cli::tolerance_fixture::FixtureArgs),
 }
 
 /// The error chain as one line, leaving out a cause whose text the message
@@ -196,6 +212,11 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Show { part, svg, action } => cmd_show(part, svg, action),
         Cmd::Reproduce { out, root } => cmd_reproduce(out, root, cli.json),
         Cmd::ComLocus { pair, k, svg } => cmd_com_locus(pair, *k, svg.as_deref(), cli.json),
+        Cmd::Tolerance { cmd } => match cmd {
+            ToleranceCmd::Fixture(a) => cli::tolerance_fixture::run_fixture(a, cli.json),
+        },
+        Cmd::FixtureDesign(a) => cli::tolerance_fixture::run_design(a, cli.json),
+        Cmd::FixtureTable2(a) => cli::tolerance_fixture::run_table2_cmd(a, cli.json),
     }
 }
 

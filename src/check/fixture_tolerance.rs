@@ -64,10 +64,11 @@ fn rational_field(v: &Value, key: &str) -> Result<Rational, DocumentError> {
 }
 
 fn index_field(v: &Value, key: &str) -> Result<usize, DocumentError> {
-    v[key]
-        .as_u64()
-        .map(|x| x as usize)
-        .ok_or_else(|| malformed(format!("field `design.{key}`: expected a non-negative integer")))
+    v[key].as_u64().map(|x| x as usize).ok_or_else(|| {
+        malformed(format!(
+            "field `design.{key}`: expected a non-negative integer"
+        ))
+    })
 }
 
 fn pt(x: &Rational) -> RInterval {
@@ -181,7 +182,10 @@ fn walk(
         }
     }
     if pos != bytes.len() {
-        return Err(format!("{name}: {} characters after the end of the tree", bytes.len() - pos));
+        return Err(format!(
+            "{name}: {} characters after the end of the tree",
+            bytes.len() - pos
+        ));
     }
     Ok(leaves)
 }
@@ -202,8 +206,11 @@ pub fn check_fixture_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     let bits = v["enclosure_bits"]
         .as_u64()
         .filter(|b| (8..=MAX_FIXTURE_BITS).contains(b))
-        .ok_or_else(|| malformed(format!("field `enclosure_bits`: expected an integer in 8…{MAX_FIXTURE_BITS}")))?
-        as u32;
+        .ok_or_else(|| {
+            malformed(format!(
+                "field `enclosure_bits`: expected an integer in 8…{MAX_FIXTURE_BITS}"
+            ))
+        })? as u32;
     let trees: Vec<(&str, &str, i8)> = [("cover_x3_above_f1", 1i8), ("cover_x3_below_f2", -1i8)]
         .iter()
         .map(|(k, s)| {
@@ -219,17 +226,29 @@ pub fn check_fixture_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     let hull = &part.hull;
     let n = hull.len();
     if part.region.outline.len() != n {
-        bad(&mut viol, "part", "the outline is not strictly convex".into());
+        bad(
+            &mut viol,
+            "part",
+            "the outline is not strictly convex".into(),
+        );
     }
     if n < 5 {
-        bad(&mut viol, "part", format!("{n} hull vertices; five distinct contact vertices are needed"));
+        bad(
+            &mut viol,
+            "part",
+            format!("{n} hull vertices; five distinct contact vertices are needed"),
+        );
     }
     if eps <= Rational::ZERO {
         bad(&mut viol, "epsilon", "must be positive".into());
     }
     if bottom >= n || clamp >= n || !viol.is_empty() {
         if bottom >= n || clamp >= n {
-            bad(&mut viol, "design", format!("edge index out of range (the part has {n} edges)"));
+            bad(
+                &mut viol,
+                "design",
+                format!("edge index out of range (the part has {n} edges)"),
+            );
         }
         return Ok(report(viol, &eps, 0));
     }
@@ -264,13 +283,21 @@ pub fn check_fixture_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         }
     }
     if (0..n).any(|k| k != vp && local[k].x == local[vp].x) || vp < 2 {
-        bad(&mut viol, "part", "no unique contact vertex v_p above the bottom edge".into());
+        bad(
+            &mut viol,
+            "part",
+            "no unique contact vertex v_p above the bottom edge".into(),
+        );
         return Ok(report(viol, &eps, 0));
     }
     let c1 = (clamp + n - bottom) % n;
     let c2 = (c1 + 1) % n;
     if [0, 1, vp].contains(&c1) || [0, 1, vp].contains(&c2) {
-        bad(&mut viol, "design.clamp_edge", "shares a vertex with v1, v2 or v_p".into());
+        bad(
+            &mut viol,
+            "design.clamp_edge",
+            "shares a vertex with v1, v2 or v_p".into(),
+        );
         return Ok(report(viol, &eps, 0));
     }
     // 3. Restrictions over the widened boxes.
@@ -281,26 +308,46 @@ pub fn check_fixture_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         widened(&local[c2].y),
     ];
     if &domain[0].lo - &domain[2].hi <= Rational::ZERO {
-        bad(&mut viol, "restriction", "x_c1 − x_c2 may vanish: the clamp normal may leave the first quadrant".into());
+        bad(
+            &mut viol,
+            "restriction",
+            "x_c1 − x_c2 may vanish: the clamp normal may leave the first quadrant".into(),
+        );
     }
     if &domain[3].lo - &domain[1].hi <= Rational::ZERO {
         bad(&mut viol, "restriction", "y_c2 − y_c1 may vanish".into());
     }
     if !(domain[1].hi < h && h < domain[3].lo) {
-        bad(&mut viol, "restriction", "the clamp height may leave the clamp edge's height range".into());
+        bad(
+            &mut viol,
+            "restriction",
+            "the clamp height may leave the clamp edge's height range".into(),
+        );
     }
     let ypw = widened(&local[vp].y);
     if ypw.lo <= Rational::ZERO {
-        bad(&mut viol, "restriction", "v_p may reach the bottom arm".into());
+        bad(
+            &mut viol,
+            "restriction",
+            "v_p may reach the bottom arm".into(),
+        );
     }
     let a_lo = &coord(&local[1].x).lo - &eps;
     if a_lo <= Rational::ZERO {
-        bad(&mut viol, "restriction", "the bottom edge may vanish".into());
+        bad(
+            &mut viol,
+            "restriction",
+            "the bottom edge may vanish".into(),
+        );
     }
     let vpx = widened(&local[vp].x);
     for (k, p) in local.iter().enumerate() {
         if k != vp && widened(&p.x).lo <= vpx.hi {
-            bad(&mut viol, &format!("vertex {k}"), "may become leftmost instead of v_p".into());
+            bad(
+                &mut viol,
+                &format!("vertex {k}"),
+                "may become leftmost instead of v_p".into(),
+            );
         }
     }
     if !viol.is_empty() {
@@ -309,7 +356,11 @@ pub fn check_fixture_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     // 4–5. Margins and covers.
     let mut leaves = 0;
     for (name, tree, sigma) in trees {
-        let yp_worst = if sigma > 0 { ypw.lo.clone() } else { ypw.hi.clone() };
+        let yp_worst = if sigma > 0 {
+            ypw.lo.clone()
+        } else {
+            ypw.hi.clone()
+        };
         let g = G {
             sigma,
             a: a_lo.clone(),

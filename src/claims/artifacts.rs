@@ -89,7 +89,9 @@ pub struct FamilyCertificate {
 /// (whose perfect-part plan witnesses come from [`witnesses`]). Each family
 /// adds one arm, keyed on its claim-id prefix.
 fn family_certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
-    let _ = ctx;
+    if claim.id.starts_with("tol.fixture.") {
+        return super::tolerance_fixture::certificates(claim, ctx);
+    }
     #[allow(clippy::match_single_binding)] // one arm per family is added here
     match claim.id.split('.').next() {
         _ => Vec::new(),

@@ -36,6 +36,7 @@ mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
 pub mod registry;
+mod tolerance_fixture;
 
 use thiserror::Error;
 

@@ -55,8 +55,12 @@ impl Restriction {
                 format!("fixture vertex {w} could become the leftmost vertex instead of v_p")
             }
             Restriction::ContactAboveBottom => "v_p could reach the bottom arm".into(),
-            Restriction::ClampEdgeLower => "the clamp edge's lower end could reach the clamp height".into(),
-            Restriction::ClampEdgeUpper => "the clamp edge's upper end could reach the clamp height".into(),
+            Restriction::ClampEdgeLower => {
+                "the clamp edge's lower end could reach the clamp height".into()
+            }
+            Restriction::ClampEdgeUpper => {
+                "the clamp edge's upper end could reach the clamp height".into()
+            }
             Restriction::ClampEdgeNormal => "the clamp edge could turn vertical".into(),
         }
     }
@@ -73,7 +77,10 @@ pub fn restriction_limit(pd: &PlacedDesign) -> (Surd, Restriction) {
     let mut cands: Vec<(Surd, Restriction)> = vec![
         (f.sub(&pd.height, &c1.y), Restriction::ClampEdgeLower),
         (f.sub(&c2.y, &pd.height), Restriction::ClampEdgeUpper),
-        (f.scale(&f.sub(&c1.x, &c2.x), &half), Restriction::ClampEdgeNormal),
+        (
+            f.scale(&f.sub(&c1.x, &c2.x), &half),
+            Restriction::ClampEdgeNormal,
+        ),
         (v[pd.vp].y.clone(), Restriction::ContactAboveBottom),
     ];
     for (w, p) in v.iter().enumerate() {
@@ -129,7 +136,12 @@ impl FixtureClass {
             .frame
             .vertices
             .iter()
-            .map(|p| (f.enclosure(&p.x, ENCLOSURE_BITS), f.enclosure(&p.y, ENCLOSURE_BITS)))
+            .map(|p| {
+                (
+                    f.enclosure(&p.x, ENCLOSURE_BITS),
+                    f.enclosure(&p.y, ENCLOSURE_BITS),
+                )
+            })
             .collect();
         Some(FixtureClass {
             placed: placed.clone(),
@@ -187,7 +199,10 @@ impl FixtureClass {
             out.push(Point::new(-&a, Rational::ZERO));
             out.push(Point::new(a, Rational::ZERO));
             for (ex, ey) in &self.nominal[2..] {
-                out.push(Point::new(uniform(rng, &ex.hi, &ex.lo, &r), uniform(rng, &ey.hi, &ey.lo, &r)));
+                out.push(Point::new(
+                    uniform(rng, &ex.hi, &ex.lo, &r),
+                    uniform(rng, &ey.hi, &ey.lo, &r),
+                ));
             }
             let convex = (0..n).all(|i| {
                 Rational::orient2d(&out[i], &out[(i + 1) % n], &out[(i + 2) % n])

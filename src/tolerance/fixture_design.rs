@@ -30,7 +30,12 @@ pub fn height_range(part: &Part, bottom_edge: usize, clamp_edge: usize) -> Optio
     let f = &frame.field;
     let c1 = frame.local_index(clamp_edge);
     let (a, b) = (&frame.vertices[c1], &frame.vertices[(c1 + 1) % n]);
-    let mid = f.enclosure(&f.scale(&f.add(&a.y, &b.y), &Rational::from_frac(1, 2)?), 64).lo;
+    let mid = f
+        .enclosure(
+            &f.scale(&f.add(&a.y, &b.y), &Rational::from_frac(1, 2)?),
+            64,
+        )
+        .lo;
     let pd = PlacedDesign::new(
         part,
         &FixtureDesign {
@@ -70,7 +75,12 @@ pub struct CurvePoint {
 
 /// ε(H) at `count` heights strictly inside the valid range (rational
 /// heights on a uniform grid, rounded to 2⁻²⁰).
-pub fn tolerance_curve(part: &Part, bottom_edge: usize, clamp_edge: usize, count: usize) -> Vec<CurvePoint> {
+pub fn tolerance_curve(
+    part: &Part,
+    bottom_edge: usize,
+    clamp_edge: usize,
+    count: usize,
+) -> Vec<CurvePoint> {
     let Some((lo, hi)) = height_range(part, bottom_edge, clamp_edge) else {
         return Vec::new();
     };

@@ -25,12 +25,19 @@ use super::fixture_model::{load, normal_meets_at};
 /// Eq. 5, first ratio as printed: `(y − h)/(x₂ − x₂)` — always `None`
 /// (division by zero).
 pub fn eq5_printed_lhs(y: &Rational, h: &Rational, x2: &Rational) -> Option<Rational> {
+    // The printed denominator, literally `x₂ − x₂`.
+    #[allow(clippy::eq_op)]
     let den = x2 - x2;
     (!den.is_zero()).then(|| (y - h) / den)
 }
 
 /// Eq. 5, first ratio with the evident correction `(y − h)/(x₂ − x₁)`.
-pub fn eq5_corrected_lhs(y: &Rational, h: &Rational, x1: &Rational, x2: &Rational) -> Option<Rational> {
+pub fn eq5_corrected_lhs(
+    y: &Rational,
+    h: &Rational,
+    x1: &Rational,
+    x2: &Rational,
+) -> Option<Rational> {
     let den = x2 - x1;
     (!den.is_zero()).then(|| (y - h) / den)
 }

@@ -97,10 +97,7 @@ impl SurdField {
 
     /// `−x`.
     pub fn neg(&self, x: &Surd) -> Surd {
-        Surd {
-            a: -&x.a,
-            b: -&x.b,
-        }
+        Surd { a: -&x.a, b: -&x.b }
     }
 
     /// `x · y`.
@@ -312,7 +309,10 @@ mod tests {
         ];
         let fr = FixtureFrame::from_hull(&hull, 0).unwrap();
         assert_eq!(fr.field.d(), &Rational::ONE);
-        assert_eq!(fr.vertices[0].x, Surd::rational(Rational::from_frac(-5, 2).unwrap()));
+        assert_eq!(
+            fr.vertices[0].x,
+            Surd::rational(Rational::from_frac(-5, 2).unwrap())
+        );
         assert_eq!(fr.vertices[1].y, Surd::zero());
         assert_eq!(fr.field.sign(&fr.vertices[2].y), Sign::Positive);
     }

@@ -129,7 +129,9 @@ pub enum FixtureError {
         clamp_edge: usize,
     },
     /// Too few vertices for five distinct contact vertices.
-    #[error("the part has {n} hull vertices; §4.2 needs at least 5 distinct vertices v1, v2, vp, vc1, vc2")]
+    #[error(
+        "the part has {n} hull vertices; §4.2 needs at least 5 distinct vertices v1, v2, vp, vc1, vc2"
+    )]
     TooFewVertices {
         /// Hull vertex count.
         n: usize,
@@ -335,7 +337,9 @@ pub fn load(f: &SurdField, v: &[SPoint], height: &Surd) -> Result<Loaded, LoadFa
         if f.lt(&a.y, height) && f.lt(height, &b.y) {
             let dx = f.sub(&b.x, &a.x);
             let dy = f.sub(&b.y, &a.y);
-            let t = f.div(&f.sub(height, &a.y), &dy).ok_or(LoadFailure::NotPlaced)?;
+            let t = f
+                .div(&f.sub(height, &a.y), &dy)
+                .ok_or(LoadFailure::NotPlaced)?;
             let xc = f.add(&a.x, &f.mul(&t, &dx));
             return Ok(Loaded {
                 contact: leftmost(f, v),
@@ -344,7 +348,10 @@ pub fn load(f: &SurdField, v: &[SPoint], height: &Surd) -> Result<Loaded, LoadFa
                     x: xc,
                     y: height.clone(),
                 },
-                normal: Point { x: f.neg(&dx), y: dy },
+                normal: Point {
+                    x: dy,
+                    y: f.neg(&dx),
+                },
             });
         }
     }
@@ -403,7 +410,10 @@ fn cross3(f: &SurdField, a: &[Surd; 3], b: &[Surd; 3]) -> [Surd; 3] {
 }
 
 fn dot3(f: &SurdField, a: &[Surd; 3], b: &[Surd; 3]) -> Surd {
-    f.add(&f.add(&f.mul(&a[0], &b[0]), &f.mul(&a[1], &b[1])), &f.mul(&a[2], &b[2]))
+    f.add(
+        &f.add(&f.mul(&a[0], &b[0]), &f.mul(&a[1], &b[1])),
+        &f.mul(&a[2], &b[2]),
+    )
 }
 
 /// Do the wrenches positively span `ℝ³`? (Exact polar test.)
@@ -420,7 +430,8 @@ pub fn positively_span(f: &SurdField, w: &[[Surd; 3]]) -> bool {
                 rank3 = true;
             }
             // All on one closed side of the plane spanned by w_i, w_j?
-            if signs.iter().all(|s| *s != Sign::Positive) || signs.iter().all(|s| *s != Sign::Negative)
+            if signs.iter().all(|s| *s != Sign::Positive)
+                || signs.iter().all(|s| *s != Sign::Negative)
             {
                 return false;
             }

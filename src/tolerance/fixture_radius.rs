@@ -103,7 +103,13 @@ pub fn paper_candidates(nom: &Nominal, eps: f64, yp: f64) -> Vec<Candidate> {
             let t = (c2.1 - c1.1) / (c1.0 - c2.0);
             if t > 0.0 && t.is_finite() {
                 let x3 = eq6(c1.0, c1.1 - yp, h, t);
-                out.push(Candidate { x3, c1, c2, yp, kind: "tangent" });
+                out.push(Candidate {
+                    x3,
+                    c1,
+                    c2,
+                    yp,
+                    kind: "tangent",
+                });
             }
         }
     }
@@ -136,7 +142,13 @@ pub fn paper_candidates(nom: &Nominal, eps: f64, yp: f64) -> Vec<Candidate> {
             if let Some(o) = stab(c, t, other[0], other[1]) {
                 let x3 = eq6(c.0, y, h, t);
                 let (c1, c2) = if lower { (c, o) } else { (o, c) };
-                out.push(Candidate { x3, c1, c2, yp, kind: "eq8" });
+                out.push(Candidate {
+                    x3,
+                    c1,
+                    c2,
+                    yp,
+                    kind: "eq8",
+                });
             }
         }
     }
@@ -166,7 +178,13 @@ fn gather(nom: &Nominal, eps: f64, yp: f64, dense: bool) -> Vec<Candidate> {
                 for l in 0..K {
                     let (p, q, r, s) = (lv(nom.p, i), lv(nom.q, j), lv(nom.r, k), lv(nom.s, l));
                     if let Some(x3) = nom.x3(p, q, r, s, yp) {
-                        out.push(Candidate { x3, c1: (p, q), c2: (r, s), yp, kind: "grid" });
+                        out.push(Candidate {
+                            x3,
+                            c1: (p, q),
+                            c2: (r, s),
+                            yp,
+                            kind: "grid",
+                        });
                     }
                 }
             }
@@ -205,18 +223,28 @@ fn max_eps(pd: &PlacedDesign, dense: bool) -> EpsEstimate {
     let (lim, restriction) = restriction_limit(pd);
     let top = pd.frame.field.approx(&lim) * (1.0 - 1e-12);
     if valid_at(&nom, top, dense) || !valid_at(&nom, 0.0, dense) && top <= 0.0 {
-        return EpsEstimate { eps: top.max(0.0), bound: Bound::Restriction(restriction) };
+        return EpsEstimate {
+            eps: top.max(0.0),
+            bound: Bound::Restriction(restriction),
+        };
     }
     let (mut lo, mut hi) = (0.0, top);
     for _ in 0..70 {
         let m = 0.5 * (lo + hi);
-        if valid_at(&nom, m, dense) { lo = m } else { hi = m }
+        if valid_at(&nom, m, dense) {
+            lo = m
+        } else {
+            hi = m
+        }
     }
     let side = match extremes(&nom, hi, dense) {
         Some((mn, _)) if mn.x3 <= -(nom.a - hi) => "f1",
         _ => "f2",
     };
-    EpsEstimate { eps: lo, bound: Bound::Fixture(side) }
+    EpsEstimate {
+        eps: lo,
+        bound: Bound::Fixture(side),
+    }
 }
 
 /// The paper's O(1) algorithm (§4.4) with bisection on ε, as printed.
@@ -279,14 +307,29 @@ pub fn proof_setup(pd: &PlacedDesign, eps: &Rational) -> (Box4, Margin, Margin) 
     let a = &enc(pd, &v[1].x).lo - eps;
     let yp = enc(pd, &v[pd.vp].y);
     let h = pd.design.height.clone();
-    let plus = Margin { sigma: 1, a: a.clone(), c: &h - &(&yp.lo - eps), h: h.clone() };
-    let minus = Margin { sigma: -1, a, c: &h - &(&yp.hi + eps), h };
+    let plus = Margin {
+        sigma: 1,
+        a: a.clone(),
+        c: &h - &(&yp.lo - eps),
+        h: h.clone(),
+    };
+    let minus = Margin {
+        sigma: -1,
+        a,
+        c: &h - &(&yp.hi + eps),
+        h,
+    };
     (domain, plus, minus)
 }
 
 /// The `fixture-tolerance` certificate for `eps`, if the branch and bound
 /// closes within `max_nodes` nodes per margin.
-pub fn prove_eps(part: &Part, pd: &PlacedDesign, eps: &Rational, max_nodes: usize) -> Option<Value> {
+pub fn prove_eps(
+    part: &Part,
+    pd: &PlacedDesign,
+    eps: &Rational,
+    max_nodes: usize,
+) -> Option<Value> {
     let (lim, _) = restriction_limit(pd);
     if !pd.frame.field.lt(&Surd::rational(eps.clone()), &lim) {
         return None;
@@ -322,7 +365,10 @@ fn dyadic_up(x: f64) -> Option<Rational> {
 }
 
 /// Compute the certified bracket for a design.
-pub fn certified_radius(part: &Part, design: &FixtureDesign) -> Result<CertifiedRadius, FixtureError> {
+pub fn certified_radius(
+    part: &Part,
+    design: &FixtureDesign,
+) -> Result<CertifiedRadius, FixtureError> {
     let pd = PlacedDesign::new(part, design)?;
     let paper = paper_max_eps(&pd);
     let dense = dense_max_eps(&pd);
@@ -337,7 +383,9 @@ pub fn certified_radius(part: &Part, design: &FixtureDesign) -> Result<Certified
     let mut proved = None;
     for k in [14, 11, 8, 5, 3, 2, 1] {
         let target = reference * (1.0 - (0.5f64).powi(k));
-        let Some(eps) = dyadic_down(target) else { continue };
+        let Some(eps) = dyadic_down(target) else {
+            continue;
+        };
         if eps <= Rational::ZERO {
             continue;
         }
@@ -396,7 +444,10 @@ pub fn certified_radius(part: &Part, design: &FixtureDesign) -> Result<Certified
 fn base_member(pd: &PlacedDesign) -> Vec<Point<Rational>> {
     let v = &pd.frame.vertices;
     let a = enc(pd, &v[1].x).lo;
-    let mut out = vec![Point::new(-&a, Rational::ZERO), Point::new(a, Rational::ZERO)];
+    let mut out = vec![
+        Point::new(-&a, Rational::ZERO),
+        Point::new(a, Rational::ZERO),
+    ];
     for p in &v[2..] {
         out.push(Point::new(enc(pd, &p.x).lo, enc(pd, &p.y).lo));
     }
@@ -409,7 +460,13 @@ fn into_box(pd: &PlacedDesign, c: &Surd, eps: &Rational, x: f64) -> Rational {
     let lo = &e.hi - eps;
     let hi = &e.lo + eps;
     let r = Rational::from_f64(x).unwrap_or_else(|| e.lo.clone());
-    if r < lo { lo } else if r > hi { hi } else { r }
+    if r < lo {
+        lo
+    } else if r > hi {
+        hi
+    } else {
+        r
+    }
 }
 
 /// Judge a member: the design is defeated if it is not immobilised, the
@@ -453,11 +510,21 @@ fn fixture_witness(pd: &PlacedDesign, eps: &Rational) -> Option<(Vec<Point<Ratio
         m[0] = Point::new(-&a, Rational::ZERO);
         m[1] = Point::new(a, Rational::ZERO);
         let ypv = &v[pd.vp].y;
-        let yp = if low_side { &enc(pd, ypv).hi - eps } else { &enc(pd, ypv).lo + eps };
+        let yp = if low_side {
+            &enc(pd, ypv).hi - eps
+        } else {
+            &enc(pd, ypv).lo + eps
+        };
         m[pd.vp].y = yp;
         let (i1, i2) = (pd.vc1, (pd.vc1 + 1) % n);
-        m[i1] = Point::new(into_box(pd, &v[i1].x, eps, c.c1.0), into_box(pd, &v[i1].y, eps, c.c1.1));
-        m[i2] = Point::new(into_box(pd, &v[i2].x, eps, c.c2.0), into_box(pd, &v[i2].y, eps, c.c2.1));
+        m[i1] = Point::new(
+            into_box(pd, &v[i1].x, eps, c.c1.0),
+            into_box(pd, &v[i1].y, eps, c.c1.1),
+        );
+        m[i2] = Point::new(
+            into_box(pd, &v[i2].x, eps, c.c2.0),
+            into_box(pd, &v[i2].y, eps, c.c2.1),
+        );
         if class.member(&m).is_err() {
             continue;
         }
