@@ -662,25 +662,22 @@ fn check_fig19(_ctx: &ClaimContext) -> Evidence {
         };
     };
     let bi = curve.iter().position(|c| c == best).unwrap_or(0);
-    // A neighbouring height on the grid (one step away).
-    let ni = if bi + 1 < curve.len() {
-        bi + 1
-    } else {
-        bi.saturating_sub(1)
-    };
     let mut certified = Vec::new();
-    for i in [bi, ni] {
-        let Ok(h) = Rational::parse(&curve[i].height) else {
-            continue;
+    // (b) the best grid height; (a) one millimetre higher.
+    let Ok(hb) = Rational::parse(&curve[bi].height) else {
+        return Evidence::NotCheckable {
+            reason: "bad height".into(),
         };
+    };
+    for h in [hb.clone(), &hb + &Rational::ONE] {
         let d = FixtureDesign {
             bottom_edge: FIG19.0,
             clamp_edge: FIG19.1,
-            height: h,
+            height: h.clone(),
         };
         match certified_radius(part, &d) {
             Ok(c) => certified.push((
-                curve[i].height_f64,
+                h.to_f64(),
                 c.eps_lo.to_f64(),
                 c.eps_hi.map(|x| x.0.to_f64()),
             )),
@@ -695,7 +692,6 @@ fn check_fig19(_ctx: &ClaimContext) -> Evidence {
         curve.first().map(|c| c.height_f64).unwrap_or(0.0),
         curve.last().map(|c| c.height_f64).unwrap_or(0.0),
     );
-    let step = (hi - lo) / (curve.len().max(2) - 1) as f64;
     let ratio = if certified.len() == 2 {
         certified[0].1 / certified[1].2.unwrap_or(f64::INFINITY)
     } else {
@@ -704,15 +700,15 @@ fn check_fig19(_ctx: &ClaimContext) -> Evidence {
     if ratio > 1.15 && certified[1].0 > certified[0].0 {
         Evidence::ConfirmedCertified {
             detail: format!(
-                "Reproduced with our part a (fixture_pentagon), bottom edge {}, clamp edge {}: ε(H) over the valid heights ({lo:.3}…{hi:.3}) is a tent (limited by f1 below the peak, by f2 above it), As in Fig. 19, the slightly lower clamp (b) is the more robust one: at H = {:.4} the certified ε_lo = {:.5}, while two grid steps ({:.3} mm) higher, at (a) H = {:.4}, an exact member of Δ(P, ε_hi) with ε_hi = {:.5} already defeats the design — a certified ratio of at least {ratio:.2} for a clamp move of {:.1} % of the edge's range. Curve (H→ε, paper algorithm): {}.",
+                "Reproduced with our part a (fixture_pentagon), bottom edge {}, clamp edge {}: ε(H) over the valid heights ({lo:.3}…{hi:.3}) is a tent (limited by f1 below the peak, by f2 above it). As in Fig. 19, the slightly lower clamp (b) is the more robust one: at H = {:.4} the certified ε_lo = {:.5}, while {:.1} mm higher, at (a) H = {:.4}, an exact member of Δ(P, ε_hi) with ε_hi = {:.5} already defeats the design — a certified ratio of at least {ratio:.2} for a clamp move of {:.1} % of the edge's range. Curve (H→ε, paper algorithm): {}.",
                 FIG19.0,
                 FIG19.1,
                 certified[0].0,
                 certified[0].1,
-                2.0 * step,
+                certified[1].0 - certified[0].0,
                 certified[1].0,
                 certified[1].2.unwrap_or(f64::NAN),
-                200.0 * step / (hi - lo).max(1e-12),
+                100.0 * (certified[1].0 - certified[0].0) / (hi - lo).max(1e-12),
                 curve
                     .iter()
                     .map(|c| format!("{:.2}→{:.3}", c.height_f64, c.eps))
