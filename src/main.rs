@@ -90,6 +90,11 @@ enum Cmd {
         #[command(subcommand)]
         cmd: ToleranceCmd,
     },
+    /// List every valid right-angle-fixel + clamp design of a convex part,
+    /// ranked by certified shape tolerance (paper §4, Fig. 19).
+    FixtureDesign(cli::tolerance_fixture::FixtureDesignArgs),
+    /// Run the §4.5 Table 2 Monte Carlo (paper protocol, default 5000 trials per level).
+    FixtureTable2(cli::tolerance_fixture::FixtureTable2Args),
     /// Check every registered paper claim, write the report, and regenerate
     /// `proofs/`, `counterexamples/` and `docs/claims.md` under `--root`.
     Reproduce {
@@ -109,6 +114,8 @@ enum ToleranceCmd {
     Feed(cli::tolerance_feed::FeedArgs),
     /// The Monte Carlo reproduction of Table 1 (§3.7) on our nine parts.
     Table1(cli::tolerance_feed::Table1Args),
+    /// Certified tolerance ε of a right-angle fixel + clamp design (paper §4).
+    Fixture(cli::tolerance_fixture::FixtureArgs),
 }
 
 /// The error chain as one line, leaving out a cause whose text the message
@@ -204,7 +211,10 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
         Cmd::Tolerance { cmd } => match cmd {
             ToleranceCmd::Feed(a) => cli::tolerance_feed::run_feed(a, cli.json),
             ToleranceCmd::Table1(a) => cli::tolerance_feed::run_table1(a, cli.json),
+            ToleranceCmd::Fixture(a) => cli::tolerance_fixture::run_fixture(a, cli.json),
         },
+        Cmd::FixtureDesign(a) => cli::tolerance_fixture::run_design(a, cli.json),
+        Cmd::FixtureTable2(a) => cli::tolerance_fixture::run_table2_cmd(a, cli.json),
     }
 }
 

@@ -25,6 +25,7 @@ pub const KNOWN_KINDS: &[&str] = &[
     "perfect-part-plan",
     super::com_locus::KIND,
     "feeding-tolerance",
+    "fixture-tolerance",
 ];
 
 /// Why a document could not be checked at all (exit code 2, unusable input).
@@ -184,6 +185,7 @@ pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
         Some("perfect-part-plan") => perfect_part(v),
         Some(super::com_locus::KIND) => super::com_locus::check_com_locus(v),
         Some("feeding-tolerance") => super::feeding_tolerance::check_feeding_tolerance(v),
+        Some("fixture-tolerance") => super::fixture_tolerance::check_fixture_tolerance(v),
         _ => Err(DocumentError::UnknownKind {
             found: v["kind"].to_string(),
             known: KNOWN_KINDS.join(", "),

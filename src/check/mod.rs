@@ -10,6 +10,7 @@
 pub mod com_locus;
 mod document;
 pub mod feeding_tolerance;
+pub mod fixture_tolerance;
 pub mod landing;
 pub mod rederive;
 mod verify;

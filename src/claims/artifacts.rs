@@ -92,6 +92,9 @@ fn family_certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertifica
     if claim.id.starts_with("tol.feed.") {
         return super::tolerance_feed::certificates(claim, ctx);
     }
+    if claim.id.starts_with("tol.fixture.") {
+        return super::tolerance_fixture::certificates(claim, ctx);
+    }
     #[allow(clippy::match_single_binding)] // one arm per family is added here
     match claim.id.split('.').next() {
         Some("locus") => [

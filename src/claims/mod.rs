@@ -45,6 +45,7 @@ mod locus_3d_thm5;
 pub mod registry;
 pub mod tolerance_feed;
 mod tolerance_feed_checks;
+mod tolerance_fixture;
 
 use thiserror::Error;
 

@@ -10,6 +10,7 @@ use super::ClaimsError;
 use super::eccentricity;
 use super::locus_3d;
 use super::locus_section4;
+use super::tolerance_fixture;
 
 /// What kind of statement a claim is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -209,6 +210,7 @@ pub fn all_claims() -> Vec<Claim> {
         &locus_section4::CLAIMS[..],
         &locus_3d::CLAIMS[..],
         &super::tolerance_feed::CLAIMS[..],
+        &tolerance_fixture::CLAIMS[..],
     ]
     .concat()
 }

@@ -6,3 +6,4 @@
 pub mod com_locus;
 pub mod com_locus_3d;
 pub mod tolerance_feed;
+pub mod tolerance_fixture;

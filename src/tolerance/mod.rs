@@ -20,6 +20,14 @@
 //! * [`feeding_table`]: the Monte Carlo reproduction of Table 1.
 //! * [`feeding_witness`]: the exact failing member just outside (ε_hi).
 //! * [`feeding_error`]: the error type of the feeding modules.
+//!
+//! Fixturing (§4): the right-angle fixel + clamp model and its exact
+//! immobilisation test ([`fixture_model`]), the box tolerance class in the
+//! frame of the bottom edge ([`fixture_class`], [`fixture_frame`]), Eqs. 5–8
+//! ([`fixture_equations`]), the max-ε algorithm with a certified bracket
+//! ([`fixture_radius`], [`fixture_bounds`]), the fixture-design search
+//! ([`fixture_design`]), Fig. 15 ([`fixture_convexity`]), Table 2
+//! ([`fixture_table2`]) and figures ([`fixture_svg`]).
 
 pub mod feeding_class;
 pub mod feeding_error;
@@ -30,3 +38,14 @@ pub mod feeding_push;
 pub mod feeding_radius;
 pub mod feeding_table;
 pub mod feeding_witness;
+
+pub mod fixture_bounds;
+pub mod fixture_class;
+pub mod fixture_convexity;
+pub mod fixture_design;
+pub mod fixture_equations;
+pub mod fixture_frame;
+pub mod fixture_model;
+pub mod fixture_radius;
+pub mod fixture_svg;
+pub mod fixture_table2;
