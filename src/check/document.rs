@@ -21,7 +21,7 @@ use crate::io::certificate_file::{CERTIFICATE_FORMAT, Certificate};
 use super::verify::{CheckReport, ViolationKind, check_certificate};
 
 /// Every certificate kind [`check_document`] knows.
-pub const KNOWN_KINDS: &[&str] = &["perfect-part-plan"];
+pub const KNOWN_KINDS: &[&str] = &["perfect-part-plan", "toleranced-push-plan"];
 
 /// Why a document could not be checked at all (exit code 2, unusable input).
 #[derive(Debug, Error)]
@@ -178,6 +178,7 @@ pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
     }
     match v["kind"].as_str() {
         Some("perfect-part-plan") => perfect_part(v),
+        Some("toleranced-push-plan") => super::toleranced::check_toleranced(v),
         _ => Err(DocumentError::UnknownKind {
             found: v["kind"].to_string(),
             known: KNOWN_KINDS.join(", "),

@@ -10,6 +10,9 @@
 mod document;
 pub mod landing;
 pub mod rederive;
+pub mod toleranced;
+pub mod toleranced_witness;
+pub mod toleranced_zone;
 mod verify;
 
 pub use document::{
