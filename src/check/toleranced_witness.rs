@@ -11,7 +11,7 @@ use serde_json::Value;
 use crate::exact::Sign;
 use crate::geom::{QPoint, cross_sign};
 
-use super::toleranced_zone::{Zone, ZoneError, locate, read_polygon};
+use super::toleranced_zone::{WITNESS_COORD_BITS, Zone, ZoneError, locate, read_polygon};
 
 /// Where a pushed polygon settles.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,7 +31,8 @@ pub enum PushResult {
 /// Parse a witness polygon (part frame), translate it to the zone's origin and
 /// check `P_I ⊆ W ⊆ P_E` (closed). Every containment failure names a vertex.
 pub fn read_witness(zone: &Zone, arr: &[Value], field: &str) -> Result<Vec<QPoint>, Vec<String>> {
-    let w = read_polygon(arr, field, &zone.origin).map_err(|e: ZoneError| vec![e.to_string()])?;
+    let w = read_polygon(arr, field, &zone.origin, WITNESS_COORD_BITS)
+        .map_err(|e: ZoneError| vec![e.to_string()])?;
     let mut bad = Vec::new();
     for (i, v) in w.iter().enumerate() {
         if let (Ordering::Less, Some(e)) = locate(&zone.outer, v) {

@@ -20,6 +20,11 @@ use crate::io::number::read_point;
 
 use super::landing::position;
 
+/// Most bits a coordinate of a witness polygon may take: witnesses sit
+/// within a tight bracket of algebraic endpoints, so they may need more bits
+/// than a part's own vertices ([`MAX_COORD_BITS`]).
+pub const WITNESS_COORD_BITS: usize = 1024;
+
 /// Why a toleranced part is unusable (exit code 2), naming the field and vertex.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
@@ -94,13 +99,18 @@ fn read_ring(part: &Value, field: &str) -> Result<Vec<QPoint>, ZoneError> {
             reason: "missing or not a list of [x, y] points".into(),
         });
     };
-    read_polygon(arr, field, &QPoint::from_ints(0, 0))
+    read_polygon(arr, field, &QPoint::from_ints(0, 0), MAX_COORD_BITS)
 }
 
 /// Parse, translate by `-origin` and validate a convex polygon: at least 3
 /// vertices, within the size limits, strictly convex; returned
 /// counter-clockwise.
-pub fn read_polygon(arr: &[Value], field: &str, origin: &QPoint) -> Result<Vec<QPoint>, ZoneError> {
+pub fn read_polygon(
+    arr: &[Value],
+    field: &str,
+    origin: &QPoint,
+    max_bits: usize,
+) -> Result<Vec<QPoint>, ZoneError> {
     if arr.len() < 3 {
         return Err(ZoneError::Field {
             field: field.into(),
@@ -120,12 +130,12 @@ pub fn read_polygon(arr: &[Value], field: &str, origin: &QPoint) -> Result<Vec<Q
             vertex: i,
             reason: e.to_string(),
         })?;
-        if p.x.bit_size() > MAX_COORD_BITS || p.y.bit_size() > MAX_COORD_BITS {
+        if p.x.bit_size() > max_bits || p.y.bit_size() > max_bits {
             return Err(ZoneError::Vertex {
                 field: field.into(),
                 vertex: i,
                 reason: format!(
-                    "a coordinate needs more than {MAX_COORD_BITS} bits; round it to fewer digits"
+                    "a coordinate needs more than {max_bits} bits; round it to fewer digits"
                 ),
             });
         }
