@@ -365,6 +365,11 @@ fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit>
     let text = std::fs::read_to_string(plan)
         .with_context(|| format!("reading {}", plan.display()))
         .map_err(bad_input)?;
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
+        && cli::orient_certify::is_toleranced_plan(&v)
+    {
+        return cli::orient_certify::run(&v, plan, o, as_json);
+    }
     let pf = parse_plan(&text, &plan.display().to_string()).map_err(bad_input)?;
     let c = certify_plan_file(&pf, &plan.display().to_string())?;
     let cert_text = serde_json::to_string_pretty(&c.certificate).map_err(bad_input)?;
