@@ -5,6 +5,7 @@ pub mod dxf_import;
 pub mod number;
 pub mod part_file;
 pub mod plan_file;
+pub mod toleranced_part;
 
 pub use dxf_import::{DEFAULT_CHORD_TOLERANCE, DxfImport, DxfImportError, DxfOptions, import_dxf};
 pub use number::{ExactNumber, NumberError};

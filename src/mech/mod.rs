@@ -6,6 +6,7 @@ mod critical_points;
 mod step_function;
 mod support_polygon;
 mod transfer;
+pub mod variation;
 
 pub use critical_points::{Approach, Critical, CriticalKind, Feature, critical_points};
 pub use step_function::{

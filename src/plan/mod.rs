@@ -11,6 +11,7 @@
 mod angle_steps;
 mod chen_ierardi;
 mod goldberg;
+pub mod variation;
 
 use std::f64::consts::TAU;
 use std::str::FromStr;

@@ -1,0 +1,240 @@
+//! The subdivision of S¹ into critical intervals (paper §3, Lemmas 3.1–3.5,
+//! Observation 3.2), f64 fast path.
+//!
+//! Candidate endpoints (Lemma 3.5's walk): the roots of `δ_E = r_I`
+//! (Lemma 3.1), the local minima of `r_E` (edge normals of `P_E`), and the
+//! first horizontal hits of `δ_E` to the left and right of every local
+//! maximum of `r_I` (level `|v|`) and every local minimum of `r_E` (level
+//! `h_j`). Between consecutive candidates the type is constant; each gap is
+//! classified at its midpoint from the definitions of §3 (Lemma 3.1 for
+//! unstable, the sign of `r_E′` for the rotation sense of Observation 3.2,
+//! the R/L definitions of §3.2 with `B_U`, `B_L`).
+
+use std::f64::consts::TAU;
+
+use super::zone_f64::{ANGLE_EPS, Func, ZoneF64, wrap};
+
+/// The five types of §3 (plus "both R and L", which Lemma 3.4 says occurs
+/// only at isolated local minima of `r_E`; a whole interval of it would be a
+/// counterexample and is reported as such).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum CriticalKind {
+    /// Clockwise unstable: every instance rotates clockwise (r increasing).
+    CwUnstable,
+    /// Counter-clockwise unstable: every instance rotates counter-clockwise.
+    CcwUnstable,
+    /// R-type (horizontal visibility of `r_I` to the right).
+    R,
+    /// L-type (horizontal visibility of `r_I` to the left).
+    L,
+    /// Both R- and L-type.
+    RL,
+    /// N-type (p-stable, neither R nor L).
+    N,
+}
+
+impl CriticalKind {
+    /// Unstable (either sense).
+    pub fn is_unstable(self) -> bool {
+        matches!(self, CriticalKind::CwUnstable | CriticalKind::CcwUnstable)
+    }
+
+    /// R-type (incl. both).
+    pub fn is_r(self) -> bool {
+        matches!(self, CriticalKind::R | CriticalKind::RL)
+    }
+
+    /// L-type (incl. both).
+    pub fn is_l(self) -> bool {
+        matches!(self, CriticalKind::L | CriticalKind::RL)
+    }
+
+    /// Short label for figures and files.
+    pub fn label(self) -> &'static str {
+        match self {
+            CriticalKind::CwUnstable => "cw",
+            CriticalKind::CcwUnstable => "ccw",
+            CriticalKind::R => "R",
+            CriticalKind::L => "L",
+            CriticalKind::RL => "RL",
+            CriticalKind::N => "N",
+        }
+    }
+}
+
+/// One critical interval `(lo, hi)`, `lo ∈ [0, 2π)`, `lo < hi ≤ lo + 2π`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct CriticalIntervalF64 {
+    /// Left end (radians).
+    pub lo: f64,
+    /// Right end (lifted, `> lo`).
+    pub hi: f64,
+    /// Type.
+    pub kind: CriticalKind,
+}
+
+/// The subdivision of S¹ (f64), intervals in ccw order starting at the one
+/// containing the smallest endpoint, covering exactly one turn.
+#[derive(Clone, Debug)]
+pub struct CriticalF64 {
+    /// The intervals.
+    pub intervals: Vec<CriticalIntervalF64>,
+}
+
+/// Where a p-stable angle's horizontal rays at level `δ_E(θ)` end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Visibility {
+    /// `B_U(θ)`: first `θ' > θ` with `r_I(θ') = δ_E(θ)` (None: no such
+    /// angle within a turn).
+    pub b_upper: Option<f64>,
+    /// First `ξ > θ` with `r_E(ξ) = δ_E(θ)`.
+    pub e_upper: Option<f64>,
+    /// `B_L(θ)`: last `θ' < θ` with `r_I(θ') = δ_E(θ)`.
+    pub b_lower: Option<f64>,
+    /// Last `ξ < θ` with `r_E(ξ) = δ_E(θ)`.
+    pub e_lower: Option<f64>,
+}
+
+impl Visibility {
+    /// R-type by the definition of §3.2: `B_U` exists and no `r_E = d` in
+    /// `(θ, B_U)`.
+    pub fn is_r(&self) -> bool {
+        match (self.b_upper, self.e_upper) {
+            (Some(b), Some(e)) => b <= e,
+            (Some(_), None) => true,
+            _ => false,
+        }
+    }
+
+    /// L-type by the definition of §3.2.
+    pub fn is_l(&self) -> bool {
+        match (self.b_lower, self.e_lower) {
+            (Some(b), Some(e)) => b >= e,
+            (Some(_), None) => true,
+            _ => false,
+        }
+    }
+}
+
+impl ZoneF64 {
+    /// The horizontal visibility at level `δ_E(θ)` from `θ`.
+    pub fn visibility(&self, theta: f64) -> Visibility {
+        let d = self.delta_outer(theta);
+        Visibility {
+            b_upper: self.first_hit(Func::RInner, theta, d, true),
+            e_upper: self.first_hit(Func::ROuter, theta, d, true),
+            b_lower: self.first_hit(Func::RInner, theta, d, false),
+            e_lower: self.first_hit(Func::ROuter, theta, d, false),
+        }
+    }
+
+    /// The type of `θ` from the definitions (Lemma 3.1, Observation 3.2, §3.2).
+    pub fn kind_at(&self, theta: f64) -> CriticalKind {
+        if self.delta_outer(theta) < self.r_inner(theta) {
+            return if self.r_outer_increasing(theta) {
+                CriticalKind::CwUnstable
+            } else {
+                CriticalKind::CcwUnstable
+            };
+        }
+        let v = self.visibility(theta);
+        match (v.is_r(), v.is_l()) {
+            (true, true) => CriticalKind::RL,
+            (true, false) => CriticalKind::R,
+            (false, true) => CriticalKind::L,
+            (false, false) => CriticalKind::N,
+        }
+    }
+
+    /// Every candidate endpoint of Lemma 3.5, in `[0, 2π)`, sorted, deduplicated.
+    pub fn candidate_endpoints(&self) -> Vec<f64> {
+        let mut c = self.delta_equals_r_inner();
+        let o = &self.outer;
+        for j in 0..o.v.len() {
+            c.push(o.normal[j]);
+            for fw in [true, false] {
+                if let Some(t) = self.first_hit(Func::DeltaOuter, o.normal[j], o.dist[j], fw) {
+                    c.push(wrap(t));
+                }
+            }
+        }
+        let i = &self.inner;
+        for k in 0..i.v.len() {
+            for fw in [true, false] {
+                if let Some(t) = self.first_hit(Func::DeltaOuter, i.vangle[k], i.vnorm[k], fw) {
+                    c.push(wrap(t));
+                }
+            }
+        }
+        c.sort_by(f64::total_cmp);
+        c.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
+        if c.len() > 1 && (c[0] + TAU - c[c.len() - 1]) < ANGLE_EPS {
+            c.pop();
+        }
+        c
+    }
+
+    /// The critical intervals (Lemma 3.5), f64.
+    pub fn critical_intervals(&self) -> CriticalF64 {
+        let c = self.candidate_endpoints();
+        let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
+        if c.is_empty() {
+            let kind = self.kind_at(0.0);
+            return CriticalF64 {
+                intervals: vec![CriticalIntervalF64 {
+                    lo: 0.0,
+                    hi: TAU,
+                    kind,
+                }],
+            };
+        }
+        let m = c.len();
+        for k in 0..m {
+            let lo = c[k];
+            let hi = if k + 1 < m { c[k + 1] } else { c[0] + TAU };
+            let kind = self.kind_at(0.5 * (lo + hi));
+            match gaps.last_mut() {
+                Some(g) if g.kind == kind => g.hi = hi,
+                _ => gaps.push(CriticalIntervalF64 { lo, hi, kind }),
+            }
+        }
+        if gaps.len() > 1 && gaps[0].kind == gaps[gaps.len() - 1].kind {
+            let last = gaps.pop().unwrap_or(gaps[0]);
+            // Keep lo in [0, 2π): the merged interval goes last.
+            let first = gaps.remove(0);
+            gaps.push(CriticalIntervalF64 {
+                lo: last.lo,
+                hi: first.hi + TAU,
+                kind: first.kind,
+            });
+        }
+        if gaps.len() == 1 {
+            gaps[0].hi = gaps[0].lo + TAU;
+        }
+        CriticalF64 { intervals: gaps }
+    }
+}
+
+impl CriticalF64 {
+    /// Index of the interval containing `θ` (ties go to the interval on the right).
+    pub fn locate(&self, theta: f64) -> usize {
+        let t = wrap(theta);
+        for (k, iv) in self.intervals.iter().enumerate() {
+            for s in [t, t + TAU] {
+                if s >= iv.lo && s < iv.hi {
+                    return k;
+                }
+            }
+        }
+        0
+    }
+
+    /// The unstable intervals, as `(lo, hi, kind)`.
+    pub fn unstable(&self) -> Vec<CriticalIntervalF64> {
+        self.intervals
+            .iter()
+            .copied()
+            .filter(|i| i.kind.is_unstable())
+            .collect()
+    }
+}

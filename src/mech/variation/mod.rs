@@ -1,0 +1,21 @@
+//! Orienting parts with shape variation (Panahi, Davoodi & van der Stappen,
+//! UUCS-2014-007): the bounding functions `r_I`, `r_E`, `δ_E` of a
+//! toleranced part `S(P_I, P_E)` (§2), the critical intervals (§3), the
+//! lower and upper push functions `Φ_L*`, `Φ_U*` (§4) — an f64 fast path and
+//! an exact path (endpoints as real algebraic numbers) — and the critical
+//! instance of Algorithm 1.
+//!
+//! Conventions: angles are directions of the contact normal in the part
+//! frame, counter-clockwise; all functions are about the origin of the
+//! [`TolerancedPart`](crate::io::toleranced_part::TolerancedPart) (which is
+//! `(0, 0)` after validation).
+
+mod critical_f64;
+mod generate;
+mod push_bounds_f64;
+mod zone_f64;
+
+pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
+pub use generate::{GenParams, SplitMix, generate_toleranced, random_instance, thin_zone};
+pub use push_bounds_f64::PushBoundsF64;
+pub use zone_f64::{ANGLE_EPS, ConvexF64, Func, ZoneF64, wrap};

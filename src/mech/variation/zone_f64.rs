@@ -1,0 +1,346 @@
+//! The bounding functions of a toleranced part in f64 (paper §2.2–§2.3):
+//! `r_I` and `r_E` (radius functions of `P_I`, `P_E` about the origin) and
+//! `δ_E` (distance function of `P_E`), as piecewise closed forms
+//!
+//! * `r_X(θ) = d_i cos(θ − θ_i)` on the normal cone of vertex `i` (Lemma 4.7),
+//! * `δ_E(θ) = h_j / cos(θ − θ'_j)` on the angular range of edge `j`,
+//!
+//! and the horizontal-visibility scans of §3.2 ("first angle after θ where
+//! the graph of f reaches the level d"). Untrusted fast path: decisions here
+//! use f64 with the tolerance [`ANGLE_EPS`]; the exact path is
+//! [`super::critical_exact`].
+
+use std::f64::consts::TAU;
+
+use crate::io::toleranced_part::TolerancedPart;
+
+/// Angles closer than this (radians) are treated as equal by the f64 path.
+pub const ANGLE_EPS: f64 = 1e-12;
+
+/// `x` reduced to `[0, 2π)`.
+pub fn wrap(x: f64) -> f64 {
+    let r = x.rem_euclid(TAU);
+    if r >= TAU { 0.0 } else { r }
+}
+
+/// Which bounding function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Func {
+    /// `r_I`.
+    RInner,
+    /// `r_E`.
+    ROuter,
+    /// `δ_E`.
+    DeltaOuter,
+}
+
+/// A convex polygon about the origin with its normal-cone table (f64).
+#[derive(Clone, Debug)]
+pub struct ConvexF64 {
+    /// Vertices, counter-clockwise.
+    pub v: Vec<[f64; 2]>,
+    /// `normal[i]`: outward normal angle of edge `v[i] → v[i+1]`, in `[0, 2π)`.
+    pub normal: Vec<f64>,
+    /// `dist[i]`: distance from the origin to the line of edge `i`.
+    pub dist: Vec<f64>,
+    /// `vangle[i]`: direction of vertex `i` from the origin, in `[0, 2π)`.
+    pub vangle: Vec<f64>,
+    /// `vnorm[i]`: `|v[i]|`.
+    pub vnorm: Vec<f64>,
+    /// Edge indices sorted by normal angle.
+    by_normal: Vec<usize>,
+    /// Vertex indices sorted by vertex angle.
+    by_vangle: Vec<usize>,
+}
+
+impl ConvexF64 {
+    /// From counter-clockwise vertices with the origin strictly inside.
+    pub fn new(v: Vec<[f64; 2]>) -> ConvexF64 {
+        let n = v.len();
+        let mut normal = Vec::with_capacity(n);
+        let mut dist = Vec::with_capacity(n);
+        for i in 0..n {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+            let (nx, ny) = (ey, -ex);
+            let l = nx.hypot(ny);
+            normal.push(wrap(ny.atan2(nx)));
+            dist.push((nx * a[0] + ny * a[1]) / l);
+        }
+        let vangle: Vec<f64> = v.iter().map(|p| wrap(p[1].atan2(p[0]))).collect();
+        let vnorm: Vec<f64> = v.iter().map(|p| p[0].hypot(p[1])).collect();
+        let mut by_normal: Vec<usize> = (0..n).collect();
+        by_normal.sort_by(|&a, &b| normal[a].total_cmp(&normal[b]));
+        let mut by_vangle: Vec<usize> = (0..n).collect();
+        by_vangle.sort_by(|&a, &b| vangle[a].total_cmp(&vangle[b]));
+        ConvexF64 {
+            v,
+            normal,
+            dist,
+            vangle,
+            vnorm,
+            by_normal,
+            by_vangle,
+        }
+    }
+
+    /// The vertex whose normal cone contains `θ` (the contact vertex of the
+    /// supporting line with normal `θ`).
+    pub fn support_vertex(&self, theta: f64) -> usize {
+        let t = wrap(theta);
+        let n = self.v.len();
+        // Last edge (by normal) with normal ≤ t: its end vertex is active.
+        let k = self.by_normal.partition_point(|&e| self.normal[e] <= t);
+        let e = self.by_normal[(k + n - 1) % n];
+        (e + 1) % n
+    }
+
+    /// The edge hit by the ray from the origin at direction `θ`.
+    pub fn ray_edge(&self, theta: f64) -> usize {
+        let t = wrap(theta);
+        let n = self.v.len();
+        let k = self.by_vangle.partition_point(|&i| self.vangle[i] <= t);
+        self.by_vangle[(k + n - 1) % n]
+    }
+
+    /// Radius function (support function) at `θ`.
+    pub fn radius(&self, theta: f64) -> f64 {
+        let i = self.support_vertex(theta);
+        self.vnorm[i] * (theta - self.vangle[i]).cos()
+    }
+
+    /// Distance function at `θ`.
+    pub fn distance(&self, theta: f64) -> f64 {
+        let j = self.ray_edge(theta);
+        self.dist[j] / (theta - self.normal[j]).cos()
+    }
+
+    /// Breakpoints of the radius function (edge normals), sorted.
+    pub fn radius_breaks(&self) -> Vec<f64> {
+        self.by_normal.iter().map(|&e| self.normal[e]).collect()
+    }
+
+    /// Breakpoints of the distance function (vertex directions), sorted.
+    pub fn distance_breaks(&self) -> Vec<f64> {
+        self.by_vangle.iter().map(|&i| self.vangle[i]).collect()
+    }
+}
+
+/// `r_I`, `r_E`, `δ_E` of a toleranced part (f64).
+#[derive(Clone, Debug)]
+pub struct ZoneF64 {
+    /// `P_I`.
+    pub inner: ConvexF64,
+    /// `P_E`.
+    pub outer: ConvexF64,
+}
+
+/// One piece of a bounding function on `[lo, hi]` (lifted angles):
+/// `A cos(θ − α)` (radius) or `A / cos(θ − α)` (distance).
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    lo: f64,
+    hi: f64,
+    amp: f64,
+    phase: f64,
+    secant: bool,
+}
+
+impl ZoneF64 {
+    /// From a validated toleranced part.
+    pub fn new(part: &TolerancedPart) -> ZoneF64 {
+        let f = |r: &[crate::geom::QPoint]| -> Vec<[f64; 2]> {
+            r.iter().map(|p| [p.x.to_f64(), p.y.to_f64()]).collect()
+        };
+        ZoneF64 {
+            inner: ConvexF64::new(f(&part.inner)),
+            outer: ConvexF64::new(f(&part.outer)),
+        }
+    }
+
+    /// `r_I(θ)`.
+    pub fn r_inner(&self, t: f64) -> f64 {
+        self.inner.radius(t)
+    }
+
+    /// `r_E(θ)`.
+    pub fn r_outer(&self, t: f64) -> f64 {
+        self.outer.radius(t)
+    }
+
+    /// `δ_E(θ)`.
+    pub fn delta_outer(&self, t: f64) -> f64 {
+        self.outer.distance(t)
+    }
+
+    /// Evaluate `f` at `θ`.
+    pub fn eval(&self, f: Func, t: f64) -> f64 {
+        match f {
+            Func::RInner => self.r_inner(t),
+            Func::ROuter => self.r_outer(t),
+            Func::DeltaOuter => self.delta_outer(t),
+        }
+    }
+
+    /// `true` when `r_E` is increasing at `θ` (the contact vertex of `P_E`
+    /// lies counter-clockwise of the ray).
+    pub fn r_outer_increasing(&self, t: f64) -> bool {
+        let i = self.outer.support_vertex(t);
+        let p = self.outer.v[i];
+        t.cos() * p[1] - t.sin() * p[0] > 0.0
+    }
+
+    fn piece_at(&self, f: Func, t: f64, forward: bool) -> Piece {
+        // The piece containing t (for forward scans the one starting at or
+        // before t; for backward the one ending at or after t).
+        let probe = if forward { t + 1e-13 } else { t - 1e-13 };
+        let base = probe - wrap(probe);
+        match f {
+            Func::RInner | Func::ROuter => {
+                let c = if f == Func::RInner {
+                    &self.inner
+                } else {
+                    &self.outer
+                };
+                let i = c.support_vertex(probe);
+                let n = c.v.len();
+                let (a, b) = (c.normal[(i + n - 1) % n], c.normal[i]);
+                let (lo, hi) = lift_range(a, b, wrap(probe));
+                Piece {
+                    lo: lo + base,
+                    hi: hi + base,
+                    amp: c.vnorm[i],
+                    phase: c.vangle[i],
+                    secant: false,
+                }
+            }
+            Func::DeltaOuter => {
+                let c = &self.outer;
+                let j = c.ray_edge(probe);
+                let n = c.v.len();
+                let (a, b) = (c.vangle[j], c.vangle[(j + 1) % n]);
+                let (lo, hi) = lift_range(a, b, wrap(probe));
+                Piece {
+                    lo: lo + base,
+                    hi: hi + base,
+                    amp: c.dist[j],
+                    phase: c.normal[j],
+                    secant: true,
+                }
+            }
+        }
+    }
+
+    /// The first angle `θ' > θ` (`forward`) or `θ' < θ` (backward), within
+    /// one full turn, where `f(θ') = level`; `None` if there is none.
+    /// Angles are lifted (returned relative to `θ`, not reduced).
+    pub fn first_hit(&self, f: Func, theta: f64, level: f64, forward: bool) -> Option<f64> {
+        let mut t = theta;
+        let limit = TAU + 1e-9;
+        for _ in 0..(self.inner.v.len() + self.outer.v.len() + 4) {
+            let p = self.piece_at(f, t, forward);
+            // Solutions of amp cos(x − phase) = level or amp / cos = level.
+            let c = if p.secant {
+                p.amp / level
+            } else {
+                level / p.amp
+            };
+            if c <= 1.0 {
+                let w = c.max(-1.0).acos();
+                let mut sols = [p.phase - w, p.phase + w];
+                for s in &mut sols {
+                    // Lift into the piece.
+                    *s += ((p.lo - *s) / TAU).ceil() * TAU;
+                }
+                let mut best: Option<f64> = None;
+                for s in sols {
+                    for s in [s, s + TAU, s - TAU] {
+                        if s < p.lo - 1e-15 || s > p.hi + 1e-15 {
+                            continue;
+                        }
+                        let ok = if forward {
+                            s > theta + ANGLE_EPS
+                        } else {
+                            s < theta - ANGLE_EPS
+                        };
+                        if ok && (s - theta).abs() <= limit {
+                            best = Some(match best {
+                                None => s,
+                                Some(b) if forward => b.min(s),
+                                Some(b) => b.max(s),
+                            });
+                        }
+                    }
+                }
+                if best.is_some() {
+                    return best;
+                }
+            }
+            t = if forward { p.hi } else { p.lo };
+            if (t - theta).abs() > limit {
+                return None;
+            }
+        }
+        None
+    }
+
+    /// Every angle in `[0, 2π)` where `δ_E = r_I` (the unstable-interval
+    /// endpoints of Lemma 3.1), sorted.
+    pub fn delta_equals_r_inner(&self) -> Vec<f64> {
+        let mut breaks = self.inner.radius_breaks();
+        breaks.extend(self.outer.distance_breaks());
+        breaks.sort_by(f64::total_cmp);
+        breaks.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
+        let mut out = Vec::new();
+        let m = breaks.len();
+        for k in 0..m {
+            let lo = breaks[k];
+            let hi = if k + 1 < m {
+                breaks[k + 1]
+            } else {
+                breaks[0] + TAU
+            };
+            let mid = 0.5 * (lo + hi);
+            let i = self.inner.support_vertex(mid);
+            let j = self.outer.ray_edge(mid);
+            let (a, ta) = (self.inner.vnorm[i], self.inner.vangle[i]);
+            let (h, tn) = (self.outer.dist[j], self.outer.normal[j]);
+            // a cos(θ−ta) cos(θ−tn) = h  ⇔  cos(2θ − ta − tn) = 2h/a − cos(tn − ta)
+            let c = 2.0 * h / a - (tn - ta).cos();
+            if c.abs() > 1.0 {
+                continue;
+            }
+            let w = c.acos();
+            for s in [(ta + tn + w) * 0.5, (ta + tn - w) * 0.5] {
+                for k2 in -3..=3 {
+                    let s = s + f64::from(k2) * std::f64::consts::PI;
+                    if s >= lo - 1e-15 && s < hi - 1e-15 {
+                        out.push(wrap(s));
+                    }
+                }
+            }
+        }
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
+        out
+    }
+}
+
+/// Lift the cyclic range `[a, b]` (ccw from `a` to `b`) so that it contains
+/// `t ∈ [0, 2π)`: returns `(lo, hi)` with `lo ≤ t ≤ hi`.
+fn lift_range(a: f64, b: f64, t: f64) -> (f64, f64) {
+    let mut lo = a;
+    let mut hi = b;
+    if hi <= lo {
+        hi += TAU;
+    }
+    if t < lo {
+        lo -= TAU;
+        hi -= TAU;
+    }
+    if t > hi {
+        lo += TAU;
+        hi += TAU;
+    }
+    (lo, hi)
+}
