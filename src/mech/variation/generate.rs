@@ -52,11 +52,11 @@ impl Default for GenParams {
     fn default() -> Self {
         GenParams {
             inner_vertices: 7,
-            outer_vertices: 3,
+            outer_vertices: 2,
             inner_radius: (0.5, 1.0),
-            zone: (1.03, 1.25),
-            jitter: 0.08,
-            outer_radius: (1.0, 1.2),
+            zone: (1.01, 1.08),
+            jitter: 0.02,
+            outer_radius: (0.95, 1.05),
             denominator: 1024,
         }
     }

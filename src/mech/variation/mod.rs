@@ -10,12 +10,16 @@
 //! [`TolerancedPart`](crate::io::toleranced_part::TolerancedPart) (which is
 //! `(0, 0)` after validation).
 
+mod critical_exact;
 mod critical_f64;
+mod exact_dir;
 mod generate;
 mod push_bounds_f64;
 mod zone_f64;
 
+pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationError, ZoneExact};
 pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
+pub use exact_dir::{ExactDir, Lifted, sign_linear_at, sign_quadratic_at};
 pub use generate::{GenParams, SplitMix, generate_toleranced, random_instance, thin_zone};
 pub use push_bounds_f64::PushBoundsF64;
 pub use zone_f64::{ANGLE_EPS, ConvexF64, Func, ZoneF64, wrap};

@@ -1,0 +1,546 @@
+//! The exact path: bounding functions at rational directions, horizontal
+//! visibility with exact algebraic hits, and the critical intervals of §3
+//! with algebraic endpoints ([`ExactDir`]). Every type and every order is
+//! decided exactly; coincident candidate endpoints are merged by exact
+//! equality and tangencies of `δ_E` and `r_I` (a double root: `δ_E` touches
+//! `r_I` without crossing) are reported, never guessed.
+//!
+//! Same candidates and same per-gap classification as the f64 path
+//! ([`super::critical_f64`]), with these exact primitives:
+//!
+//! * `r_X(u) = ⟨v,u⟩/‖u‖` in the normal cone of vertex `v`;
+//! * `δ_E(u) = c‖u‖/⟨N,u⟩` on the ray range of edge `⟨N,x⟩ = c`;
+//! * levels `ℓ` enter only squared (`ℓ²` rational: `|v|²`, `c²/|N|²`, and
+//!   `δ_E(m)²` at a rational direction `m`).
+
+use std::cmp::Ordering;
+
+use crate::exact::{Dir, Rational, Sign};
+use crate::geom::QPoint;
+use crate::io::toleranced_part::TolerancedPart;
+
+use super::critical_f64::{CriticalF64, CriticalKind};
+use super::exact_dir::{ExactDir, Lifted};
+use super::zone_f64::Func;
+
+/// Why the exact path cannot decide.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ExactVariationError {
+    /// A gap between two exact endpoints is too narrow for a rational probe.
+    #[error(
+        "not certified: the critical interval after {after:.17} rad is narrower than 2^-60 rad; no rational probe direction was found inside it"
+    )]
+    GapTooNarrow {
+        /// Approximate left end.
+        after: f64,
+    },
+    /// A quadratic form vanished identically (a circular arc of P_E/P_I
+    /// coincides with a level set), which a polygon cannot produce.
+    #[error("not certified: degenerate level set ({what})")]
+    DegenerateForm {
+        /// Where.
+        what: String,
+    },
+}
+
+/// One piece of a bounding function: `[start, next start)` of the sorted
+/// breakpoints, with the active feature (vertex for `r`, edge for `δ`).
+#[derive(Clone, Debug)]
+struct Cell {
+    start: Dir,
+    end: Dir,
+    exact_start: ExactDir,
+    feature: usize,
+}
+
+/// `P_I`, `P_E` with exact piece tables.
+#[derive(Clone, Debug)]
+pub struct ZoneExact {
+    /// `P_I` vertices (origin at 0, ccw).
+    pub inner: Vec<QPoint>,
+    /// `P_E` vertices.
+    pub outer: Vec<QPoint>,
+    /// Outward (non-unit) normal of `P_E` edge `j` (`v_j → v_{j+1}`).
+    pub outer_normal: Vec<QPoint>,
+    /// `c_j = ⟨N_j, v_j⟩ > 0`.
+    pub outer_c: Vec<Rational>,
+    r_inner: Vec<Cell>,
+    r_outer: Vec<Cell>,
+    delta: Vec<Cell>,
+}
+
+fn dot(a: &QPoint, x: &Rational, y: &Rational) -> Rational {
+    &a.x * x + &a.y * y
+}
+
+fn normal_of(a: &QPoint, b: &QPoint) -> QPoint {
+    QPoint::new(&b.y - &a.y, &a.x - &b.x)
+}
+
+/// Sorted cells from (breakpoint direction, feature active after it).
+fn cells(mut items: Vec<(Dir, usize)>) -> Vec<Cell> {
+    items.sort_by(|a, b| a.0.cmp_angle(&b.0));
+    let n = items.len();
+    (0..n)
+        .map(|k| Cell {
+            start: items[k].0.clone(),
+            end: items[(k + 1) % n].0.clone(),
+            exact_start: ExactDir::from_dir(&items[k].0),
+            feature: items[k].1,
+        })
+        .collect()
+}
+
+fn dir_of(p: &QPoint) -> Dir {
+    Dir::new(p.x.clone(), p.y.clone())
+        .unwrap_or_else(|| Dir::from_ints(1, 0).unwrap_or_else(Dir::zero))
+}
+
+impl ZoneExact {
+    /// From a validated toleranced part.
+    pub fn new(part: &TolerancedPart) -> ZoneExact {
+        let (pi, pe) = (&part.inner, &part.outer);
+        let (ni, ne) = (pi.len(), pe.len());
+        let r_inner = cells(
+            (0..ni)
+                .map(|i| (dir_of(&normal_of(&pi[i], &pi[(i + 1) % ni])), (i + 1) % ni))
+                .collect(),
+        );
+        let outer_normal: Vec<QPoint> = (0..ne)
+            .map(|j| normal_of(&pe[j], &pe[(j + 1) % ne]))
+            .collect();
+        let outer_c: Vec<Rational> = (0..ne)
+            .map(|j| dot(&outer_normal[j], &pe[j].x, &pe[j].y))
+            .collect();
+        let r_outer = cells(
+            (0..ne)
+                .map(|j| (dir_of(&outer_normal[j]), (j + 1) % ne))
+                .collect(),
+        );
+        let delta = cells((0..ne).map(|j| (dir_of(&pe[j]), j)).collect());
+        ZoneExact {
+            inner: pi.clone(),
+            outer: pe.clone(),
+            outer_normal,
+            outer_c,
+            r_inner,
+            r_outer,
+            delta,
+        }
+    }
+
+    fn table(&self, f: Func) -> &[Cell] {
+        match f {
+            Func::RInner => &self.r_inner,
+            Func::ROuter => &self.r_outer,
+            Func::DeltaOuter => &self.delta,
+        }
+    }
+
+    /// Index of the cell containing the exact direction `e` (half-open `[start, end)`).
+    fn cell_index(&self, f: Func, e: &ExactDir) -> usize {
+        let t = self.table(f);
+        let k = t.partition_point(|c| c.exact_start <= *e);
+        (k + t.len() - 1) % t.len()
+    }
+
+    /// The feature active at rational direction `d` (vertex of `P_I`/`P_E` or edge of `P_E`).
+    pub fn feature_at(&self, f: Func, d: &Dir) -> usize {
+        self.table(f)[self.cell_index(f, &ExactDir::from_dir(d))].feature
+    }
+
+    /// `δ_E(m) < r_I(m)` at the rational direction `m` (Lemma 3.1: unstable).
+    pub fn is_unstable_at(&self, m: &Dir) -> bool {
+        let v = &self.inner[self.feature_at(Func::RInner, m)];
+        let j = self.feature_at(Func::DeltaOuter, m);
+        let n2 = m.x() * m.x() + m.y() * m.y();
+        let lhs = &self.outer_c[j] * &n2;
+        let rhs = dot(v, m.x(), m.y()) * dot(&self.outer_normal[j], m.x(), m.y());
+        lhs < rhs
+    }
+
+    /// `r_E` increasing at `m` (the contact vertex of `P_E` is ccw of the ray).
+    pub fn r_outer_increasing_at(&self, m: &Dir) -> Sign {
+        let w = &self.outer[self.feature_at(Func::ROuter, m)];
+        (m.x() * &w.y - m.y() * &w.x).sign()
+    }
+
+    /// `δ_E(m)²` at a rational direction (exact rational).
+    pub fn delta_sq_at(&self, m: &Dir) -> Rational {
+        let j = self.feature_at(Func::DeltaOuter, m);
+        let n2 = m.x() * m.x() + m.y() * m.y();
+        let nd = dot(&self.outer_normal[j], m.x(), m.y());
+        let c = &self.outer_c[j];
+        c * c * n2 / &(&nd * &nd)
+    }
+
+    /// Quadratic form `(a, b, c)` of `f = ℓ` on cell feature `k` (`ℓ²` = `l2`).
+    fn level_form(&self, f: Func, k: usize, l2: &Rational) -> (Rational, Rational, Rational) {
+        match f {
+            Func::RInner | Func::ROuter => {
+                let v = if f == Func::RInner {
+                    &self.inner[k]
+                } else {
+                    &self.outer[k]
+                };
+                // ⟨v,u⟩² − ℓ²‖u‖²
+                (
+                    &v.x * &v.x - l2,
+                    Rational::from_int(2) * &v.x * &v.y,
+                    &v.y * &v.y - l2,
+                )
+            }
+            Func::DeltaOuter => {
+                let (nx, ny) = (&self.outer_normal[k].x, &self.outer_normal[k].y);
+                let c2 = &self.outer_c[k] * &self.outer_c[k];
+                // c²‖u‖² − ℓ²⟨N,u⟩²
+                (
+                    &c2 - &(l2 * &(nx * nx)),
+                    -(Rational::from_int(2) * l2 * nx * ny),
+                    &c2 - &(l2 * &(ny * ny)),
+                )
+            }
+        }
+    }
+
+    /// Sign of `form` at a rational direction.
+    fn form_sign(form: &(Rational, Rational, Rational), d: &Dir) -> Sign {
+        let (x, y) = (d.x(), d.y());
+        (&form.0 * &(x * x) + &form.1 * &(x * y) + &form.2 * &(y * y)).sign()
+    }
+
+    /// The hits of `f = ℓ` inside cell `k` (closed arc), sorted. Cheap
+    /// exact pre-test: a cell has a hit only if the form changes sign at its
+    /// ends or its extremum (vertex direction for `r`, normal for `δ`) lies
+    /// inside and crosses the level.
+    fn hits_in_cell(
+        &self,
+        f: Func,
+        k: usize,
+        l2: &Rational,
+    ) -> Result<Vec<ExactDir>, ExactVariationError> {
+        let c = &self.table(f)[k];
+        let form = self.level_form(f, c.feature, l2);
+        let (s0, s1) = (
+            Self::form_sign(&form, &c.start),
+            Self::form_sign(&form, &c.end),
+        );
+        let extremum = match f {
+            Func::DeltaOuter => dir_of(&self.outer_normal[c.feature]),
+            Func::RInner => dir_of(&self.inner[c.feature]),
+            Func::ROuter => dir_of(&self.outer[c.feature]),
+        };
+        let inside = ExactDir::from_dir(&extremum).in_arc(&c.start, &c.end);
+        let se = Self::form_sign(&form, &extremum);
+        let maybe = s0 == Sign::Zero
+            || s1 == Sign::Zero
+            || s0 != s1
+            || (inside && (se == Sign::Zero || se != s0));
+        if !maybe {
+            return Ok(Vec::new());
+        }
+        let roots = ExactDir::roots_of_form(&form.0, &form.1, &form.2).ok_or_else(|| {
+            ExactVariationError::DegenerateForm {
+                what: format!("{f:?} cell {k}"),
+            }
+        })?;
+        let mut out: Vec<ExactDir> = roots
+            .into_iter()
+            .filter(|r| r.in_arc(&c.start, &c.end))
+            .collect();
+        let st = &c.exact_start;
+        out.sort_by(|a, b| cyc_key(a, st).cmp(&cyc_key(b, st)));
+        Ok(out)
+    }
+
+    /// First `θ' > θ` (forward) or last `θ' < θ` (backward), within one
+    /// turn, with `f(θ') = ℓ` (`ℓ²` = `l2`); lifted relative to `θ` (turn 0).
+    pub fn first_hit(
+        &self,
+        f: Func,
+        from: &ExactDir,
+        l2: &Rational,
+        forward: bool,
+    ) -> Result<Option<Lifted>, ExactVariationError> {
+        let t = self.table(f);
+        let n = t.len();
+        let k0 = self.cell_index(f, from);
+        for step in 0..=n {
+            let k = if forward {
+                (k0 + step) % n
+            } else {
+                (k0 + n * 2 - step) % n
+            };
+            let hits = self.hits_in_cell(f, k, l2)?;
+            let st = &t[k].exact_start;
+            let ordered: Box<dyn Iterator<Item = &ExactDir>> = if forward {
+                Box::new(hits.iter())
+            } else {
+                Box::new(hits.iter().rev())
+            };
+            for h in ordered {
+                let (kh, kf) = (cyc_key(h, st), cyc_key(from, st));
+                let ok = if step == 0 {
+                    if forward { kh > kf } else { kh < kf }
+                } else if step == n {
+                    if forward { kh < kf } else { kh > kf }
+                } else {
+                    true
+                };
+                if ok {
+                    let turn = if forward {
+                        i32::from(*h <= *from)
+                    } else {
+                        -i32::from(*h >= *from)
+                    };
+                    return Ok(Some(Lifted {
+                        turn,
+                        dir: h.clone(),
+                    }));
+                }
+            }
+        }
+        Ok(None)
+    }
+
+    /// The type of the rational direction `m` (Lemma 3.1, Observation 3.2, §3.2).
+    pub fn kind_at(&self, m: &Dir) -> Result<CriticalKind, ExactVariationError> {
+        if self.is_unstable_at(m) {
+            return Ok(if self.r_outer_increasing_at(m) == Sign::Positive {
+                CriticalKind::CwUnstable
+            } else {
+                CriticalKind::CcwUnstable
+            });
+        }
+        let l2 = self.delta_sq_at(m);
+        let e = ExactDir::from_dir(m);
+        let bu = self.first_hit(Func::RInner, &e, &l2, true)?;
+        let eu = self.first_hit(Func::ROuter, &e, &l2, true)?;
+        let bl = self.first_hit(Func::RInner, &e, &l2, false)?;
+        let el = self.first_hit(Func::ROuter, &e, &l2, false)?;
+        let r = match (&bu, &eu) {
+            (Some(b), Some(x)) => b <= x,
+            (Some(_), None) => true,
+            _ => false,
+        };
+        let l = match (&bl, &el) {
+            (Some(b), Some(x)) => b >= x,
+            (Some(_), None) => true,
+            _ => false,
+        };
+        Ok(match (r, l) {
+            (true, true) => CriticalKind::RL,
+            (true, false) => CriticalKind::R,
+            (false, true) => CriticalKind::L,
+            (false, false) => CriticalKind::N,
+        })
+    }
+
+    /// Every root of `δ_E = r_I` on S¹ (Lemma 3.1 endpoints), with a flag
+    /// `true` for tangencies (double roots: no sign change).
+    pub fn delta_equals_r_inner(&self) -> Result<Vec<(ExactDir, bool)>, ExactVariationError> {
+        let mut br: Vec<Dir> = self.r_inner.iter().map(|c| c.start.clone()).collect();
+        br.extend(self.delta.iter().map(|c| c.start.clone()));
+        br.sort_by(|a, b| a.cmp_angle(b));
+        br.dedup_by(|a, b| a.cmp_angle(b) == Ordering::Equal);
+        let m = br.len();
+        let mut out = Vec::new();
+        for k in 0..m {
+            let (s, t) = (&br[k], &br[(k + 1) % m]);
+            let mid = Dir::new(
+                s.normalized().x() + t.normalized().x(),
+                s.normalized().y() + t.normalized().y(),
+            )
+            .unwrap_or_else(|| s.perp());
+            let v = &self.inner[self.feature_at(Func::RInner, &mid)];
+            let j = self.feature_at(Func::DeltaOuter, &mid);
+            let nn = &self.outer_normal[j];
+            let c = &self.outer_c[j];
+            // ⟨v,u⟩⟨N,u⟩ − c‖u‖²
+            let a = &v.x * &nn.x - c;
+            let b = &v.x * &nn.y + &v.y * &nn.x;
+            let cc = &v.y * &nn.y - c;
+            let disc = &b * &b - Rational::from_int(4) * &a * &cc;
+            let roots = ExactDir::roots_of_form(&a, &b, &cc).ok_or_else(|| {
+                ExactVariationError::DegenerateForm {
+                    what: format!("δ_E = r_I on cell {k}"),
+                }
+            })?;
+            for r in roots {
+                if r.in_arc(s, t) {
+                    out.push((r, disc.is_zero()));
+                }
+            }
+        }
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        out.dedup_by(|a, b| a.0 == b.0);
+        Ok(out)
+    }
+
+    /// The critical intervals with exact endpoints (Lemma 3.5).
+    pub fn critical_intervals(&self) -> Result<CriticalExact, ExactVariationError> {
+        let roots = self.delta_equals_r_inner()?;
+        let tangencies: Vec<ExactDir> = roots.iter().filter(|r| r.1).map(|r| r.0.clone()).collect();
+        let mut c: Vec<ExactDir> = roots.into_iter().map(|r| r.0).collect();
+        let ne = self.outer.len();
+        for j in 0..ne {
+            let nd = dir_of(&self.outer_normal[j]);
+            let e = ExactDir::from_dir(&nd);
+            let c2 = &self.outer_c[j] * &self.outer_c[j];
+            let n2 = self.outer_normal[j].norm2();
+            let l2 = c2 / &n2;
+            for fw in [true, false] {
+                if let Some(h) = self.first_hit(Func::DeltaOuter, &e, &l2, fw)? {
+                    c.push(h.dir);
+                }
+            }
+            c.push(e);
+        }
+        for v in &self.inner {
+            let e = ExactDir::from_dir(&dir_of(v));
+            let l2 = v.norm2();
+            for fw in [true, false] {
+                if let Some(h) = self.first_hit(Func::DeltaOuter, &e, &l2, fw)? {
+                    c.push(h.dir);
+                }
+            }
+        }
+        c.sort();
+        let before = c.len();
+        c.dedup();
+        let coincidences = before - c.len();
+        let m = c.len();
+        let mut intervals: Vec<CriticalIntervalExact> = Vec::new();
+        for k in 0..m {
+            let (lo, hi) = (&c[k], &c[(k + 1) % m]);
+            let wraps = k + 1 == m;
+            let probe = lo
+                .rational_between(hi, wraps)
+                .ok_or(ExactVariationError::GapTooNarrow { after: lo.to_f64() })?;
+            let kind = self.kind_at(&probe)?;
+            match intervals.last_mut() {
+                Some(last) if last.kind == kind => {
+                    last.hi = Lifted {
+                        turn: i32::from(wraps),
+                        dir: hi.clone(),
+                    }
+                }
+                _ => intervals.push(CriticalIntervalExact {
+                    lo: lo.clone(),
+                    hi: Lifted {
+                        turn: i32::from(wraps),
+                        dir: hi.clone(),
+                    },
+                    kind,
+                    probe,
+                }),
+            }
+        }
+        if intervals.len() > 1 && intervals[0].kind == intervals[intervals.len() - 1].kind {
+            let first = intervals.remove(0);
+            if let Some(last) = intervals.last_mut() {
+                last.hi = Lifted {
+                    turn: 1,
+                    dir: first.hi.dir,
+                };
+            }
+        }
+        Ok(CriticalExact {
+            intervals,
+            tangencies,
+            coincidences,
+        })
+    }
+}
+
+/// Cyclic key of `e` relative to the start `st` of its cell.
+fn cyc_key(e: &ExactDir, st: &ExactDir) -> (u8, ExactDir) {
+    (u8::from(e < st), e.clone())
+}
+
+/// One exact critical interval `(lo, hi)`; `hi` lifted (turn 1 if it wraps).
+#[derive(Clone, Debug)]
+pub struct CriticalIntervalExact {
+    /// Left end (in `[0, 2π)`).
+    pub lo: ExactDir,
+    /// Right end, lifted relative to `lo`'s turn.
+    pub hi: Lifted,
+    /// Type (decided at `probe`).
+    pub kind: CriticalKind,
+    /// A rational direction strictly inside the first gap of the interval,
+    /// where the type was decided.
+    pub probe: Dir,
+}
+
+/// The exact subdivision of S¹.
+#[derive(Clone, Debug)]
+pub struct CriticalExact {
+    /// Intervals in ccw order.
+    pub intervals: Vec<CriticalIntervalExact>,
+    /// Directions where `δ_E` touches `r_I` without crossing (exact double roots).
+    pub tangencies: Vec<ExactDir>,
+    /// How many candidate endpoints coincided exactly with another.
+    pub coincidences: usize,
+}
+
+impl CriticalExact {
+    /// Compare with the f64 classification: same number of intervals, same
+    /// types in the same order, endpoints within `tol` radians. Returns the
+    /// first disagreement.
+    pub fn agrees_with(&self, f: &CriticalF64, tol: f64) -> Result<(), String> {
+        if self.intervals.len() != f.intervals.len() {
+            return Err(format!(
+                "exact has {} intervals, f64 has {}",
+                self.intervals.len(),
+                f.intervals.len()
+            ));
+        }
+        // Align: find the f64 interval whose lo matches the first exact lo.
+        let lo0 = self.intervals[0].lo.to_f64();
+        let n = self.intervals.len();
+        let off = (0..n)
+            .find(|&k| ang_close(f.intervals[k].lo, lo0, tol))
+            .ok_or_else(|| format!("no f64 interval starts at {lo0}"))?;
+        for k in 0..n {
+            let (e, g) = (&self.intervals[k], &f.intervals[(k + off) % n]);
+            if e.kind != g.kind || !ang_close(e.lo.to_f64(), g.lo, tol) {
+                return Err(format!(
+                    "interval {k}: exact {:?} from {} vs f64 {:?} from {}",
+                    e.kind,
+                    e.lo.to_f64(),
+                    g.kind,
+                    g.lo
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+fn ang_close(a: f64, b: f64, tol: f64) -> bool {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d < tol || std::f64::consts::TAU - d < tol
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mech::variation::{GenParams, ZoneF64, generate_toleranced};
+
+    #[test]
+    fn exact_and_f64_classifications_agree_on_generated_parts() {
+        let mut compared = 0;
+        for seed in 0..40u64 {
+            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
+                continue;
+            };
+            let f = ZoneF64::new(&part).critical_intervals();
+            let e = ZoneExact::new(&part).critical_intervals().expect("exact");
+            e.agrees_with(&f, 1e-9)
+                .unwrap_or_else(|m| panic!("seed {seed}: {m}"));
+            compared += 1;
+        }
+        assert!(compared >= 30);
+    }
+}
