@@ -57,6 +57,9 @@ enum Cmd {
         /// Write an SVG figure (part and transfer function with the plan) here.
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// Toleranced parts (`inner`/`outer`): at most this many pushes (default 20).
+        #[arg(long)]
+        pushes: Option<usize>,
     },
     /// Certify a plan file with exact arithmetic.
     Certify {
@@ -183,8 +186,10 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
             planner,
             o,
             svg,
+            pushes,
         } => cmd_plan(
             part,
+            *pushes,
             action,
             planner,
             o.as_deref(),
@@ -263,14 +268,31 @@ fn make_plan_file(
     Ok((plan_file_of(part, action, planner, &p), p, c, src))
 }
 
+/// The file's JSON when it is a toleranced part (`inner` and `outer`).
+fn read_toleranced_json(path: &Path) -> Option<serde_json::Value> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("dxf"))
+    {
+        return None;
+    }
+    let text = std::fs::read_to_string(path).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    pushproof::io::toleranced_part::is_toleranced_json(&v).then_some(v)
+}
+
 fn cmd_plan(
     part: &Path,
+    pushes: Option<usize>,
     action: &str,
     planner: &str,
     o: Option<&Path>,
     svg: Option<&Path>,
     as_json: bool,
 ) -> Result<u8, Exit> {
+    if let Some(v) = read_toleranced_json(part) {
+        return cli::orient_plan::run(&v, part, pushes, o, svg, as_json);
+    }
     let part = load_part(part).map_err(bad_input)?;
     let action = parse_action(action)?;
     let planner: Planner = planner.parse().map_err(bad_input)?;

@@ -2,3 +2,4 @@
 //! family (the binary's own modules; the library does not see them). Each
 //! file exposes its `clap` argument struct and a `run` function returning the
 //! exit code; `main.rs` adds one `Cmd` variant and one match arm per family.
+pub mod orient_plan;

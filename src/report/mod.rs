@@ -4,6 +4,7 @@
 #[allow(clippy::module_inception)]
 mod report;
 pub mod svg;
+pub mod variation_svg;
 
 use thiserror::Error;
 
