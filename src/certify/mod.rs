@@ -5,6 +5,8 @@
 //! verify it locally. Every certificate written is run through `check`
 //! before it is returned.
 
+pub mod toleranced;
+
 use serde_json::Value;
 use thiserror::Error;
 

@@ -35,6 +35,8 @@ mod eccentricity_plans;
 mod eccentricity_shape;
 mod exact_support;
 pub mod generate;
+mod orienting;
+mod orienting_checks;
 pub mod registry;
 
 use thiserror::Error;

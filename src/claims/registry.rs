@@ -8,6 +8,7 @@ use serde::Serialize;
 
 use super::ClaimsError;
 use super::eccentricity;
+use super::orienting;
 
 /// What kind of statement a claim is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -201,7 +202,7 @@ impl Claim {
 /// Every registered claim, in registry order.
 pub fn all_claims() -> Vec<Claim> {
     // One slice per paper family; ids are prefixed `ecc.`, `locus.`, `tol.`, `orient.`.
-    [&eccentricity::CLAIMS[..]].concat()
+    [&eccentricity::CLAIMS[..], &orienting::CLAIMS[..]].concat()
 }
 
 /// The claim with this id.

@@ -230,31 +230,41 @@ pub fn plan_with_bounds(b: &PushBoundsF64, opt: &VariationOptions) -> VariationP
     }
 }
 
-/// Lemma 5.5 signature: the run hit the push limit while still shrinking,
-/// the last three pushes share the anchor, and the decrements shrink
-/// geometrically (ratio in (0, 1)).
-fn detect_endless(lengths: &[f64], anchors: &[Anchor], stop: StopReason) -> Option<EndlessShrink> {
-    if stop != StopReason::PushLimit || lengths.len() < 4 || anchors.len() < 3 {
+/// Lemma 5.5 signature: the last six pushes share the anchor and their
+/// decrements shrink geometrically (successive ratios in (0, 1) and within
+/// 25% of each other) — whether the run then hit the push limit or stopped
+/// because f64 could no longer resolve the shrink.
+fn detect_endless(lengths: &[f64], anchors: &[Anchor], _stop: StopReason) -> Option<EndlessShrink> {
+    const TAIL: usize = 6;
+    if anchors.len() < TAIL || lengths.len() < TAIL + 2 {
+        return None;
+    }
+    let a = anchors[anchors.len() - 1];
+    if anchors[anchors.len() - TAIL..].iter().any(|x| *x != a) {
         return None;
     }
     let n = lengths.len();
-    let (x0, x1, x2) = (lengths[n - 3], lengths[n - 2], lengths[n - 1]);
-    let a = anchors[anchors.len() - 1];
-    if anchors[anchors.len() - 2] != a || anchors[anchors.len() - 3] != a {
+    let d: Vec<f64> = (n - TAIL..n).map(|i| lengths[i] - lengths[i - 1]).collect();
+    if d.iter().any(|x| x.is_nan() || *x >= 0.0) {
         return None;
     }
-    let (d1, d2) = (x1 - x0, x2 - x1);
-    if d1 >= 0.0 || d2 >= 0.0 {
+    let ratios: Vec<f64> = d.windows(2).map(|w| w[1] / w[0]).collect();
+    if ratios.iter().any(|r| !in_open_unit(*r)) {
         return None;
     }
-    let rate = d2 / d1;
-    if !(rate > 0.0 && rate < 1.0) {
+    let (r1, r2) = (ratios[ratios.len() - 2], ratios[ratios.len() - 1]);
+    if (r1 - r2).abs() > 0.25 * r1.max(r2) {
         return None;
     }
-    let limit = x2 - d2 * d2 / (d2 - d1);
+    let (x2, d2) = (lengths[n - 1], d[d.len() - 1]);
+    let limit = x2 + d2 * r2 / (1.0 - r2);
     Some(EndlessShrink {
         limit,
-        rate,
+        rate: r2,
         anchor: a,
     })
+}
+
+fn in_open_unit(r: f64) -> bool {
+    r > 0.0 && r < 1.0
 }
