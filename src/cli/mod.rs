@@ -4,3 +4,4 @@
 //! exit code; `main.rs` adds one `Cmd` variant and one match arm per family.
 
 pub mod orient_certify;
+pub mod orient_plan;
