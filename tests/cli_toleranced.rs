@@ -100,3 +100,39 @@ fn certify_recognises_a_toleranced_plan_file() {
     assert!(!err.contains("final_orientations"), "{err}");
     assert_ne!(code, 0, "{out}{err}");
 }
+
+#[test]
+fn plan_certify_check_end_to_end_for_a_toleranced_part() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let part_f = file("tol_e2e_part.json", &part());
+    let plan_f = dir.join("tol_e2e_plan.json");
+    let cert_f = dir.join("tol_e2e_cert.json");
+    let (code, out, err) = run(&[
+        "plan",
+        part_f.to_str().unwrap(),
+        "--pushes",
+        "5",
+        "-o",
+        plan_f.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{out}{err}");
+    let (code, out, err) = run(&[
+        "certify",
+        plan_f.to_str().unwrap(),
+        "-o",
+        cert_f.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("CERTIFIED (toleranced-push-plan)"), "{out}");
+    let (code, out, err) = run(&["check", cert_f.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("VALID (toleranced-push-plan)"), "{out}");
+    // A plan whose claimed final interval is far too small is not certified.
+    let mut plan: Value = serde_json::from_str(&std::fs::read_to_string(&plan_f).unwrap()).unwrap();
+    let lo = plan["final_interval"][0].as_f64().unwrap();
+    plan["final_interval"] = json!([lo + 0.05, lo + 0.06]);
+    let small = file("tol_e2e_small_plan.json", &plan);
+    let (code, out, err) = run(&["certify", small.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(out.contains("NOT CERTIFIED"), "{out}");
+}

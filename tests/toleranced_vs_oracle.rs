@@ -228,3 +228,95 @@ fn a_too_small_final_interval_is_rejected_and_the_simulator_finds_orientations_o
         }
     }
 }
+
+/// The real pipeline: Algorithm 2 (`plan::variation`), the certifier
+/// (`certify::toleranced`), the trusted checker, then the simulator on the
+/// certified `Θ_h`.
+#[test]
+fn planner_certificates_are_accepted_and_contain_every_simulated_rest() {
+    use pushproof::certify::toleranced::certify_toleranced_plan;
+    use pushproof::io::toleranced_part::toleranced_part_from_json;
+    use pushproof::mech::variation::{PushBoundsF64, ZoneF64};
+    use pushproof::plan::variation::{VariationOptions, plan_with_bounds};
+    let mut checked = 0;
+    for part_v in parts() {
+        let part = toleranced_part_from_json(&part_v, "test").unwrap();
+        let bounds = PushBoundsF64::new(ZoneF64::new(&part));
+        for pushes in [1, 3, 6] {
+            let plan = plan_with_bounds(
+                &bounds,
+                &VariationOptions {
+                    pushes,
+                    ..Default::default()
+                },
+            );
+            let plan_v = serde_json::json!({
+                "part": part.to_json(), "action": "push",
+                "angles": plan.angles(), "final_interval": plan.final_interval,
+            });
+            let cert = match certify_toleranced_plan(&plan_v, "test") {
+                Ok(c) => c,
+                Err(e) => panic!("certifier failed on a planner plan ({pushes} pushes): {e}"),
+            };
+            let r = check_document(&cert).unwrap();
+            assert!(r.is_valid(), "{pushes} pushes: {:#?}", r.violations);
+            let (bad, ran) = outside(&cert, 80, 20, 13);
+            assert!(ran > 500, "only {ran} samples");
+            assert_eq!(
+                bad, 0,
+                "{bad} of {ran} simulated final orientations outside the certified Θ_h"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 8);
+}
+
+/// Generated toleranced parts (the planner branch's generator, thin zones):
+/// plan h = 4, certify, check, simulate. A certifier failure is reported
+/// with the seed; every accepted certificate must survive the simulator.
+#[test]
+fn generated_parts_planned_certified_checked_and_simulated() {
+    use pushproof::certify::toleranced::certify_toleranced_plan;
+    use pushproof::mech::variation::{GenParams, generate_toleranced};
+    use pushproof::mech::variation::{PushBoundsF64, ZoneF64};
+    use pushproof::plan::variation::{VariationOptions, plan_with_bounds};
+    let (mut valid, mut refused) = (0, Vec::new());
+    for seed in 0..24u64 {
+        let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
+            continue;
+        };
+        let bounds = PushBoundsF64::new(ZoneF64::new(&part));
+        let plan = plan_with_bounds(
+            &bounds,
+            &VariationOptions {
+                pushes: 4,
+                ..Default::default()
+            },
+        );
+        let plan_v = serde_json::json!({
+            "part": part.to_json(), "action": "push",
+            "angles": plan.angles(), "final_interval": plan.final_interval,
+        });
+        let cert = match certify_toleranced_plan(&plan_v, "generated") {
+            Ok(c) => c,
+            Err(e) => {
+                refused.push(format!("seed {seed}: {e}"));
+                continue;
+            }
+        };
+        let r = check_document(&cert).unwrap();
+        assert!(r.is_valid(), "seed {seed}: {:#?}", r.violations);
+        let (bad, ran) = outside(&cert, 40, 15, seed);
+        assert_eq!(
+            bad, 0,
+            "seed {seed}: {bad} of {ran} simulated final orientations outside Θ_h"
+        );
+        valid += 1;
+    }
+    eprintln!("{valid} certified; certifier refused: {refused:#?}");
+    assert!(
+        valid >= 12,
+        "only {valid} generated parts certified; refused: {refused:#?}"
+    );
+}
