@@ -50,6 +50,7 @@ const MAX_ANGLE: i64 = 1 << 20;
 
 /// A claimed interval, parsed.
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // a handful per certificate, never boxed for speed
 enum Theta {
     Full,
     Arc {
