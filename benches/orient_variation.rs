@@ -1,7 +1,8 @@
 //! Critical intervals + Algorithm 2 (h = 20) for toleranced parts with
 //! n = 16, 256, 4096 total vertices: the f64 path (classification, push
 //! bounds, Algorithm 2) and the exact ("certified") classification with
-//! algebraic endpoints.
+//! algebraic endpoints (n = 16 only in the bench: at n ≈ 200 one exact run
+//! takes seconds, see the final report; `examples/orient_debug.rs` times it once).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pushproof::mech::variation::{
@@ -10,19 +11,25 @@ use pushproof::mech::variation::{
 use pushproof::plan::variation::{VariationOptions, plan_with_bounds};
 use std::hint::black_box;
 
-fn part(n: usize) -> pushproof::io::toleranced_part::TolerancedPart {
-    let p = GenParams {
-        inner_vertices: n / 2,
-        outer_vertices: n / 8,
-        inner_radius: (0.999, 1.0),
-        denominator: 1 << 24,
-        zone: (1.0005, 1.002),
-        jitter: 0.0005,
-        outer_radius: (1.0, 1.001),
+/// A near-regular toleranced polygon pair with `n` vertices in total
+/// (`P_I`: n/2 vertices on the unit circle rounded to 2^-24; `P_E`: the same
+/// scaled by 1.002 and rotated by half a step), plus a bump every 8th
+/// vertex so the radius functions are not all alike.
+fn part(n: usize) -> TolerancedPart {
+    let k = n / 2;
+    let q = |x: f64| Rational::from_f64((x * 16_777_216.0).round() / 16_777_216.0).unwrap();
+    let ring = |scale: f64, phase: f64| -> Vec<QPoint> {
+        (0..k)
+            .map(|i| {
+                let a = TAU * (i as f64 + phase) / k as f64;
+                let r = scale * (1.0 + 0.02 * (3.0 * a).cos());
+                QPoint::new(q(r * a.cos() + 0.05), q(r * a.sin()))
+            })
+            .collect()
     };
-    (0..100u64)
-        .find_map(|s| generate_toleranced(s, &p))
-        .expect("generated part")
+    let origin = QPoint::new(Rational::from_frac(1, 20).unwrap(), Rational::ZERO);
+    let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
+    TolerancedPart::new(ring(1.0, 0.0), ring(out, 0.5), origin, None, "bench").expect("bench part")
 }
 
 fn bench(c: &mut Criterion) {
@@ -43,7 +50,7 @@ fn bench(c: &mut Criterion) {
                 ))
             })
         });
-        if n <= 256 {
+        if n <= 16 {
             g.bench_function(format!("exact critical intervals n={n}"), |b| {
                 b.iter(|| {
                     black_box(
