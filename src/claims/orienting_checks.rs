@@ -363,7 +363,7 @@ pub(crate) fn check_lemma_4_4(ctx: &ClaimContext) -> Evidence {
                 continue;
             }
             n += 1;
-            if !normals.iter().any(|d| *d == cur.lo) {
+            if !normals.contains(&cur.lo) {
                 return Evidence::Refuted {
                     detail: format!(
                         "the R-type interval starting at {:.12} rad (right after a {:?} interval) does not start at a local minimum of r_E (its start is not an edge normal of P_E, exact comparison): for θ in the p-stable interval before that unstable one, the closest R-type angle counter-clockwise is this start. The proof's step 'θ_m − ε is R-type' ignores that θ_m − ε may be clockwise unstable. Φ_U* stays computable (pushproof evaluates B_U at the actual start), but 'it is sufficient to check only the local minima' (Theorem 4.8's proof) does not hold",
@@ -566,7 +566,8 @@ pub(crate) fn check_lemma_4_7_formula(ctx: &ClaimContext) -> Evidence {
             while corrected < t - 1e-9 {
                 corrected += TAU;
             }
-            if (corrected - bu).abs() < 1e-7 && !((printed - bu).abs() < 1e-7) {
+            let printed_matches = (printed - bu).abs() < 1e-7; // false for NaN
+            if (corrected - bu).abs() < 1e-7 && !printed_matches {
                 return Evidence::Refuted {
                     detail: format!(
                         "at the R-type angle θ = {t:.9}: B_U(θ) = {bu:.9} (first r_I = δ_E(θ) to the right) and θ_i − cos⁻¹(h_i/(d_i cos(θ−θ′_i))) = {corrected:.9} (the increasing branch of r_I = d_i cos(φ − θ_i)) agree, but the printed (cos⁻¹(h_i/cos(θ−θ′_i)) + θ_i)/d_i = {printed:.9} (NaN: argument {printed_arg:.6} outside [−1, 1]); the printed inverse divides by d_i in the wrong place (a typo; the convexity claim is checked separately)"

@@ -250,7 +250,7 @@ impl ZoneExact {
             .filter(|r| r.in_arc(&c.start, &c.end))
             .collect();
         let st = &c.exact_start;
-        out.sort_by(|a, b| cyc_key(a, st).cmp(&cyc_key(b, st)));
+        out.sort_by_key(|a| cyc_key(a, st));
         Ok(out)
     }
 
