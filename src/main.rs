@@ -57,6 +57,9 @@ enum Cmd {
         /// Write an SVG figure (part and transfer function with the plan) here.
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// Toleranced parts (`inner`/`outer`): at most this many pushes (default 20).
+        #[arg(long)]
+        pushes: Option<usize>,
     },
     /// Certify a plan file with exact arithmetic.
     Certify {
@@ -195,8 +198,10 @@ fn run(cli: &Cli) -> Result<u8, Exit> {
             planner,
             o,
             svg,
+            pushes,
         } => cmd_plan(
             part,
+            *pushes,
             action,
             planner,
             o.as_deref(),
@@ -282,14 +287,31 @@ fn make_plan_file(
     Ok((plan_file_of(part, action, planner, &p), p, c, src))
 }
 
+/// The file's JSON when it is a toleranced part (`inner` and `outer`).
+fn read_toleranced_json(path: &Path) -> Option<serde_json::Value> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("dxf"))
+    {
+        return None;
+    }
+    let text = std::fs::read_to_string(path).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    pushproof::io::toleranced_part::is_toleranced_json(&v).then_some(v)
+}
+
 fn cmd_plan(
     part: &Path,
+    pushes: Option<usize>,
     action: &str,
     planner: &str,
     o: Option<&Path>,
     svg: Option<&Path>,
     as_json: bool,
 ) -> Result<u8, Exit> {
+    if let Some(v) = read_toleranced_json(part) {
+        return cli::orient_plan::run(&v, part, pushes, o, svg, as_json);
+    }
     let part = load_part(part).map_err(bad_input)?;
     let action = parse_action(action)?;
     let planner: Planner = planner.parse().map_err(bad_input)?;
@@ -384,6 +406,11 @@ fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit>
     let text = std::fs::read_to_string(plan)
         .with_context(|| format!("reading {}", plan.display()))
         .map_err(bad_input)?;
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
+        && cli::orient_certify::is_toleranced_plan(&v)
+    {
+        return cli::orient_certify::run(&v, plan, o, as_json);
+    }
     let pf = parse_plan(&text, &plan.display().to_string()).map_err(bad_input)?;
     let c = certify_plan_file(&pf, &plan.display().to_string())?;
     let cert_text = serde_json::to_string_pretty(&c.certificate).map_err(bad_input)?;

@@ -13,6 +13,9 @@ pub mod feeding_tolerance;
 pub mod fixture_tolerance;
 pub mod landing;
 pub mod rederive;
+pub mod toleranced;
+pub mod toleranced_witness;
+pub mod toleranced_zone;
 mod verify;
 
 pub use document::{

@@ -42,6 +42,8 @@ mod locus_section4;
 mod locus_section4_examples;
 mod locus_3d;
 mod locus_3d_thm5;
+mod orienting;
+mod orienting_checks;
 pub mod registry;
 pub mod tolerance_feed;
 mod tolerance_feed_checks;

@@ -11,6 +11,7 @@ use super::eccentricity;
 use super::locus_3d;
 use super::locus_section4;
 use super::tolerance_fixture;
+use super::orienting;
 
 /// What kind of statement a claim is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
@@ -211,6 +212,7 @@ pub fn all_claims() -> Vec<Claim> {
         &locus_3d::CLAIMS[..],
         &super::tolerance_feed::CLAIMS[..],
         &tolerance_fixture::CLAIMS[..],
+        &orienting::CLAIMS[..],
     ]
     .concat()
 }

@@ -5,6 +5,7 @@ pub mod locus_figures;
 #[allow(clippy::module_inception)]
 mod report;
 pub mod svg;
+pub mod variation_svg;
 
 use thiserror::Error;
 
