@@ -5,16 +5,18 @@
 //! takes seconds, see the final report; `examples/orient_debug.rs` times it once).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pushproof::mech::variation::{
-    GenParams, PushBoundsF64, ZoneExact, ZoneF64, generate_toleranced,
-};
+use pushproof::exact::Rational;
+use pushproof::geom::QPoint;
+use pushproof::io::toleranced_part::TolerancedPart;
+use pushproof::mech::variation::{PushBoundsF64, ZoneExact, ZoneF64};
 use pushproof::plan::variation::{VariationOptions, plan_with_bounds};
+use std::f64::consts::TAU;
 use std::hint::black_box;
 
 /// A near-regular toleranced polygon pair with `n` vertices in total
 /// (`P_I`: n/2 vertices on the unit circle rounded to 2^-24; `P_E`: the same
-/// scaled by 1.002 and rotated by half a step), plus a bump every 8th
-/// vertex so the radius functions are not all alike.
+/// scaled up and rotated by half a step), with a 3-lobed radial bump so
+/// the radius functions are not all alike.
 fn part(n: usize) -> TolerancedPart {
     let k = n / 2;
     let q = |x: f64| Rational::from_f64((x * 16_777_216.0).round() / 16_777_216.0).unwrap();
