@@ -18,7 +18,13 @@ fn certificate(n: usize) -> Option<serde_json::Value> {
     (0..200u64).find_map(|s| {
         let part = generate_toleranced(s, &p)?;
         let bounds = PushBoundsF64::new(ZoneF64::new(&part));
-        let plan = plan_with_bounds(&bounds, &VariationOptions { pushes: 20, ..Default::default() });
+        let plan = plan_with_bounds(
+            &bounds,
+            &VariationOptions {
+                pushes: 20,
+                ..Default::default()
+            },
+        );
         let v = serde_json::json!({
             "part": part.to_json(), "action": "push",
             "angles": plan.angles(), "final_interval": plan.final_interval,

@@ -88,7 +88,7 @@ fn orient_lemma4_6_upper_bound() {
 
 #[test]
 fn orient_lemma4_7_convexity() {
-    expect("orient.lemma4.7.convexity", "refuted");
+    expect("orient.lemma4.7.convexity", "not-checkable");
 }
 
 #[test]

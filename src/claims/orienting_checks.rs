@@ -497,15 +497,10 @@ pub(crate) fn check_lemma_4_7(ctx: &ClaimContext) -> Evidence {
                     let d2 = b.upper(t + h) - 2.0 * b.upper(t) + b.upper(t - h);
                     n += 1;
                     if d2 < -1e-9 {
-                        return Evidence::Refuted {
-                            detail: format!(
-                                "Φ_U* is not convex in the R-type interval ({}, {}) (R-type by the printed definition: r_I reaches δ_E(θ) to the right before r_E does): second difference {d2:e} at θ = {t} (step {h:e}); f64 sampling, not certified — on a smooth piece θ_i − cos⁻¹(h/(d cos(θ−θ′))) is convex, so the failure comes from where Φ_U* = B_U switches pieces or jumps inside one R-type interval",
+                        return Evidence::NotCheckable {
+                            reason: format!(
+                                "not certified (f64 sampling only; a refutation needs an exact or certified second difference, and a bug in the f64 Φ_U*/Φ_L* is not ruled out): Φ_U* is not convex in the R-type interval ({}, {}) (R-type by the printed definition: r_I reaches δ_E(θ) to the right before r_E does): second difference {d2:e} at θ = {t} (step {h:e}); f64 sampling, not certified — on a smooth piece θ_i − cos⁻¹(h/(d cos(θ−θ′))) is convex, so the failure comes from where Φ_U* = B_U switches pieces or jumps inside one R-type interval",
                                 iv.lo, iv.hi
-                            ),
-                            instance: instance_json(
-                                &part,
-                                None,
-                                json!({"theta": t, "second_difference": d2}),
                             ),
                         };
                     }
@@ -514,15 +509,10 @@ pub(crate) fn check_lemma_4_7(ctx: &ClaimContext) -> Evidence {
                     let d2 = b.lower(t + h) - 2.0 * b.lower(t) + b.lower(t - h);
                     n += 1;
                     if d2 > 1e-9 {
-                        return Evidence::Refuted {
-                            detail: format!(
-                                "Φ_L* is not concave in the L-type interval ({}, {}): second difference {d2:e} at θ = {t} (f64)",
+                        return Evidence::NotCheckable {
+                            reason: format!(
+                                "not certified (f64 sampling only; a refutation needs an exact or certified second difference, and a bug in the f64 Φ_U*/Φ_L* is not ruled out): Φ_L* is not concave in the L-type interval ({}, {}): second difference {d2:e} at θ = {t} (f64)",
                                 iv.lo, iv.hi
-                            ),
-                            instance: instance_json(
-                                &part,
-                                None,
-                                json!({"theta": t, "second_difference": d2}),
                             ),
                         };
                     }

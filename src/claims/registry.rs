@@ -10,8 +10,8 @@ use super::ClaimsError;
 use super::eccentricity;
 use super::locus_3d;
 use super::locus_section4;
-use super::tolerance_fixture;
 use super::orienting;
+use super::tolerance_fixture;
 
 /// What kind of statement a claim is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]

@@ -5,7 +5,7 @@
 
 pub mod com_locus;
 pub mod com_locus_3d;
-pub mod tolerance_feed;
-pub mod tolerance_fixture;
 pub mod orient_certify;
 pub mod orient_plan;
+pub mod tolerance_feed;
+pub mod tolerance_fixture;
