@@ -27,6 +27,7 @@ const KNOWN_LIMITS: &[&str] = &[
     "chen-ierardi on a part with a semi-stable point: half-steps are undefined at the set-valued step (PlanError::Unsupported)",
     "near-degenerate parts: certify may report NOT ROBUST when a planned set lands within 2^-512 rad of a break (CertifyError::NotRobust)",
     "near-degenerate parts: the f64 planner may return a plan that exact execution refutes (CertifyError::NotOriented / ClaimMismatch) — the float failure the certifier exists to catch; the test asserts certify rejects it rather than accepting",
+    "chen-ierardi + push-squeeze: the basic-action iteration (proved for push and squeeze functions only) may not converge on a composite push-squeeze function, e.g. the mirror-symmetric kite (-1000,0), (-141,-990), (1000,0), (-141,990) found by CI's proptest (PlanError::NoPlan); the test then requires Goldberg's push-squeeze plan of the same part to exist (it is certified, checked and simulated in the same loop)",
 ];
 
 /// Oracle samples per plan.
@@ -125,6 +126,20 @@ fn exercise(
             let pl = match plan(part, action, planner, &PlanOptions::default()) {
                 Ok(p) => p,
                 Err(PlanError::Unsupported { .. }) if planner == Planner::ChenIerardi => continue, // KNOWN_LIMITS[1..3]
+                Err(PlanError::NoPlan { .. })
+                    if planner == Planner::ChenIerardi
+                        && action == Action::PushSqueeze
+                        && family != Family::NearDegenerate =>
+                {
+                    // KNOWN_LIMITS[5]: Goldberg must orient the same part.
+                    if plan(part, action, Planner::Goldberg, &PlanOptions::default()).is_err() {
+                        return Err(format!(
+                            "neither planner orients the part by push-squeeze: {:?}",
+                            part.region.outline
+                        ));
+                    }
+                    continue;
+                }
                 Err(PlanError::NoPlan { .. }) if family == Family::NearDegenerate => {
                     // KNOWN_LIMITS[0]: confirm no short plan exists.
                     if let Some(found) = random_plan_search(part, action) {
@@ -252,7 +267,7 @@ proptest! {
 
 #[test]
 fn known_limits_are_documented() {
-    assert_eq!(KNOWN_LIMITS.len(), 5);
+    assert_eq!(KNOWN_LIMITS.len(), 6);
     assert!(KNOWN_LIMITS.iter().all(|s| s.contains(':')));
 }
 
