@@ -1,33 +1,44 @@
 //! Certificates for toleranced push plans, in the format of
-//! `docs/toleranced-certificate.md` (kind `toleranced-push-plan`, written by
-//! the `orient-cert` engineer; the trusted checker is `check::toleranced`).
+//! `docs/toleranced-certificate.md` (kind `toleranced-push-plan`; the trusted
+//! checker is `check::toleranced`).
 //!
 //! From a plan file (`part` with `inner`/`outer`, `angles`,
 //! `final_interval`) this re-executes the plan on the f64 push bounds
 //! (`Φ_L*`, `Φ_U*`, Theorem 4.8) and writes, per step: the soundness proof
 //! (`complement` for step 1 — `Θ_1 = S¹ − Π_max`; `pivots` afterwards, with
 //! the pivot chosen by the type of the shifted end, Lemma 4.6), rational
-//! brackets around each end whose outer side clears the f64 value by a
-//! slack, and **witness instances** for tightness: exact polygons
-//! `P_I ⊆ P ⊆ P_E` (hulls of `P_I` with vertices of `P_E`) pushed from a
-//! rational start inside the shifted interval, whose exact rest (computed
-//! here by rotating downhill on the polygon's radius function) is the inner
-//! side of the bracket. The `margin` is the widest bracket — an honest,
-//! measured tightness, not the paper's limit: Algorithm 1's arc instances
-//! are not built as polygons here, so the margin can be large.
+//! brackets around each end whose outer side clears the f64 value by
+//! [`OUTER_SLACK`], and **witness instances** for tightness: the critical
+//! instances of Algorithm 1 and its mirror
+//! (`mech::variation::critical_instance`; Lemma 3.1's segment instance next
+//! to an unstable end), with the older hulls of `P_I` and vertices of `P_E`
+//! as a fallback, pushed from a rational start inside the shifted interval;
+//! the exact rest is the inner side of the bracket. The `margin` is the
+//! widest bracket (measured, ≈ 1e-4…1e-2 rad with critical instances).
 //!
-//! Nothing here is trusted: the document must be accepted by
-//! `check::check_document` (the checker lives on the `orient-cert` branch;
-//! `certify_toleranced_plan` callers run it before reporting VALID).
+//! What is certified (by the checker, exactly): every `Θ_i` contains the
+//! image of `Θ_{i−1}` under the push for **every** instance (soundness), and
+//! each end is attained within `margin` by an exact instance (tightness).
+//! What is *not* certified: that Algorithm 2's choice of push directions is
+//! optimal (Theorem 5.3) — the angles are the f64 planner's.
+//!
+//! Nothing here is trusted, but nothing unchecked leaves:
+//! [`certify_toleranced_plan`] runs `check::check_document` on the document
+//! and returns [`TolerancedCertifyError::Rejected`] instead of a document the
+//! checker rejects.
 
 use std::f64::consts::TAU;
 
 use serde_json::{Value, json};
 
-use crate::exact::{Dir, Rational, Sign};
+use crate::exact::{Dir, Rational};
 use crate::geom::{QPoint, convex_hull};
 use crate::io::toleranced_part::{TolerancedPart, toleranced_part_from_json};
-use crate::mech::variation::{CriticalKind, ExactDir, PushBoundsF64, ZoneF64, wrap};
+pub use crate::mech::variation::exact_rest;
+use crate::mech::variation::{
+    Bound, CriticalInstance, CriticalInstances, CriticalKind, CriticalOptions, ExactDir,
+    PushBoundsF64, ZoneF64, wrap,
+};
 
 /// Why a toleranced plan cannot be certified.
 #[derive(Debug, thiserror::Error)]
@@ -44,6 +55,13 @@ pub enum TolerancedCertifyError {
     /// The part is invalid.
     #[error(transparent)]
     Part(#[from] crate::io::toleranced_part::TolerancedPartError),
+    /// The document built was rejected by the trusted checker
+    /// (`check::check_document`); it is never returned.
+    #[error("not certified: the checker rejects the certificate built: {}", violations.join("; "))]
+    Rejected {
+        /// Every violation the checker reported (`location: reason`).
+        violations: Vec<String>,
+    },
     /// A step cannot be proved or witnessed.
     #[error("not certified: step {step}: {reason}")]
     NotCertified {
@@ -63,60 +81,6 @@ fn dir_str(d: &Dir) -> String {
 
 fn rdir(t: f64) -> Option<Dir> {
     ExactDir::rational_near(t, 48)
-}
-
-fn cross(a: &Dir, p: &QPoint) -> Sign {
-    (a.x() * &p.y - a.y() * &p.x).sign()
-}
-
-/// Exact rest of the convex ccw polygon (about the origin) pushed with
-/// contact direction `u`: rotate downhill to the first edge normal whose
-/// foot lies strictly inside the edge. `None` for an equilibrium start or a
-/// semi-stable foot.
-pub fn exact_rest(poly: &[QPoint], u: &Dir) -> Option<Dir> {
-    let n = poly.len();
-    let dot = |p: &QPoint| u.x() * &p.x + u.y() * &p.y;
-    let mut i = 0;
-    for k in 1..n {
-        if dot(&poly[k]) > dot(&poly[i]) {
-            i = k;
-        }
-    }
-    if (0..n).any(|k| k != i && dot(&poly[k]) == dot(&poly[i])) {
-        return None;
-    }
-    let normal = |e: usize| -> Option<Dir> {
-        let (a, b) = (&poly[e], &poly[(e + 1) % n]);
-        Dir::new(&b.y - &a.y, &a.x - &b.x)
-    };
-    match cross(u, &poly[i]) {
-        Sign::Zero => None,
-        Sign::Positive => {
-            // r increasing: rotate clockwise.
-            for _ in 0..=n {
-                let e = (i + n - 1) % n;
-                let nd = normal(e)?;
-                match cross(&nd, &poly[e]) {
-                    Sign::Positive => i = e,
-                    Sign::Zero => return None,
-                    Sign::Negative => return Some(nd),
-                }
-            }
-            None
-        }
-        Sign::Negative => {
-            for _ in 0..=n {
-                let nd = normal(i)?;
-                let next = (i + 1) % n;
-                match cross(&nd, &poly[next]) {
-                    Sign::Negative => i = next,
-                    Sign::Zero => return None,
-                    Sign::Positive => return Some(nd),
-                }
-            }
-            None
-        }
-    }
 }
 
 /// Candidate instances: `P_I`, `P_E`, and `P_I` plus one or two consecutive vertices of `P_E`.
@@ -145,8 +109,59 @@ fn back(part: &TolerancedPart, p: &QPoint) -> QPoint {
     QPoint::new(&p.x + &part.origin.x, &p.y + &part.origin.y)
 }
 
-/// Build the certificate document for a toleranced plan file (not yet checked).
+/// Build the certificate document for a toleranced plan file and check it
+/// with the trusted checker (`check::check_document`): a document the
+/// checker rejects is never returned ([`TolerancedCertifyError::Rejected`]).
 pub fn certify_toleranced_plan(plan: &Value, file: &str) -> Result<Value, TolerancedCertifyError> {
+    let doc = build_certificate(plan, file)?;
+    let rejected = |violations| TolerancedCertifyError::Rejected { violations };
+    match crate::check::check_document(&doc) {
+        Ok(r) if r.is_valid() => Ok(doc),
+        Ok(r) => Err(rejected(
+            r.violations
+                .iter()
+                .map(|v| format!("{}: {}", v.location, v.reason))
+                .collect(),
+        )),
+        Err(e) => Err(rejected(vec![e.to_string()])),
+    }
+}
+
+/// A witness for one end: polygon (origin frame), start, exact rest and its
+/// distance (f64) to the end it witnesses.
+struct Pick {
+    dist: f64,
+    poly: Vec<QPoint>,
+    start: Dir,
+    rest: Dir,
+}
+
+/// Keep the closer of `best` and the critical instance `c` (if it rests on
+/// the inner side of `target`).
+fn consider(best: &mut Option<Pick>, c: CriticalInstance, target: f64, upper: bool) {
+    let ra = lift_near(c.rest.angle_f64(), target);
+    let inside = if upper {
+        ra <= target + 1e-12
+    } else {
+        ra >= target - 1e-12
+    };
+    let dist = (ra - target).abs();
+    if inside && best.as_ref().is_none_or(|b| dist < b.dist) {
+        *best = Some(Pick {
+            dist,
+            poly: c.polygon,
+            start: c.start,
+            rest: c.rest,
+        });
+    }
+}
+
+fn witness_json(part: &TolerancedPart, end: &str, w: &Pick) -> Value {
+    json!({"end": end, "polygon": w.poly.iter().map(|p| back(part, p).to_strings()).collect::<Vec<_>>(), "start": dir_str(&w.start), "rest": dir_str(&w.rest)})
+}
+
+/// The certificate document for a toleranced plan file (not yet checked).
+fn build_certificate(plan: &Value, file: &str) -> Result<Value, TolerancedCertifyError> {
     let bad = |p: &str| TolerancedCertifyError::BadPlan {
         file: file.into(),
         problem: p.into(),
@@ -164,6 +179,7 @@ pub fn certify_toleranced_plan(plan: &Value, file: &str) -> Result<Value, Tolera
         return Err(bad("`angles` is empty"));
     }
     let b = PushBoundsF64::new(ZoneF64::new(&part));
+    let ci = CriticalInstances::new(&part, CriticalOptions::default());
     let unstable = b.critical.unstable();
     let cands = candidates(&part);
     let mut intervals = vec![json!({"index": 0, "full": true})];
@@ -192,8 +208,18 @@ pub fn certify_toleranced_plan(plan: &Value, file: &str) -> Result<Value, Tolera
     let mut inner_sides: [Option<Dir>; 2] = [None, None];
     let mut wit = Vec::new();
     for (end, target) in [("lower", cur[0]), ("upper", cur[1])] {
-        // Any start: pick the candidate/start whose rest is closest to the end (inside Θ_1).
-        let mut best: Option<(f64, Vec<QPoint>, Dir, Dir)> = None;
+        // Any start. The critical instance of Lemma 3.1 just outside Π_max
+        // (critical_instance.rs); the hulls of P_I with P_E vertices as a fallback.
+        let upper = end == "upper";
+        let mut best: Option<Pick> = None;
+        let (bound, phi) = if upper {
+            (Bound::Upper, pmax.lo)
+        } else {
+            (Bound::Lower, pmax.hi)
+        };
+        if let Ok(c) = ci.resting_near(bound, phi) {
+            consider(&mut best, c, target, upper);
+        }
         for poly in &cands {
             for k in 0..48 {
                 let t = TAU * (k as f64 + 0.37) / 48.0;
@@ -202,31 +228,36 @@ pub fn certify_toleranced_plan(plan: &Value, file: &str) -> Result<Value, Tolera
                     continue;
                 };
                 let ra = lift_near(r.angle_f64(), target);
-                let inside = if end == "upper" {
+                let inside = if upper {
                     ra <= target + 1e-12
                 } else {
                     ra >= target - 1e-12
                 };
                 let dist = (ra - target).abs();
-                if inside && best.as_ref().is_none_or(|b| dist < b.0) {
-                    best = Some((dist, poly.clone(), s, r));
+                if inside && best.as_ref().is_none_or(|b| dist < b.dist) {
+                    best = Some(Pick {
+                        dist,
+                        poly: poly.clone(),
+                        start: s,
+                        rest: r,
+                    });
                 }
             }
         }
-        let (dist, poly, s, r) = best.ok_or(TolerancedCertifyError::NotCertified {
+        let w = best.ok_or(TolerancedCertifyError::NotCertified {
             step: 1,
-            reason: format!("no candidate instance rests inside Θ_1 near its {end} end"),
+            reason: format!("no instance rests inside Θ_1 near its {end} end"),
         })?;
-        margin = margin.max(dist + w1);
-        let ra = lift_near(r.angle_f64(), target);
-        if end == "upper" {
+        margin = margin.max(w.dist + w1);
+        let ra = lift_near(w.rest.angle_f64(), target);
+        if upper {
             brackets[1].0 = ra;
-            inner_sides[1] = Some(r.clone());
+            inner_sides[1] = Some(w.rest.clone());
         } else {
             brackets[0].1 = ra;
-            inner_sides[0] = Some(r.clone());
+            inner_sides[0] = Some(w.rest.clone());
         }
-        wit.push(json!({"end": end, "polygon": poly.iter().map(|p| back(&part, p).to_strings()).collect::<Vec<_>>(), "start": dir_str(&s), "rest": dir_str(&r)}));
+        wit.push(witness_json(&part, end, &w));
     }
     intervals.push(bracket_json(1, &brackets, &inner_sides)?);
     steps.push(json!({"step": 1, "proof": "complement", "witnesses": wit}));
@@ -329,37 +360,44 @@ pub fn certify_toleranced_plan(plan: &Value, file: &str) -> Result<Value, Tolera
                 a_lo + 1e-6 * (a_hi - a_lo)
             };
             let s = rdir(start_t).ok_or_else(|| nc("start direction"))?;
-            let mut best: Option<(f64, Vec<QPoint>, Dir)> = None;
+            let upper = end == "upper";
+            let mut best: Option<Pick> = None;
+            // Algorithm 1's critical instance (or its mirror) at the start.
+            let bound = if upper { Bound::Upper } else { Bound::Lower };
+            if let Ok(c) = ci.instance(bound, &s) {
+                consider(&mut best, c, target, upper);
+            }
             for poly in &cands {
                 let Some(r) = exact_rest(poly, &s) else {
                     continue;
                 };
                 let ra = lift_near(r.angle_f64(), target);
-                let inside = if end == "upper" {
-                    ra <= target
-                } else {
-                    ra >= target
-                };
+                let inside = if upper { ra <= target } else { ra >= target };
                 let dist = (ra - target).abs();
-                if inside && best.as_ref().is_none_or(|b| dist < b.0) {
-                    best = Some((dist, poly.clone(), r));
+                if inside && best.as_ref().is_none_or(|b| dist < b.dist) {
+                    best = Some(Pick {
+                        dist,
+                        poly: poly.clone(),
+                        start: s.clone(),
+                        rest: r,
+                    });
                 }
             }
-            let (dist, poly, r) = best.ok_or_else(|| {
+            let w = best.ok_or_else(|| {
                 nc(&format!(
-                    "no candidate instance rests inside the bracket of the {end} end"
+                    "no instance rests inside the bracket of the {end} end"
                 ))
             })?;
-            margin = margin.max(dist);
-            let ra = lift_near(r.angle_f64(), target);
-            if end == "upper" {
+            margin = margin.max(w.dist);
+            let ra = lift_near(w.rest.angle_f64(), target);
+            if upper {
                 br[1].0 = ra;
-                sides[1] = Some(r.clone());
+                sides[1] = Some(w.rest.clone());
             } else {
                 br[0].1 = ra;
-                sides[0] = Some(r.clone());
+                sides[0] = Some(w.rest.clone());
             }
-            wit.push(json!({"end": end, "polygon": poly.iter().map(|p| back(&part, p).to_strings()).collect::<Vec<_>>(), "start": dir_str(&s), "rest": dir_str(&r)}));
+            wit.push(witness_json(&part, end, &w));
         }
         if br[0].1 > br[1].0 {
             return Err(nc(
@@ -448,19 +486,6 @@ mod tests {
     use super::*;
     use crate::mech::variation::{GenParams, generate_toleranced};
     use crate::plan::variation::{VariationOptions, plan_variation};
-
-    #[test]
-    fn exact_rest_of_a_square_is_the_nearest_downhill_edge_normal() {
-        let q = |x: i64, y: i64| QPoint::from_ints(x, y);
-        let sq = vec![q(-1, -1), q(1, -1), q(1, 1), q(-1, 1)];
-        // Contact direction 10° → rests on the edge with normal (1, 0).
-        let r = exact_rest(&sq, &Dir::from_ints(10, 2).unwrap()).unwrap();
-        assert!(r.same(&Dir::from_ints(1, 0).unwrap()));
-        let r = exact_rest(&sq, &Dir::from_ints(2, 10).unwrap()).unwrap();
-        assert!(r.same(&Dir::from_ints(0, 1).unwrap()));
-        // Pushed exactly at an edge normal: an equilibrium start, no rest.
-        assert!(exact_rest(&sq, &Dir::from_ints(1, 0).unwrap()).is_none());
-    }
 
     #[test]
     fn certificates_have_one_interval_and_step_per_push_with_witnesses_in_the_zone() {

@@ -236,100 +236,54 @@ struct StepCtx<'a> {
     bits: u32,
 }
 
-/// Upper end (`upper`) of a `pivots` step; returns the lift of `X`.
-fn upper_end(
-    ctx: &mut Ctx,
-    s: &StepCtx,
-    st: &TolerancedStep,
-    a: &Shifted,
-    x: &QPoint,
-) -> Option<Lifted> {
-    let loc = format!("step {} upper", s.step);
-    let Some(h) = &st.upper else {
-        ctx.invalid(&loc, "missing `upper` hint (pivot)");
-        return None;
-    };
-    let base = &a.lower.lo;
-    let au = Lifted {
-        turns: 0,
-        pos: position(&a.upper.hi, base, 1),
-    };
-    let (xi, alt) = match h.pivot.as_str() {
-        "start" => (a.upper.hi.clone(), Some(a.upper.lo.clone())),
-        "end" => (x.clone(), None),
-        other => match parse_dir(other) {
-            Some(d) => (d, None),
-            None => {
-                ctx.invalid(
-                    &loc,
-                    format!("pivot = \"{other}\": want \"start\", \"end\" or a direction \"x,y\""),
-                );
-                return None;
-            }
-        },
-    };
-    let xi_l = if h.cw_run {
-        let l = lift_at_or_before(position(&xi, base, 1), &au);
-        if let Err(f) = arc_has(s.zone, Some((&xi, &a.upper.hi)), ArcProperty::CwUnstable) {
-            ctx.invalid(
-                &loc,
-                format!(
-                    "cw_run: the arc from the pivot {} to the shifted upper end is not clockwise unstable at {}: {}",
-                    dir_text(&xi),
-                    dir_text(&f.at),
-                    f.reason
-                ),
-            );
-        }
-        l
-    } else {
-        lift_at_or_after(position(&xi, base, 1), &au)
-    };
-    let x_l = lift_at_or_after(position(x, base, 1), &xi_l);
-    let need = half_support_sq(s.zone, &xi, Side::Cw);
-    if r_inner_sq(s.zone, x) < need {
-        let robust_fail = alt
-            .as_ref()
-            .is_none_or(|d| r_inner_sq(s.zone, x) < half_support_sq(s.zone, d, Side::Cw));
-        let msg = format!(
-            "r_I(upper.ccw = {}) < σ⁻(pivot {}): an instance still turning counter-clockwise at the pivot can pass the claimed upper end; Θ_{} does not contain Φ_U*",
-            dir_text(x),
-            dir_text(&xi),
-            s.step
-        );
-        if robust_fail {
-            ctx.invalid(&loc, msg);
-        } else {
-            ctx.not_robust(
-                &loc,
-                format!("{msg} at the outer enclosure end only (raise bits)"),
-            );
-        }
-    }
-    Some(x_l)
+/// Which end of the image `Φ(A)` a `pivots` hint bounds.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum End {
+    /// `Φ_U*(U(A))`, bounded by the claimed `X = upper.ccw`.
+    Upper,
+    /// `Φ_L*(L(A))`, bounded by the claimed `Y = lower.cw` (the mirror image).
+    Lower,
 }
 
-/// Lower end of a `pivots` step (mirror); returns the lift of `Y`.
-fn lower_end(
+/// One end of a `pivots` step (Lemma 4.1 + Lemma 2.2 through the pivot `ξ`,
+/// Observation 3.2 for a `cw_run`/`ccw_run`); returns the lift of the claimed
+/// end `claimed` (`X` for [`End::Upper`], `Y` for [`End::Lower`]). The lower
+/// end is the mirror image of the upper one: every "after" becomes "before",
+/// `σ⁻` becomes `σ⁺`, clockwise-unstable becomes counter-clockwise-unstable.
+fn pivot_end(
     ctx: &mut Ctx,
     s: &StepCtx,
     st: &TolerancedStep,
     a: &Shifted,
-    y: &QPoint,
+    claimed: &QPoint,
+    end: End,
 ) -> Option<Lifted> {
-    let loc = format!("step {} lower", s.step);
-    let Some(h) = &st.lower else {
-        ctx.invalid(&loc, "missing `lower` hint (pivot)");
+    let upper = end == End::Upper;
+    let name = if upper { "upper" } else { "lower" };
+    let loc = format!("step {} {name}", s.step);
+    let hint = if upper {
+        st.upper.as_ref().map(|h| (h.pivot.as_str(), h.cw_run))
+    } else {
+        st.lower.as_ref().map(|h| (h.pivot.as_str(), h.ccw_run))
+    };
+    let Some((pivot, run)) = hint else {
+        ctx.invalid(&loc, format!("missing `{name}` hint (pivot)"));
         return None;
     };
     let base = &a.lower.lo;
-    let al = Lifted {
-        turns: 0,
-        pos: QPoint::from_ints(1, 0),
+    // The outer end of A on this side (and the inner side of its enclosure).
+    let (outer, inner) = if upper {
+        (&a.upper.hi, &a.upper.lo)
+    } else {
+        (&a.lower.lo, &a.lower.hi)
     };
-    let (eta, alt) = match h.pivot.as_str() {
-        "start" => (a.lower.lo.clone(), Some(a.lower.hi.clone())),
-        "end" => (y.clone(), None),
+    let a_end = Lifted {
+        turns: 0,
+        pos: position(outer, base, 1),
+    };
+    let (xi, alt) = match pivot {
+        "start" => (outer.clone(), Some(inner.clone())),
+        "end" => (claimed.clone(), None),
         other => match parse_dir(other) {
             Some(d) => (d, None),
             None => {
@@ -341,34 +295,72 @@ fn lower_end(
             }
         },
     };
-    let eta_l = if h.ccw_run {
-        if let Err(f) = arc_has(s.zone, Some((&a.lower.lo, &eta)), ArcProperty::CcwUnstable) {
+    // "after" on this side: counter-clockwise for the upper end.
+    let after = |p: QPoint, at: &Lifted| {
+        if upper {
+            lift_at_or_after(p, at)
+        } else {
+            lift_at_or_before(p, at)
+        }
+    };
+    let before = |p: QPoint, at: &Lifted| {
+        if upper {
+            lift_at_or_before(p, at)
+        } else {
+            lift_at_or_after(p, at)
+        }
+    };
+    let xi_l = if run {
+        let (arc, prop, what) = if upper {
+            (
+                (&xi, outer),
+                ArcProperty::CwUnstable,
+                "cw_run: the arc from the pivot {p} to the shifted upper end is not clockwise unstable",
+            )
+        } else {
+            (
+                (outer, &xi),
+                ArcProperty::CcwUnstable,
+                "ccw_run: the arc from the shifted lower end to the pivot {p} is not counter-clockwise unstable",
+            )
+        };
+        if let Err(f) = arc_has(s.zone, Some(arc), prop) {
             ctx.invalid(
                 &loc,
                 format!(
-                    "ccw_run: the arc from the shifted lower end to the pivot {} is not counter-clockwise unstable at {}: {}",
-                    dir_text(&eta),
+                    "{} at {}: {}",
+                    what.replace("{p}", &dir_text(&xi)),
                     dir_text(&f.at),
                     f.reason
                 ),
             );
         }
-        lift_at_or_after(position(&eta, base, 1), &al)
+        before(position(&xi, base, 1), &a_end)
     } else {
-        lift_at_or_before(position(&eta, base, 1), &al)
+        after(position(&xi, base, 1), &a_end)
     };
-    let y_l = lift_at_or_before(position(y, base, 1), &eta_l);
-    let need = half_support_sq(s.zone, &eta, Side::Ccw);
-    if r_inner_sq(s.zone, y) < need {
+    let end_l = after(position(claimed, base, 1), &xi_l);
+    let side = if upper { Side::Cw } else { Side::Ccw };
+    let r_claimed = r_inner_sq(s.zone, claimed);
+    if r_claimed < half_support_sq(s.zone, &xi, side) {
         let robust_fail = alt
             .as_ref()
-            .is_none_or(|d| r_inner_sq(s.zone, y) < half_support_sq(s.zone, d, Side::Ccw));
-        let msg = format!(
-            "r_I(lower.cw = {}) < σ⁺(pivot {}): an instance still turning clockwise at the pivot can pass the claimed lower end; Θ_{} does not contain Φ_L*",
-            dir_text(y),
-            dir_text(&eta),
-            s.step
-        );
+            .is_none_or(|d| r_claimed < half_support_sq(s.zone, d, side));
+        let msg = if upper {
+            format!(
+                "r_I(upper.ccw = {}) < σ⁻(pivot {}): an instance still turning counter-clockwise at the pivot can pass the claimed upper end; Θ_{} does not contain Φ_U*",
+                dir_text(claimed),
+                dir_text(&xi),
+                s.step
+            )
+        } else {
+            format!(
+                "r_I(lower.cw = {}) < σ⁺(pivot {}): an instance still turning clockwise at the pivot can pass the claimed lower end; Θ_{} does not contain Φ_L*",
+                dir_text(claimed),
+                dir_text(&xi),
+                s.step
+            )
+        };
         if robust_fail {
             ctx.invalid(&loc, msg);
         } else {
@@ -378,7 +370,7 @@ fn lower_end(
             );
         }
     }
-    Some(y_l)
+    Some(end_l)
 }
 
 fn shifted(ctx: &mut Ctx, s: &StepCtx) -> Option<Shifted> {
@@ -448,8 +440,8 @@ fn soundness(ctx: &mut Ctx, s: &StepCtx, st: &TolerancedStep) {
             let Some(a) = shifted(ctx, s) else {
                 return;
             };
-            let xl = upper_end(ctx, s, st, &a, x);
-            let yl = lower_end(ctx, s, st, &a, y);
+            let xl = pivot_end(ctx, s, st, &a, x, End::Upper);
+            let yl = pivot_end(ctx, s, st, &a, y, End::Lower);
             if let (Some(xl), Some(yl)) = (xl, yl) {
                 let ok = match xl.turns - yl.turns {
                     0 => cmp_angle(&xl.pos, &yl.pos) != Ordering::Less,

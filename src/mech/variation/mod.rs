@@ -12,6 +12,7 @@
 
 mod critical_exact;
 mod critical_f64;
+mod critical_instance;
 mod exact_dir;
 mod generate;
 mod push_bounds_f64;
@@ -19,6 +20,10 @@ mod zone_f64;
 
 pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationError, ZoneExact};
 pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
+pub use critical_instance::{
+    Bound, Construction, CriticalInstance, CriticalInstanceError, CriticalInstances,
+    CriticalOptions, exact_rest,
+};
 pub use exact_dir::{ExactDir, Lifted, sign_linear_at, sign_quadratic_at};
 pub use generate::{GenParams, SplitMix, generate_toleranced, random_instance, thin_zone};
 pub use push_bounds_f64::PushBoundsF64;
