@@ -8,6 +8,8 @@
 //! step of a certificate is a local exact test at the place its hints name.
 
 pub mod com_locus;
+pub mod com_locus_3d;
+mod com_locus_3d_solid;
 mod document;
 pub mod feeding_tolerance;
 pub mod fixture_tolerance;

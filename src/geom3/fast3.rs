@@ -77,12 +77,23 @@ impl FastPolytope {
 
     /// `(V, ⟨u, ∫ p dV⟩)` of the part with `⟨u, p⟩ ≤ x` (`below`) or `≥ x`.
     pub fn clipped(&self, u: &[f64; 3], x: f64, below: bool) -> (f64, f64) {
+        self.clipped_along(u, x, below, u)
+    }
+
+    /// `(V, ⟨e, ∫ p dV⟩)` of the part with `⟨u, p⟩ ≤ x` (`below`) or `≥ x`:
+    /// the hull triangles clipped by the plane (Sutherland–Hodgman), then
+    /// signed tetrahedra with the apex `o` on the plane, so the cap
+    /// contributes nothing. The moment is linear in the functional, so any
+    /// `e` is measured from the same clip. The one f64 clipping routine of
+    /// the crate's 3D f64 paths.
+    pub fn clipped_along(&self, u: &[f64; 3], x: f64, below: bool, e: &[f64; 3]) -> (f64, f64) {
         let n2 = dot(u, u);
         let o = [u[0] * x / n2, u[1] * x / n2, u[2] * x / n2];
         let side = |p: &[f64; 3]| {
             let t = dot(u, p) - x;
             if below { t } else { -t }
         };
+        let eo = 4.0 * dot(e, &o);
         let (mut s, mut m) = (0.0, 0.0);
         let mut poly: Vec<[f64; 3]> = Vec::with_capacity(4);
         for t in &self.triangles {
@@ -117,7 +128,7 @@ impl FastPolytope {
                 let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
                     + a[2] * (b[0] * c[1] - b[1] * c[0]);
                 s += det;
-                m += det * (4.0 * dot(u, &o) + dot(u, &a) + dot(u, &b) + dot(u, &c));
+                m += det * (eo + dot(e, &a) + dot(e, &b) + dot(e, &c));
             }
         }
         (s / 6.0, m / 24.0)

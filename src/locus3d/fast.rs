@@ -110,61 +110,13 @@ impl FastPair3 {
         {
             // Moment along each axis of the split by u: clip along u, moment
             // along e via the same tetra sums with functional e.
-            let (vi, mi) = clipped_along(&self.inner, u, x, true, e);
-            let (ve, me) = clipped_along(&self.outer, u, x, false, e);
+            let (vi, mi) = self.inner.clipped_along(u, x, true, e);
+            let (ve, me) = self.outer.clipped_along(u, x, false, e);
             c[k] = mi + me;
             vol = vi + ve;
         }
         [c[0] / vol, c[1] / vol, c[2] / vol]
     }
-}
-
-/// `(V, ⟨e, ∫ p⟩)` of the part of `p` with `⟨u, ·⟩ ≤ x` (`below`) or `≥ x`.
-fn clipped_along(p: &FastPolytope, u: &[f64; 3], x: f64, below: bool, e: &[f64; 3]) -> (f64, f64) {
-    // The moment along e is linear in the functional; clip by u, measure by e.
-    let n2 = dot(u, u);
-    let o = [u[0] * x / n2, u[1] * x / n2, u[2] * x / n2];
-    let side = |q: &[f64; 3]| {
-        let t = dot(u, q) - x;
-        if below { t } else { -t }
-    };
-    let (mut s, mut m) = (0.0, 0.0);
-    for t in &p.triangles {
-        let tri = [
-            p.vertices[t[0] as usize],
-            p.vertices[t[1] as usize],
-            p.vertices[t[2] as usize],
-        ];
-        let mut poly: Vec<[f64; 3]> = Vec::with_capacity(4);
-        for i in 0..3 {
-            let (a, b) = (tri[i], tri[(i + 1) % 3]);
-            let (sa, sb) = (side(&a), side(&b));
-            if sa <= 0.0 {
-                poly.push(a);
-            }
-            if (sa < 0.0 && sb > 0.0) || (sa > 0.0 && sb < 0.0) {
-                let r = sa / (sa - sb);
-                poly.push([
-                    a[0] + r * (b[0] - a[0]),
-                    a[1] + r * (b[1] - a[1]),
-                    a[2] + r * (b[2] - a[2]),
-                ]);
-            }
-        }
-        if poly.len() < 3 {
-            continue;
-        }
-        let sub = |q: &[f64; 3]| [q[0] - o[0], q[1] - o[1], q[2] - o[2]];
-        let a = sub(&poly[0]);
-        for w in poly[1..].windows(2) {
-            let (b, c) = (sub(&w[0]), sub(&w[1]));
-            let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]);
-            s += det;
-            m += det * (4.0 * dot(e, &o) + dot(e, &a) + dot(e, &b) + dot(e, &c));
-        }
-    }
-    (s / 6.0, m / 24.0)
 }
 
 /// The f64 locus for explicit directions.

@@ -11,6 +11,8 @@
 //!   the exact spanning test;
 //! * [`approximation`]: the certified outer polytope, the inner polytope of
 //!   witness centroids, volumes and the Hausdorff gap ([`com_locus_3d`]);
+//! * [`certificate`]: the `com-locus-3d-approximation` certificate, re-checked
+//!   by the trusted [`crate::check::com_locus_3d`] before it is returned;
 //! * [`fast`]: the f64 path.
 //!
 //! **Exactness.** No decision of the exact path reads an f64 (the orientation
@@ -18,6 +20,7 @@
 //! exclude zero).
 
 pub mod approximation;
+pub mod certificate;
 pub mod directions;
 pub mod displacement;
 mod error;
@@ -26,6 +29,7 @@ pub mod minmax;
 pub mod pair;
 
 pub use approximation::{ComLocus3, DEFAULT_BITS_3D, Facet3, com_locus_3d, com_locus_3d_with};
+pub use certificate::{LOCUS_3D_CERTIFICATE_KIND, certify_locus_3d, locus_3d_certificate};
 pub use directions::{
     STANDARD_COUNTS, check_positively_spanning3, standard_count_at_most, standard_directions,
 };
