@@ -66,3 +66,41 @@ fn com_locus_3d_rejects_flat_and_malformed_input_with_exit_2() {
     assert_eq!(code, 2);
     assert!(err.contains("inner[1][2]"), "{err}");
 }
+
+fn check(path: &std::path::Path) -> (i32, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_pushproof"))
+        .arg("check")
+        .arg(path)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr),
+    )
+}
+
+#[test]
+fn com_locus_3d_writes_a_certificate_that_check_accepts_and_rejects_when_tampered() {
+    let dir = std::env::temp_dir().join(format!("pushproof-cli3d-cert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cert = dir.join("locus3d.json");
+    let (code, out, err) = run(CUBES, &["-k", "6", "-o", cert.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("com-locus-3d-approximation"), "{out}");
+    let (code, text) = check(&cert);
+    assert_eq!(code, 0, "{text}");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&cert).unwrap()).unwrap();
+    assert_eq!(v["kind"], "com-locus-3d-approximation");
+    v["facets"][1]["bound"] = serde_json::Value::String("-100".into());
+    let bad = dir.join("tampered.json");
+    std::fs::write(&bad, v.to_string()).unwrap();
+    let (code, text) = check(&bad);
+    assert_eq!(code, 1, "{text}");
+    assert!(text.contains("direction 1"), "{text}");
+    v["facets"][1].as_object_mut().unwrap().remove("sign_f_lo");
+    std::fs::write(&bad, v.to_string()).unwrap();
+    let (code, text) = check(&bad);
+    assert_eq!(code, 2, "{text}");
+    assert!(text.contains("facets[1].sign_f_lo"), "{text}");
+}

@@ -114,10 +114,14 @@ fn changing_any_single_exact_number_is_rejected() {
     let mut paths = Vec::new();
     leaves(&c, &mut Vec::new(), &mut paths);
     assert!(paths.len() > 80, "{}", paths.len());
-    for by in [Rational::from_frac(1, 3).unwrap(), Rational::from_frac(-1, 1 << 20).unwrap()] {
+    for by in [
+        Rational::from_frac(1, 3).unwrap(),
+        Rational::from_frac(-1, 1 << 20).unwrap(),
+    ] {
         for p in &paths {
             let w = shifted(&c, p, &by);
-            let loosened = p.first() == Some(&Value::from("facet_slack")) && by.sign() == pushproof::exact::Sign::Positive;
+            let loosened = p.first() == Some(&Value::from("facet_slack"))
+                && by.sign() == pushproof::exact::Sign::Positive;
             if loosened {
                 // A larger stated slack is still a true statement.
                 assert_eq!(verdict(&w).unwrap(), Vec::<String>::new());
@@ -138,7 +142,12 @@ fn violations_name_their_direction_field_and_vertex() {
         ("hi", 4, -one.clone(), "direction 4 (facets[4].hi)"),
         ("bound", 1, -one.clone(), "direction 1 (facets[1].bound)"),
         ("bound", 3, one.clone(), "direction 3 (facets[3].bound)"),
-        ("witness_x", 5, one.clone(), "direction 5 (facets[5].witness_x)"),
+        (
+            "witness_x",
+            5,
+            one.clone(),
+            "direction 5 (facets[5].witness_x)",
+        ),
         ("lo", 0, -one.clone(), "direction 0 (facets[0].hi)"),
     ];
     for (field, j, by, want) in cases {
@@ -163,7 +172,15 @@ fn violations_name_their_direction_field_and_vertex() {
 fn dropping_any_hint_or_facet_is_rejected() {
     let c = certificate(6);
     for j in 0..6 {
-        for field in ["lo", "hi", "sign_f_lo", "sign_f_hi", "bound", "witness_x", "witness_centroid"] {
+        for field in [
+            "lo",
+            "hi",
+            "sign_f_lo",
+            "sign_f_hi",
+            "bound",
+            "witness_x",
+            "witness_centroid",
+        ] {
             let mut w = c.clone();
             w["facets"][j].as_object_mut().unwrap().remove(field);
             assert!(verdict(&w).is_none(), "facet {j}: {field} dropped");
@@ -180,7 +197,10 @@ fn dropping_any_hint_or_facet_is_rejected() {
         w["facets"].as_array_mut().unwrap().remove(j);
         w["directions"].as_array_mut().unwrap().remove(j);
         let v = verdict(&w).unwrap();
-        assert!(v.contains(&"directions".to_string()), "facet {j} dropped: {v:?}");
+        assert!(
+            v.contains(&"directions".to_string()),
+            "facet {j} dropped: {v:?}"
+        );
     }
     // Dropping an extreme vertex of either polytope changes every witness.
     for key in ["inner", "outer"] {
@@ -203,11 +223,14 @@ fn loosening_edits_are_accepted_for_the_right_reason() {
     // A non-extreme vertex added to P_E (its centroid) changes nothing.
     let mut w = c.clone();
     let pe = pair().outer().centroid().clone();
-    w["pair"]["outer"].as_array_mut().unwrap().push(serde_json::json!([
-        pe.x.to_exact_string(),
-        pe.y.to_exact_string(),
-        pe.z.to_exact_string()
-    ]));
+    w["pair"]["outer"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!([
+            pe.x.to_exact_string(),
+            pe.y.to_exact_string(),
+            pe.z.to_exact_string()
+        ]));
     assert_eq!(verdict(&w).unwrap(), Vec::<String>::new());
 }
 
@@ -230,10 +253,18 @@ fn containment_and_spanning_are_decided_by_the_checker() {
     let mut w = c.clone();
     w["directions"][2] = serde_json::json!(["0", "0", "0"]);
     let v = verdict(&w).unwrap();
-    assert!(v.contains(&"direction 2 (directions[2])".to_string()), "{v:?}");
+    assert!(
+        v.contains(&"direction 2 (directions[2])".to_string()),
+        "{v:?}"
+    );
     // A flat outer polytope.
     let mut w = c.clone();
-    w["pair"]["outer"] = serde_json::json!([["0","0","0"],["1","0","0"],["0","1","0"],["1","1","0"]]);
+    w["pair"]["outer"] = serde_json::json!([
+        ["0", "0", "0"],
+        ["1", "0", "0"],
+        ["0", "1", "0"],
+        ["1", "1", "0"]
+    ]);
     let v = verdict(&w).unwrap();
     assert_eq!(v, vec!["pair.outer".to_string()]);
 }

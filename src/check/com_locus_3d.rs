@@ -178,10 +178,7 @@ fn flat_reason(f: &Flat) -> &'static str {
 fn minmax_mass(inner: &Solid, outer: &Solid, u: &P3, x: &Rational) -> (Rational, P3) {
     let (vi, mi) = inner.clipped_mass(u, x, true);
     let (ve, me) = outer.clipped_mass(u, x, false);
-    (
-        vi + ve,
-        [&mi[0] + &me[0], &mi[1] + &me[1], &mi[2] + &me[2]],
-    )
+    (vi + ve, [&mi[0] + &me[0], &mi[1] + &me[1], &mi[2] + &me[2]])
 }
 
 /// `24·F(x) = 24 (⟨u, ∫ p⟩ − x·V)`, exact (same sign as `F`).
@@ -253,7 +250,11 @@ fn spanning_violations(dirs: &[P3]) -> Vec<DocumentViolation> {
     out
 }
 
-fn report(violations: Vec<DocumentViolation>, summary: Vec<String>, details: Value) -> DocumentReport {
+fn report(
+    violations: Vec<DocumentViolation>,
+    summary: Vec<String>,
+    details: Value,
+) -> DocumentReport {
     DocumentReport {
         kind: KIND.into(),
         violations,
@@ -286,7 +287,11 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
     let bits = v["bits"]
         .as_u64()
         .filter(|b| (1..=MAX_BITS_3D).contains(b))
-        .ok_or_else(|| malformed(format!("field `bits`: expected an integer in 1..={MAX_BITS_3D}")))?;
+        .ok_or_else(|| {
+            malformed(format!(
+                "field `bits`: expected an integer in 1..={MAX_BITS_3D}"
+            ))
+        })?;
     let slack = num(&v["facet_slack"], "facet_slack")?;
     let mut violations = Vec::new();
     let inner = hull(&inner_pts).map_err(|f| (f, "pair.inner"));
@@ -349,7 +354,9 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
         if s_lo == Sign::Negative {
             bad(
                 "lo",
-                format!("F(lo) < 0, i.e. X_c(P*[lo]) < lo: the largest displacement m_{j} is below lo"),
+                format!(
+                    "F(lo) < 0, i.e. X_c(P*[lo]) < lo: the largest displacement m_{j} is below lo"
+                ),
             );
         }
         if s_lo != f.sign_lo {
@@ -366,7 +373,9 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
         if s_hi == Sign::Positive {
             bad(
                 "hi",
-                format!("F(hi) > 0, i.e. X_c(P*[hi]) > hi: the largest displacement m_{j} is above hi"),
+                format!(
+                    "F(hi) > 0, i.e. X_c(P*[hi]) > hi: the largest displacement m_{j} is above hi"
+                ),
             );
         }
         if s_hi != f.sign_hi {
@@ -403,10 +412,7 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
                 if c != f.witness_centroid {
                     bad(
                         "witness_centroid",
-                        format!(
-                            "not the centroid of P*[x_{j}], which is {}",
-                            pstr(&c)
-                        ),
+                        format!("not the centroid of P*[x_{j}], which is {}", pstr(&c)),
                     );
                 }
                 let gap = &f.bound - &dot(&f.u, &c);

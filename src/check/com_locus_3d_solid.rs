@@ -97,7 +97,13 @@ impl Scaled {
         };
         let small = big
             .iter()
-            .map(|p| Some([small_coord(&p[0])?, small_coord(&p[1])?, small_coord(&p[2])?]))
+            .map(|p| {
+                Some([
+                    small_coord(&p[0])?,
+                    small_coord(&p[1])?,
+                    small_coord(&p[2])?,
+                ])
+            })
             .collect();
         Scaled { big, small }
     }
@@ -123,13 +129,7 @@ impl Scaled {
             };
         }
         let p = &self.big;
-        let v = |q: &[IBig; 3]| {
-            [
-                &q[0] - &p[a][0],
-                &q[1] - &p[a][1],
-                &q[2] - &p[a][2],
-            ]
-        };
+        let v = |q: &[IBig; 3]| [&q[0] - &p[a][0], &q[1] - &p[a][1], &q[2] - &p[a][2]];
         let (u, v, w) = (v(&p[b]), v(&p[c]), v(&p[d]));
         let det = &u[0] * (&v[1] * &w[2] - &v[2] * &w[1]) - &u[1] * (&v[0] * &w[2] - &v[2] * &w[0])
             + &u[2] * (&v[0] * &w[1] - &v[1] * &w[0]);

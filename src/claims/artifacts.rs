@@ -100,6 +100,7 @@ fn family_certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertifica
         Some("locus") => [
             super::locus_section3::certificates(claim, ctx),
             super::locus_section4::certificates(claim),
+            super::locus_3d::certificates(claim, ctx),
         ]
         .concat(),
         _ => Vec::new(),

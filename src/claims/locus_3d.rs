@@ -16,9 +16,11 @@ use crate::geom3::parallel_body::parallel_body_volume;
 use crate::geom3::steiner::{steiner_coefficients, steiner_volume};
 use crate::geom3::{ConvexPolytope, QPoint3};
 use crate::locus3d::{
-    Lemma1Proof3, TolerancePair3, com_locus_3d, largest_displacement3_with, standard_directions,
+    Lemma1Proof3, TolerancePair3, certify_locus_3d, com_locus_3d, largest_displacement3_with,
+    standard_directions,
 };
 
+use super::artifacts::FamilyCertificate;
 use super::locus_3d_thm5::check_thm5_3d;
 use super::registry::{Claim, ClaimContext, ClaimKind, Evidence};
 
@@ -530,4 +532,48 @@ fn check_lemma4_distance_3d(_ctx: &ClaimContext) -> Evidence {
             worst.0
         ),
     }
+}
+
+/// The `com-locus-3d-approximation` certificates of the 3D claims (each
+/// re-checked by the trusted checker before it is attached): Lemma 1 and
+/// Theorem 2 on the datum pair and the cube pair (their brackets of `m_j`
+/// are the per-direction proof hints), §3.2 and Theorem 5 on the first
+/// seeded pairs (the certified outer polytope bounds `diam COM` from above,
+/// the witness centroids from below). Lemma 3 and Lemma 4 are statements
+/// about one polytope, not about `COM`, and carry no certificate.
+pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+    let mut todo: Vec<(String, TolerancePair3, usize)> = Vec::new();
+    match claim.id {
+        "locus.lemma1.fixed-point-3d" | "locus.thm2.largest-displacement-3d" => {
+            if let Some(p) = datum_pair() {
+                todo.push(("datum pair".into(), p, 6));
+            }
+            for (name, p) in pairs(ctx.seed, 0).into_iter().take(1) {
+                todo.push((name, p, 14));
+            }
+        }
+        "locus.sec3-2.outer-approximation-3d" => {
+            for (name, p) in pairs(ctx.seed, 2).into_iter().take(2) {
+                todo.push((name.clone(), p.clone(), 6));
+                todo.push((name, p, 14));
+            }
+        }
+        "locus.thm5.diameter-bound-3d" => {
+            for (name, p) in pairs(ctx.seed, 3).into_iter().take(3) {
+                todo.push((name, p, 14));
+            }
+        }
+        _ => {}
+    }
+    todo.into_iter()
+        .filter_map(|(name, pair, k)| {
+            let l = com_locus_3d(&pair, k).ok()?;
+            let (cert, _) = certify_locus_3d(&pair, &l).ok()?;
+            Some(FamilyCertificate {
+                witness: format!("{name} (k = {k})"),
+                producer: "locus3d::com_locus_3d (exact, 64-bit enclosures), re-checked by check::com_locus_3d".into(),
+                certificate: cert,
+            })
+        })
+        .collect()
 }

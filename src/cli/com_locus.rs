@@ -95,15 +95,15 @@ pub fn run(args: &ComLocusArgs, as_json: bool) -> Result<u8, Exit> {
         && let Ok(v) = serde_json::from_str::<serde_json::Value>(&text)
         && super::com_locus_3d::is_3d(&v)
     {
-        if args.exact || args.svg.is_some() || args.o.is_some() {
+        if args.exact || args.svg.is_some() {
             return Err(Exit(
                 2,
                 anyhow::anyhow!(
-                    "{label}: a 3D pair is always computed exactly; --exact, --svg and -o are 2D-only (no 3D certificate kind yet)"
+                    "{label}: a 3D pair is always computed exactly; --exact and --svg are 2D-only (use -o for the com-locus-3d-approximation certificate)"
                 ),
             ));
         }
-        return super::com_locus_3d::run(&label, &v, args.k, as_json);
+        return super::com_locus_3d::run(&label, &v, args.k, args.o.as_deref(), as_json);
     }
     let (inner, outer) = load_pair(&args.pair)?;
     let locus = com_locus(&inner, &outer, args.k)

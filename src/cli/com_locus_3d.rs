@@ -2,19 +2,32 @@
 //! as vertex lists): the certified outer polytope, the inner polytope of
 //! witness centroids, their volumes and the Hausdorff gap.
 //!
+//! With `-o CERT` the `com-locus-3d-approximation` certificate is written
+//! (re-verified by the trusted checker first; `pushproof check CERT` verifies
+//! it again; exit 1 if the checker rejects it).
+//!
 //! `-k` picks the standard direction set (6, 14, 26 or 98 directions); other
 //! values use the largest standard set not above `k` and say so.
 
 use anyhow::Context;
 
 use pushproof::io::pair3_file::parse_pair3_value;
-use pushproof::locus3d::{STANDARD_COUNTS, com_locus_3d, standard_count_at_most};
+use std::path::Path;
 
-use crate::Exit;
+use pushproof::locus3d::{STANDARD_COUNTS, certify_locus_3d, com_locus_3d, standard_count_at_most};
 
-/// Run the 3D locus on a parsed pair file. Exit 0 on success, 2 on unusable
-/// input.
-pub fn run(label: &str, v: &serde_json::Value, k: usize, as_json: bool) -> Result<u8, Exit> {
+use crate::{Exit, write};
+
+/// Run the 3D locus on a parsed pair file (writing the certificate to `cert`
+/// when given). Exit 0 on success, 1 when the checker rejects the
+/// certificate, 2 on unusable input.
+pub fn run(
+    label: &str,
+    v: &serde_json::Value,
+    k: usize,
+    cert: Option<&Path>,
+    as_json: bool,
+) -> Result<u8, Exit> {
     let parsed = parse_pair3_value(v, label).map_err(|e| Exit(2, e.into()))?;
     for n in &parsed.notes {
         eprintln!("{n}");
@@ -31,8 +44,20 @@ pub fn run(label: &str, v: &serde_json::Value, k: usize, as_json: bool) -> Resul
     let locus = com_locus_3d(&parsed.pair, kk)
         .with_context(|| label.to_string())
         .map_err(|e| Exit(2, e))?;
+    if let Some(o) = cert {
+        let (doc, _) = certify_locus_3d(&parsed.pair, &locus)
+            .with_context(|| format!("{label}: certifying the 3D locus"))
+            .map_err(|e| Exit(1, e))?;
+        let mut text = serde_json::to_string_pretty(&doc).unwrap_or_default();
+        text.push('\n');
+        write(o, &text)?;
+    }
     if as_json {
-        out!("{}", locus.to_json());
+        let mut j = locus.to_json();
+        if let Some(o) = cert {
+            j["certificate"] = serde_json::Value::String(o.display().to_string());
+        }
+        out!("{j}");
     } else {
         out!(
             "{label}: COM(P_I, P_E) in 3D with {kk} facets: outer volume {:.6e}, inner volume {:.6e}, Hausdorff gap ≤ {:.6e}",
@@ -46,6 +71,13 @@ pub fn run(label: &str, v: &serde_json::Value, k: usize, as_json: bool) -> Resul
             locus.outer.faces().len(),
             locus.inner_points.len()
         );
+        if let Some(o) = cert {
+            out!(
+                "  certificate ({}) written to {} and accepted by the trusted checker",
+                pushproof::locus3d::LOCUS_3D_CERTIFICATE_KIND,
+                o.display()
+            );
+        }
     }
     Ok(0)
 }

@@ -7,6 +7,8 @@
 //!   planes with rational normals, validation with typed errors);
 //! * [`mass3`]: volume and centroid by signed tetrahedra, and of the part of
 //!   a polytope on one side of a plane without building it;
+//! * [`clipped_sums_int`]: the same clipped sums on integer (common
+//!   denominator) coordinates, for the minmax evaluations;
 //! * [`clip3`]: exact half-space clipping with the full face structure;
 //! * [`distance3`]: exact squared distances (point–triangle, point–polytope);
 //! * [`steiner`]: the quermassintegrals of a polytope (surface area, integral
@@ -22,6 +24,7 @@
 
 pub mod chord;
 pub mod clip3;
+pub mod clipped_sums_int;
 pub mod distance3;
 mod error;
 pub mod fast3;

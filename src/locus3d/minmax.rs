@@ -1,7 +1,8 @@
 //! The 3D minmax objects `P*[x] = P_I⁻[x] ∪ P_E⁺[x]` (paper §2) for a
 //! rational direction `u`, with the functional `t = ⟨u, p⟩` (not normalized),
 //! their volume `V(x)` and first moment `M(x) = ∫_{P*[x]} t` evaluated
-//! exactly at any rational `x` (two clipped-volume sums, `O(n)`), and as
+//! exactly at any rational `x` (two clipped-volume sums, `O(n)`, on integer
+//! coordinates: [`crate::geom3::clipped_sums_int`]), and as
 //! exact polynomials on every piece between consecutive vertex projections.
 //!
 //! **Degree bound (why 5 samples determine a piece).** On an open slab
@@ -21,7 +22,8 @@
 
 use crate::exact::{Poly, Rational};
 use crate::geom3::QPoint3;
-use crate::geom3::mass3::{clipped_volume_functional, clipped_volume_moment};
+use crate::geom3::clipped_sums_int::IntClipper;
+use crate::geom3::mass3::clipped_volume_moment;
 
 use super::error::Locus3dError;
 use super::pair::TolerancePair3;
@@ -49,8 +51,8 @@ pub struct MinmaxEval3 {
     u: QPoint3,
     inner_faces: Vec<Vec<QPoint3>>,
     outer_faces: Vec<Vec<QPoint3>>,
-    inner_t: Vec<Vec<Rational>>,
-    outer_t: Vec<Vec<Rational>>,
+    inner_clip: IntClipper,
+    outer_clip: IntClipper,
     breakpoints: Vec<Rational>,
     inner_volume: Rational,
     inner_moment: Rational,
@@ -97,15 +99,10 @@ impl MinmaxEval3 {
         breakpoints.sort_unstable();
         breakpoints.dedup();
         let (inner_faces, outer_faces) = (pi.face_polygons(), pe.face_polygons());
-        let ts = |fs: &[Vec<QPoint3>]| -> Vec<Vec<Rational>> {
-            fs.iter()
-                .map(|f| f.iter().map(|v| u.dot(v)).collect())
-                .collect()
-        };
         Ok(MinmaxEval3 {
             u: u.clone(),
-            inner_t: ts(&inner_faces),
-            outer_t: ts(&outer_faces),
+            inner_clip: IntClipper::new(&inner_faces, u),
+            outer_clip: IntClipper::new(&outer_faces, u),
             inner_faces,
             outer_faces,
             breakpoints,
@@ -160,10 +157,8 @@ impl MinmaxEval3 {
         if x >= self.x_r() {
             return (self.inner_volume.clone(), self.inner_moment.clone());
         }
-        let (vi, mi) =
-            clipped_volume_functional(&self.inner_faces, &self.inner_t, &self.u, x, true);
-        let (ve, me) =
-            clipped_volume_functional(&self.outer_faces, &self.outer_t, &self.u, x, false);
+        let (vi, mi) = self.inner_clip.clipped(x, true);
+        let (ve, me) = self.outer_clip.clipped(x, false);
         (vi + ve, mi + me)
     }
 
