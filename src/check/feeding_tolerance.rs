@@ -19,6 +19,30 @@
 //! vertices range independently, origin fixed), so the claim covers every
 //! member, whose own centre of mass is the origin.
 //!
+//! **Topological changes (§3.5).** An edge-sign condition (`edge-a e_k`,
+//! `edge-b e_k`) without a tree is *free*: members may have either sign.
+//! The checker then enumerates, with its own walk, every (stable edge `k`,
+//! bounding vertex `j`) a member may realise — `k` with both signs allowing
+//! `A_k < 0 < B_k`, `j` the first vertex clockwise from `k` with
+//! `B_{j−1} > 0` (`A_j < 0` is implied since `B − A = |d|² > 0`) — with the
+//! closed requirements on free signs defining the case, and requires the
+//! `half-open` and `half-rho` trees of every case (id `half-rho e5 v3 if
+//! b3- b2+`; the requirement-free nominal case keeps the plain id). A leaf
+//! `E` must have some requirement certified violated (strict opposite
+//! sign) on its box. A case with `j = k` and `A_k` free has no `half-open`
+//! condition: when `A_k < 0` the interior centre of mass projects beyond
+//! `w_k`, so `|l(e'_k)| = α_{r_k} ∈ (0, π/2)`. Signs implied by a fixed
+//! partner (`A_k < B_k`) are not free. The anchor's signs must not be free, and the number of
+//! possibly stable edges must not exceed the actions. A walk all the way
+//! round is impossible for a real convex polygon (its radius function has a
+//! maximum) and is not enumerated; members with a free sign exactly zero
+//! (semi-stable contact, measure zero) are covered only as limits.
+//!
+//! Split tokens: coordinate `d` is the digit `d` (`d < 10`) or the letter
+//! `a + (d − 10)`; coordinates `2i`, `2i + 1` are `s`, `t` of vertex `i` of
+//! the condition's variable list (case conditions list `j, k, k+1`, then
+//! both ends of each requirement's edge, first occurrences only).
+//!
 //! With the structure unchanged and ρ strictly inside every member's
 //! pushing-angle set, the basic action fixes the rest of `e_1` and moves
 //! every other rest to an earlier step without passing `e_1`'s step, so
@@ -67,6 +91,14 @@ struct Cond {
     j: usize,
     need: Sign,
     vars: Vec<usize>,
+    /// Closed requirements `(kind, edge, sign)` of the case.
+    excl: Vec<(Kind, usize, Sign)>,
+}
+
+fn req_id(r: &(Kind, usize, Sign)) -> String {
+    let tag = if r.0 == Kind::EdgeA { "a" } else { "b" };
+    let sg = if r.2 == Sign::Positive { "+" } else { "-" };
+    format!("{tag}{}{sg}", r.1)
 }
 
 fn distinct(v: &[usize]) -> Vec<usize> {
@@ -101,8 +133,12 @@ fn strictly_convex(w: &[QPoint]) -> bool {
     wraps == 1
 }
 
+#[allow(clippy::too_many_arguments)]
 fn enclose(
-    c: &Cond,
+    kind: Kind,
+    k: usize,
+    j: usize,
+    vars: &[usize],
     w: &[IvPoint],
     eps: Interval,
     sc: (Interval, Interval),
@@ -110,7 +146,7 @@ fn enclose(
 ) -> Interval {
     let n = w.len();
     let pos = |v: usize| -> IvPoint {
-        let slot = c.vars.iter().position(|&x| x == v).unwrap_or(0);
+        let slot = vars.iter().position(|&x| x == v).unwrap_or(0);
         let b = bx[slot];
         (
             w[v].0 + eps * Interval::new_unchecked(b[0], b[1]),
@@ -120,8 +156,7 @@ fn enclose(
     let sub = |a: IvPoint, b: IvPoint| (a.0 - b.0, a.1 - b.1);
     let cross = |a: IvPoint, b: IvPoint| a.0 * b.1 - a.1 * b.0;
     let dot = |a: IvPoint, b: IvPoint| a.0 * b.0 + a.1 * b.1;
-    let k = c.at;
-    match c.kind {
+    match kind {
         Kind::Convex => {
             let (p, m, q) = (pos((k + n - 1) % n), pos(k), pos((k + 1) % n));
             cross(sub(m, p), sub(q, m))
@@ -131,8 +166,8 @@ fn enclose(
         Kind::HalfOpen | Kind::HalfRho => {
             let d = sub(pos((k + 1) % n), pos(k));
             let nk = (d.1, -d.0);
-            let u = pos(c.j);
-            let u = if c.kind == Kind::HalfRho {
+            let u = pos(j);
+            let u = if kind == Kind::HalfRho {
                 (sc.1 * u.0 - sc.0 * u.1, sc.0 * u.0 + sc.1 * u.1)
             } else {
                 u
@@ -189,8 +224,24 @@ impl Replay<'_> {
                     ))
                 }
             }
+            b'E' => {
+                let c = self.c;
+                let sc0 = (Interval::point(0.0), Interval::point(1.0));
+                let hit = c.excl.iter().any(|r| {
+                    let v = enclose(r.0, r.1, r.1, &c.vars, self.w, self.eps, sc0, bx);
+                    v.sign() == Some(r.2.flip())
+                });
+                if hit {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "token {at}: no requirement of the case is certified violated on box {bx:?}; it cannot be excluded"
+                    ))
+                }
+            }
             b'P' => {
-                let v = enclose(self.c, self.w, self.eps, self.sc, bx);
+                let c = self.c;
+                let v = enclose(c.kind, c.at, c.j, &c.vars, self.w, self.eps, self.sc, bx);
                 if v.sign() == Some(self.c.need) {
                     Ok(())
                 } else {
@@ -200,8 +251,12 @@ impl Replay<'_> {
                     ))
                 }
             }
-            b'0'..=b'9' => {
-                let d = usize::from(t - b'0');
+            b'0'..=b'9' | b'a'..=b'z' => {
+                let d = if t.is_ascii_digit() {
+                    usize::from(t - b'0')
+                } else {
+                    usize::from(t - b'a') + 10
+                };
                 if d >= 2 * bx.len() {
                     return Err(format!("token {at}: split coordinate {d} does not exist"));
                 }
@@ -293,9 +348,6 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     let stable: Vec<usize> = (0..n)
         .filter(|&k| a[k] == Sign::Negative && b[k] == Sign::Positive)
         .collect();
-    let eq: Vec<bool> = (0..n)
-        .map(|k| b[(k + n - 1) % n] == Sign::Positive && a[k] == Sign::Negative)
-        .collect();
     if !stable.contains(&anchor) {
         bad(
             "claim.anchor_edge",
@@ -328,6 +380,7 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             }
         }
     }
+    let has_tree = |id: &str| trees.iter().any(|t| t["id"].as_str() == Some(id));
     let mut conds = Vec::new();
     for k in 0..n {
         let (p, q) = ((k + n - 1) % n, (k + 1) % n);
@@ -338,53 +391,129 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             j: k,
             need: Sign::Positive,
             vars: distinct(&[p, k, q]),
+            excl: Vec::new(),
         });
     }
+    // Sign conditions with a tree are fixed (and checked); without, free.
+    let (mut free_a, mut free_b) = (vec![false; n], vec![false; n]);
     for k in 0..n {
         let q = (k + 1) % n;
-        conds.push(Cond {
-            id: format!("edge-a e{k}"),
-            kind: Kind::EdgeA,
-            at: k,
-            j: k,
-            need: a[k],
-            vars: vec![k, q],
-        });
-        conds.push(Cond {
-            id: format!("edge-b e{k}"),
-            kind: Kind::EdgeB,
-            at: k,
-            j: k,
-            need: b[k],
-            vars: vec![k, q],
-        });
+        for (kind, tag, need) in [(Kind::EdgeA, "a", a[k]), (Kind::EdgeB, "b", b[k])] {
+            let id = format!("edge-{tag} e{k}");
+            if has_tree(&id) {
+                conds.push(Cond {
+                    id,
+                    kind,
+                    at: k,
+                    j: k,
+                    need,
+                    vars: vec![k, q],
+                    excl: Vec::new(),
+                });
+            } else if kind == Kind::EdgeA {
+                free_a[k] = true;
+            } else {
+                free_b[k] = true;
+            }
+        }
     }
-    for &k in &stable {
-        let Some(j) = (0..n).map(|s| (k + n - s) % n).find(|&j| eq[j]) else {
-            continue;
-        };
-        let vars = distinct(&[j, k, (k + 1) % n]);
-        conds.push(Cond {
-            id: format!("half-open e{k}"),
-            kind: Kind::HalfOpen,
-            at: k,
-            j,
-            need: Sign::Positive,
-            vars: vars.clone(),
-        });
-        let need = if k == anchor {
-            Sign::Positive
-        } else {
-            Sign::Negative
-        };
-        conds.push(Cond {
-            id: format!("half-rho e{k}"),
-            kind: Kind::HalfRho,
-            at: k,
-            j,
-            need,
-            vars,
-        });
+    let free_names: Vec<String> = (0..n)
+        .flat_map(|k| {
+            [(free_a[k], "a"), (free_b[k], "b")]
+                .into_iter()
+                .filter(|x| x.0)
+                .map(move |x| format!("{}{k}", x.1))
+        })
+        .collect();
+    if anchor < n && (free_a[anchor] || free_b[anchor]) {
+        bad(
+            &format!("condition edge-a/edge-b e{anchor}"),
+            "the anchor edge's signs must be proved fixed (no tree given)".into(),
+        );
+    }
+    // Signs implied by a fixed partner (B_k − A_k = |d_k|² > 0) are not free.
+    let (free_a, free_b): (Vec<bool>, Vec<bool>) = (
+        (0..n)
+            .map(|k| free_a[k] && (free_b[k] || b[k] != Sign::Negative))
+            .collect(),
+        (0..n)
+            .map(|k| free_b[k] && (free_a[k] || a[k] != Sign::Positive))
+            .collect(),
+    );
+    let maybe_stable: Vec<usize> = (0..n)
+        .filter(|&k| (free_a[k] || a[k] == Sign::Negative) && (free_b[k] || b[k] == Sign::Positive))
+        .collect();
+    if maybe_stable.len() > actions {
+        bad(
+            "claim.actions",
+            format!(
+                "{} edges may be stable with the free signs {free_names:?}, more than the {actions} actions",
+                maybe_stable.len()
+            ),
+        );
+    }
+    for &k in &maybe_stable {
+        let mut req: Vec<(Kind, usize, Sign)> = Vec::new();
+        if free_a[k] {
+            req.push((Kind::EdgeA, k, Sign::Negative));
+        }
+        if free_b[k] {
+            req.push((Kind::EdgeB, k, Sign::Positive));
+        }
+        // Walk clockwise from v_k: the first vertex v with B_{v−1} > 0 bounds l(e_k).
+        let mut found: Vec<(usize, Vec<(Kind, usize, Sign)>)> = Vec::new();
+        let mut v = k;
+        for _ in 0..n {
+            let e = (v + n - 1) % n;
+            if e == k {
+                break;
+            }
+            if free_b[e] {
+                let mut with = req.clone();
+                with.push((Kind::EdgeB, e, Sign::Positive));
+                found.push((v, with));
+                req.push((Kind::EdgeB, e, Sign::Negative));
+            } else if b[e] == Sign::Positive {
+                found.push((v, req.clone()));
+                break;
+            }
+            v = e;
+        }
+        for (j, excl) in found {
+            let mut vs = vec![j, k, (k + 1) % n];
+            for r in &excl {
+                vs.push(r.1);
+                vs.push((r.1 + 1) % n);
+            }
+            let vars = distinct(&vs);
+            let suffix = if excl.is_empty() {
+                String::new()
+            } else {
+                let r: Vec<String> = excl.iter().map(req_id).collect();
+                format!(" v{j} if {}", r.join(" "))
+            };
+            for (kind, name) in [(Kind::HalfOpen, "half-open"), (Kind::HalfRho, "half-rho")] {
+                // Case 1 with A_k free: |l| = α_r ∈ (0, π/2) whenever A_k < 0
+                // (the interior centre of mass projects beyond w_k).
+                if kind == Kind::HalfOpen && j == k && free_a[k] {
+                    continue;
+                }
+                let need = if kind == Kind::HalfRho && k != anchor {
+                    Sign::Negative
+                } else {
+                    Sign::Positive
+                };
+                conds.push(Cond {
+                    id: format!("{name} e{k}{suffix}"),
+                    kind,
+                    at: k,
+                    j,
+                    need,
+                    vars: vars.clone(),
+                    excl: excl.clone(),
+                });
+            }
+        }
     }
     let wenc: Vec<IvPoint> = w
         .iter()
@@ -447,6 +576,7 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         "stable_edges": stable,
         "conditions": conds.len(),
         "tree_tokens": tokens_total,
+        "free_signs": free_names,
     });
     let mut rep = report(viol, details);
     if rep.is_valid() {
@@ -454,6 +584,11 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             "every member of Δ(P, ε = {} ≈ {:.6e}) is fed onto edge {anchor} by the {actions}-action left plan with ρ = {} ≈ {:.9} rad ({} conditions, {} tree tokens)",
             eps.to_exact_string(), eps.to_f64(), rho.to_exact_string(), rho.to_f64(), conds.len(), tokens_total
         ));
+        if !free_names.is_empty() {
+            rep.summary.push(format!(
+                "topological changes allowed (free edge signs {free_names:?}): every case proved; members with a free sign exactly zero (semi-stable, measure zero) are covered as limits"
+            ));
+        }
     }
     Ok(rep)
 }

@@ -48,6 +48,7 @@ pub mod registry;
 pub mod tolerance_feed;
 mod tolerance_feed_checks;
 mod tolerance_fixture;
+mod tolerance_fixture_equations;
 
 use thiserror::Error;
 

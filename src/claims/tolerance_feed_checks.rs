@@ -13,12 +13,13 @@ use crate::mech::{Action, TransferFunction};
 use crate::tolerance::feeding_class::SplitMix;
 use crate::tolerance::feeding_fig10::{fig10_analysis, fig10_instance};
 use crate::tolerance::feeding_lemmas::{
-    LemmaCase, certified_half, eq23_argmax, eq23_term_enclosure, exact_offset_point,
-    lemma3_printed_min_lower, paper_style_eps, printed_bounds, true_range,
+    Lemma3Side, LemmaCase, certified_half, eq23_argmax, eq23_term_enclosure, exact_offset_point,
+    lemma3_printed_bound, paper_style_eps, printed_bounds, true_range,
 };
 use crate::tolerance::feeding_push::{Verdict, dyadic_near, edge_normal, judge};
 use crate::tolerance::feeding_radius::{CondKind, Condition, prove_condition};
 use crate::tolerance::feeding_table::{Prepared, TABLE1_EDGES, prepare, run_levels, table1_part};
+use crate::tolerance::feeding_topology::paper_topological_eps;
 use crate::tolerance::feeding_witness::perfect_part_check_fails;
 
 use super::registry::{ClaimContext, Evidence};
@@ -226,7 +227,7 @@ pub(crate) fn check_common_push_angle(_ctx: &ClaimContext) -> Evidence {
     }
     Evidence::ConfirmedCertified {
         detail: format!(
-            "For every Table 1 part, a feeding-tolerance certificate (conditions: convexity, no topological change, ρ inside every member's Ψ', each proved by branch and bound with interval arithmetic over the vertex disks) shows that the nominal plan feeds every member of Δ(P, ε_lo): {}. Certificates in proofs/ are re-checked by `pushproof check`; {checked} sampled verified members were judged oriented.",
+            "For every Table 1 part, a feeding-tolerance certificate (conditions: convexity, every edge sign that cannot flip, and for every topological case members may realise (§3.5: free signs, each (stable edge, bounding vertex) pair with its sign requirements) ρ inside that member's Ψ', each proved by branch and bound with interval arithmetic over the vertex disks, boxes outside a case excluded) shows that the nominal plan feeds every member of Δ(P, ε_lo): {}. Certificates in proofs/ are re-checked by `pushproof check`; {checked} sampled verified members were judged oriented.",
             lines.join(", ")
         ),
     }
@@ -279,6 +280,7 @@ fn prove_threshold(p: &Prepared, k: usize, eps: &Rational, tau: f64, need: Sign)
         j,
         need: Sign::Positive,
         vars: vars.clone(),
+        excl: Vec::new(),
     };
     let c = Condition {
         kind: CondKind::HalfRho,
@@ -286,6 +288,7 @@ fn prove_threshold(p: &Prepared, k: usize, eps: &Rational, tau: f64, need: Sign)
         j,
         need,
         vars,
+        excl: Vec::new(),
     };
     let rho = dyadic_near(tau);
     prove_condition(&open, &p.class.nominal, eps, &rho, 200_000).is_some()
@@ -397,7 +400,7 @@ pub(crate) fn check_lemma3(_ctx: &ClaimContext) -> Evidence {
             };
             let (Some(h), Some(lower)) = (
                 certified_half(&vj, &vk, &vk1, 128),
-                lemma3_printed_min_lower(w, j, k, &eps, 128),
+                lemma3_printed_bound(w, j, k, &eps, 128, Lemma3Side::MinLower),
             ) else {
                 continue;
             };
@@ -419,50 +422,89 @@ pub(crate) fn check_lemma3(_ctx: &ClaimContext) -> Evidence {
     not_checkable("no case-2 edge gave a certified separation")
 }
 
-/// §3.5: the largest ε — the certified bracket against the paper-style value.
+/// §3.5: the largest ε with the topological step — the paper's algorithm
+/// as printed (f64) against the certified bracket `[ε_lo, ε_hi]`.
 pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
     let Ok(rows) = prepared() else {
         return not_checkable("parts not prepared");
     };
     let mut lines = Vec::new();
     let mut refuting = None;
+    let mut valid = 0;
     for p in rows {
-        let paper = paper_style_eps(&p.class.nominal, &p.structure, p.plan.anchor).map(|x| x.0);
+        let eps0 = paper_style_eps(&p.class.nominal, &p.structure, p.plan.anchor).map(|x| x.0);
+        let topo = eps0.map(|e0| {
+            paper_topological_eps(
+                &p.class.nominal,
+                &p.structure,
+                p.plan.anchor,
+                p.plan.actions,
+                e0,
+            )
+        });
         let hi = p.hi.as_ref();
+        let paper = topo.as_ref().map(|t| t.0);
+        let cut = topo
+            .as_ref()
+            .and_then(|t| t.1.iter().find(|c| c.violates))
+            .map(|c| {
+                format!(
+                    " (cut at the flip of {}{} )",
+                    if c.kind == CondKind::EdgeA {
+                        "α_r e"
+                    } else {
+                        "α_l e"
+                    },
+                    c.edge
+                )
+            })
+            .unwrap_or_default();
         lines.push(format!(
-            "{}: [ε_lo, ε_hi] = [{:.6}, {}], paper-style (Eqs. 2–4, before topology) {}",
+            "{}: certified [ε_lo, ε_hi] = [{:.6}, {}] (ε_lo with every sign fixed {:.6}; free signs at ε_lo {:?}); paper: Eqs. 2–4 {} → with the topological step {}{cut}",
             p.class.name,
             p.proof.eps_lo.to_f64(),
             hi.map(|h| format!("{:.6} ({})", h.eps_hi.to_f64(), h.condition))
                 .unwrap_or_else(|| "none found".into()),
-            paper
-                .map(|x| format!("{x:.6}"))
-                .unwrap_or_else(|| "undefined".into())
+            p.eps_lo_fixed.to_f64(),
+            p.proof.free_signs,
+            eps0.map(|x| format!("{x:.6}")).unwrap_or_else(|| "undefined".into()),
+            paper.map(|x| format!("{x:.6}")).unwrap_or_else(|| "undefined".into()),
         ));
-        if let (Some(pe), Some(h)) = (paper, hi)
-            && refuting.is_none()
-            && h.condition.starts_with("half-rho")
-            && h.eps_hi.to_f64() < pe
-            && perfect_part_check_fails(&h.drawn, &p.plan) == Ok(true)
-        {
-            refuting = Some((p, h.clone(), pe));
+        if let Some(pe) = paper {
+            if pe <= p.proof.eps_lo.to_f64() {
+                valid += 1;
+            }
+            if let Some(h) = hi
+                && refuting.is_none()
+                && h.eps_hi.to_f64() < pe
+                && perfect_part_check_fails(&h.drawn, &p.plan) == Ok(true)
+            {
+                refuting = Some((p, h.clone(), pe));
+            }
         }
     }
     match refuting {
         Some((p, h, pe)) => Evidence::Refuted {
             detail: format!(
-                "The ε computed from Eqs. 2–4 is not a valid radius: on {} it is {pe:.6}, but an exact member of Δ(P, ε_hi = {} ≈ {:.6}) (own centre-of-mass frame, membership verified exactly, no topological change: the violated condition is {}) is not fed by the plan, verified by the perfect-part checker. All parts: {}.",
+                "The ε the paper's §3.5 algorithm computes (Eqs. 2–4, then the topological step: visit the sign flips of α_r/α_l in increasing critical radius, evaluate the flipped structure with Eqs. 2–4, cut ε at the first violating flip) is not a valid radius: on {} it is {pe:.6}, but an exact member of Δ(P, ε_hi = {} ≈ {:.6}) (own centre-of-mass frame, membership verified exactly; search condition {}) is not fed by the plan, verified by the perfect-part checker. pushproof's certified handling (each sign that may flip is left free and every resulting topological case is proved by branch and bound with exclusion leaves) gives the brackets below. All parts: {}.",
                 p.class.name,
                 h.eps_hi.to_exact_string(),
                 h.eps_hi.to_f64(),
                 h.condition,
                 lines.join("; ")
             ),
-            instance: json!({"part": part_to_json(&p.part), "angles": p.plan.angles(), "member_drawn": pts(&h.drawn), "eps_hi": h.eps_hi.to_exact_string(), "paper_style_eps": pe}),
+            instance: json!({"part": part_to_json(&p.part), "angles": p.plan.angles(), "member_drawn": pts(&h.drawn), "member_com_frame": pts(&h.vertices), "eps_hi": h.eps_hi.to_exact_string(), "paper_eps_with_topology": pe, "certified_eps_lo": p.proof.eps_lo.to_exact_string()}),
+        },
+        None if valid == rows.len() => Evidence::ConfirmedCertified {
+            detail: format!(
+                "On all nine Table 1 parts the paper's §3.5 ε (Eqs. 2–4 with the topological step) is at most the certified ε_lo, so it is a valid radius; certified brackets: {}.",
+                lines.join("; ")
+            ),
         },
         None => Evidence::NotCheckable {
             reason: format!(
-                "The paper's topological step ('decrease ε to exclude the first topological class which violates the tolerance condition') is not specified precisely enough to implement; pushproof excludes every topological change instead, proves ε_lo and exhibits ε_hi. No part had a failing member without topological change below its paper-style ε. {}.",
+                "No part had a failing member below the paper's §3.5 ε, and on {} of 9 parts it lies above the certified ε_lo, inside [ε_lo, ε_hi], where neither validity nor failure is proved. {}.",
+                rows.len() - valid,
                 lines.join("; ")
             ),
         },

@@ -17,15 +17,26 @@
 //! it so that its own centroid is the origin; only the rotation `ω` is free
 //! (§3.1: "position and orient P' such that c' is aligned with c").
 //!
-//! **Membership test (§3.1).** For each vertex the set `Ω'_i` of rotations
-//! moving `u_i = v'_i − c'` into the disk about `v_i` is an arc:
-//! `|R(ω)u_i − v_i|² ≤ ε²` ⇔ `cos ω (u_i·v_i) + sin ω (u_i×v_i) ≥ K_i` with
-//! `K_i = (|u_i|² + |v_i|² − ε²)/2`, a closed half-plane in the plane of
-//! `w = (cos ω, sin ω)`. `P' ∈ Δ(P, ε)` iff the **intersection** `∩ Ω'_i` is
-//! nonempty, i.e. iff the unit circle meets the convex polygon
-//! `H = [−1, 1]² ∩ ⋂ {half-planes}`: `min_H |w|² ≤ 1 ≤ max_H |w|²` (both
-//! exact rationals: the minimum is a projection onto an edge, the maximum is
-//! at a vertex). The paper prints "if `∪_i Ω'_i ≠ ∅`"; that is wrong (claim
+//! **Membership test (§3.1), O(n).** For each vertex the set `Ω'_i` of
+//! rotations moving `u_i = v'_i − c'` into the disk about `v_i` is an arc:
+//! `|R(ω)u_i − v_i|² ≤ ε²` ⇔ `a_i·w ≥ K_i` with `w = (cos ω, sin ω)`,
+//! `a_i = (u_i·v_i, u_i×v_i)`, `K_i = (|u_i|² + |v_i|² − ε²)/2`: the arc of
+//! the unit circle centred on the direction of `a_i` with half-width
+//! `acos(K_i/|a_i|)` (empty if `K_i > |a_i|`, the full circle if
+//! `K_i ≤ −|a_i|`). `P' ∈ Δ(P, ε)` iff the **intersection** `∩ Ω'_i` is
+//! nonempty. When every arc is shorter than a half circle (`K_i > 0`,
+//! which holds whenever `ε < |v_i|` for every nominal vertex — the regime
+//! of the paper), two such arcs meet in one arc, so one pass keeps the
+//! running intersection as a single arc, named by the two arcs whose
+//! endpoints bound it: O(n) exact steps, each deciding whether an arc
+//! endpoint `(K a ± √(|a|² − K²) a⊥)/|a|²` lies in another arc by the sign
+//! of `X + Y√D` with rationals `X, Y, D` ([`FeedingClass::membership`]).
+//! When some arc is a half circle or longer (a disk reaching the centre of
+//! mass), intersections may split, and the test falls back to clipping the
+//! square `[−1, 1]²` by the half-planes and asking whether the unit circle
+//! meets the result (O(n²) worst case; [`FeedingClass::membership_by_clipping`],
+//! also the reference the O(n) pass is tested against). The paper prints
+//! "if `∪_i Ω'_i ≠ ∅`"; that is wrong (claim
 //! `tol.feed.sec3-1.membership-test`), the union is nonempty as soon as one
 //! vertex fits.
 //!
@@ -171,6 +182,101 @@ fn circle_meets(poly: &[QPoint]) -> bool {
     (0..n).any(|i| dist2_segment(&poly[i], &poly[(i + 1) % n]) <= one)
 }
 
+/// One rotation arc `{w on the unit circle : a·w ≥ k}`.
+#[derive(Clone, Debug)]
+struct Arc {
+    a: QPoint,
+    k: Rational,
+    /// `|a|²`.
+    n2: Rational,
+    /// `|a|² − k²`.
+    d: Rational,
+}
+
+impl Arc {
+    fn new(a: QPoint, k: Rational) -> Arc {
+        let n2 = a.norm2();
+        let d = &n2 - &k.square();
+        Arc { a, k, n2, d }
+    }
+
+    /// Shorter than a half circle (and not empty, given `d ≥ 0`).
+    fn short(&self) -> bool {
+        self.k.sign() == crate::exact::Sign::Positive
+    }
+}
+
+/// `X + Y·√D ≥ 0` exactly (`D ≥ 0`).
+fn surd_nonneg(x: &Rational, y: &Rational, d: &Rational) -> bool {
+    use crate::exact::Sign::{Negative, Positive};
+    let (sx, sy) = (
+        x.sign(),
+        if d.is_zero() {
+            crate::exact::Sign::Zero
+        } else {
+            y.sign()
+        },
+    );
+    match (sx, sy) {
+        (Negative, Negative) | (Negative, crate::exact::Sign::Zero) => false,
+        (_, crate::exact::Sign::Zero) | (Positive | crate::exact::Sign::Zero, Positive) => true,
+        (Positive | crate::exact::Sign::Zero, Negative) => x.square() >= &y.square() * d,
+        (Negative, Positive) => &y.square() * d >= x.square(),
+    }
+}
+
+/// Does endpoint `s` (−1 start, +1 end, counter-clockwise) of arc `p` lie
+/// in arc `q`? The endpoint is `(k_p a_p + s√D_p a_p⊥)/|a_p|²`, so
+/// `a_q·w ≥ k_q` ⇔ `k_p (a_p·a_q) − k_q|a_p|² + s (a_p × a_q) √D_p ≥ 0`.
+fn endpoint_in(p: &Arc, s: i64, q: &Arc) -> bool {
+    let x = &(&p.k * &p.a.dot(&q.a)) - &(&q.k * &p.n2);
+    let y = &p.a.cross(&q.a) * &Rational::from_int(s);
+    surd_nonneg(&x, &y, &p.d)
+}
+
+/// The O(n) pass of the module docs: `Some(nonempty)` when every arc that
+/// is not the full circle is short, `None` otherwise (fall back). Arcs are
+/// assumed nonempty.
+fn arcs_meet(arcs: &[Arc]) -> Option<bool> {
+    let full = |c: &Arc| c.k.sign() != crate::exact::Sign::Positive && c.k.square() >= c.n2;
+    if arcs.iter().any(|c| !full(c) && !c.short()) {
+        return None;
+    }
+    let mut short = arcs.iter().filter(|c| c.short());
+    let Some(first) = short.next() else {
+        return Some(true);
+    };
+    // The running intersection: from the start of `lo` to the end of `hi`.
+    let (mut lo, mut lo_s, mut hi, mut hi_s) = (first, -1, first, 1);
+    for c in short {
+        let start = if endpoint_in(lo, lo_s, c) {
+            (lo, lo_s)
+        } else if in_running(c, -1, lo, hi) {
+            (c, -1)
+        } else {
+            return Some(false);
+        };
+        let end = if endpoint_in(hi, hi_s, c) {
+            (hi, hi_s)
+        } else if in_running(c, 1, lo, hi) {
+            (c, 1)
+        } else {
+            return Some(false);
+        };
+        (lo, lo_s, hi, hi_s) = (start.0, start.1, end.0, end.1);
+    }
+    Some(true)
+}
+
+/// Is endpoint `s` of arc `c` inside the running intersection (from the
+/// start of `lo` to the end of `hi`)? The running intersection is the
+/// intersection of the arcs seen so far, and every point of it lies in the
+/// arcs `lo` and `hi`; conversely a point of `lo ∩ hi` lies in it, since
+/// `lo ∩ hi` (two short arcs) is the single arc between those endpoints.
+fn in_running(c: &Arc, s: i64, lo: &Arc, hi: &Arc) -> bool {
+    endpoint_in(c, s, lo) && endpoint_in(c, s, hi)
+}
+
 impl FeedingClass {
     /// The class of a convex part: its hull vertices minus its centre of mass
     /// (the override, when the part file gives one).
@@ -221,13 +327,32 @@ impl FeedingClass {
         self.nominal.is_empty()
     }
 
-    /// The exact membership test of §3.1 (with the intersection of the
-    /// arcs). `candidate` may be given in any frame: it is moved into its
-    /// own centre-of-mass frame first.
+    /// The exact O(n) membership test of §3.1 (with the intersection of
+    /// the arcs; see the module docs). `candidate` may be given in any
+    /// frame: it is moved into its own centre-of-mass frame first.
     pub fn membership(
         &self,
         eps: &Rational,
         candidate: &[QPoint],
+    ) -> Result<Membership, FeedingError> {
+        self.membership_with(eps, candidate, false)
+    }
+
+    /// The same test by clipping the square `[−1, 1]²` with every
+    /// half-plane (O(n²) worst case): the reference implementation.
+    pub fn membership_by_clipping(
+        &self,
+        eps: &Rational,
+        candidate: &[QPoint],
+    ) -> Result<Membership, FeedingError> {
+        self.membership_with(eps, candidate, true)
+    }
+
+    fn membership_with(
+        &self,
+        eps: &Rational,
+        candidate: &[QPoint],
+        clipping: bool,
     ) -> Result<Membership, FeedingError> {
         let n = self.nominal.len();
         if candidate.len() != n {
@@ -265,6 +390,7 @@ impl FeedingClass {
             QPoint::from_ints(-1, 1),
         ];
         let mut empty_arcs = Vec::new();
+        let mut arcs = Vec::with_capacity(n);
         #[allow(clippy::needless_range_loop)] // i indexes u and the nominal together
         for i in 0..n {
             let (ui, vi) = (&u[i], &self.nominal[i]);
@@ -274,11 +400,21 @@ impl FeedingClass {
             if !fits_alone {
                 empty_arcs.push(i);
             }
-            if !identity_fits && !h.is_empty() {
-                h = clip(&h, &a, &k);
-            }
+            arcs.push(Arc::new(a, k));
         }
-        let member = identity_fits || (empty_arcs.is_empty() && circle_meets(&h));
+        let member = identity_fits
+            || (empty_arcs.is_empty()
+                && match (clipping, arcs_meet(&arcs)) {
+                    (false, Some(m)) => m,
+                    _ => {
+                        for arc in &arcs {
+                            if !h.is_empty() {
+                                h = clip(&h, &arc.a, &arc.k);
+                            }
+                        }
+                        circle_meets(&h)
+                    }
+                });
         Ok(Membership {
             member,
             shape_ok,

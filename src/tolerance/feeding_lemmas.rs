@@ -218,32 +218,29 @@ pub fn certified_half(u: &QPoint, a: &QPoint, b: &QPoint, bits: u32) -> Option<R
     Some(angle_of_dir(&nk.dir()?.div(&u.dir()?), bits))
 }
 
-/// A certified lower bound of Lemma 3's printed minimum
-/// `|l(e_k)| − atan(ε/|cv_j|) − atan(2ε/|e_k|)` (exact nominal, rational ε).
-pub fn lemma3_printed_min_lower(
-    w: &[QPoint],
-    j: usize,
-    k: usize,
-    eps: &Rational,
-    bits: u32,
-) -> Option<Rational> {
-    let n = w.len();
-    let l = certified_half(&w[j], &w[k], &w[(k + 1) % n], bits)?;
-    let cv = sqrt(&w[j].norm2(), bits)?;
-    let e = sqrt(&(&w[(k + 1) % n] - &w[k]).norm2(), bits)?;
-    // atan is increasing: atan(ε/|cv|) ≤ atan(ε/cv_lo).
-    let t1 = atan(&(eps / &cv.lo), bits);
-    let t2 = atan(&(&(eps * &Rational::from_int(2)) / &e.lo), bits);
-    Some(&(&l.lo - &t1.hi) - &t2.hi)
+/// Which side of Lemma 3's printed pair (Eq. 4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lemma3Side {
+    /// A certified lower bound of the printed minimum
+    /// `|l(e_k)| − atan(ε/|cv_j|) − atan(2ε/|e_k|)`.
+    MinLower,
+    /// A certified upper bound of the printed maximum
+    /// `|l(e_k)| + atan(ε/|cv_j|) + atan(2ε/|e_k|)`.
+    MaxUpper,
 }
 
-/// A certified upper bound of Lemma 3's printed maximum.
-pub fn lemma3_printed_max_upper(
+/// A certified bound of one side of Lemma 3's printed pair (exact
+/// nominal, rational ε): the printed deviation `atan(ε/|cv_j|) +
+/// atan(2ε/|e_k|)` is bounded above (atan is increasing, so the lower
+/// enclosures of the lengths give it), then subtracted from the lower end
+/// of `|l(e_k)|` or added to its upper end.
+pub fn lemma3_printed_bound(
     w: &[QPoint],
     j: usize,
     k: usize,
     eps: &Rational,
     bits: u32,
+    side: Lemma3Side,
 ) -> Option<Rational> {
     let n = w.len();
     let l = certified_half(&w[j], &w[k], &w[(k + 1) % n], bits)?;
@@ -251,7 +248,11 @@ pub fn lemma3_printed_max_upper(
     let e = sqrt(&(&w[(k + 1) % n] - &w[k]).norm2(), bits)?;
     let t1 = atan(&(eps / &cv.lo), bits);
     let t2 = atan(&(&(eps * &Rational::from_int(2)) / &e.lo), bits);
-    Some(&(&l.hi + &t1.hi) + &t2.hi)
+    let dev = &t1.hi + &t2.hi;
+    Some(match side {
+        Lemma3Side::MinLower => &l.lo - &dev,
+        Lemma3Side::MaxUpper => &l.hi + &dev,
+    })
 }
 
 /// Round unit-disk offsets to an exact point inside the closed disk of radius

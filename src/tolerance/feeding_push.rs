@@ -84,6 +84,18 @@ impl PushStructure {
             a.push(sa);
             b.push(sb);
         }
+        PushStructure::from_signs(a, b).ok_or(FeedingError::Degenerate {
+            edge: 0,
+            next: 1 % n,
+        })
+    }
+
+    /// The structure of given nonzero signs (`None` if a sign is zero).
+    pub fn from_signs(a: Vec<Sign>, b: Vec<Sign>) -> Option<PushStructure> {
+        let n = a.len();
+        if b.len() != n || a.contains(&Sign::Zero) || b.contains(&Sign::Zero) {
+            return None;
+        }
         let stable: Vec<bool> = (0..n)
             .map(|k| a[k] == Sign::Negative && b[k] == Sign::Positive)
             .collect();
@@ -98,7 +110,7 @@ impl PushStructure {
                 (0..n).map(|s| (k + n - s) % n).find(|&j| equilibrium[j])
             })
             .collect();
-        Ok(PushStructure {
+        Some(PushStructure {
             a,
             b,
             stable,

@@ -23,14 +23,28 @@
 //! earlier step without passing `e_1`'s step, so `m` actions (the plan has
 //! `m + 1`) leave only `e_1`.
 //!
+//! **Topological changes (§3.5).** With [`RadiusOptions::topology`] (the
+//! default), an edge sign whose proof fails at ε is not fatal: it becomes
+//! *free*, and every (stable edge, bounding vertex) pair a member may then
+//! realise is a case (`feeding_topology::cases`) whose `half-open` and
+//! `half-rho` conditions are proved on the configurations satisfying the
+//! case's requirements — a box may also be closed by *exclusion* (`E`: some
+//! requirement certified violated on it). The anchor's two signs must stay
+//! fixed and the possibly stable edges may not outnumber the actions. A
+//! case condition's id lists its bounding vertex and requirements,
+//! `half-rho e5 v3 if b3- b2+`; the nominal case with no requirement keeps
+//! the plain id.
+//!
 //! Each condition is proved by branch and bound over the boxes of its
 //! vertex disks, in offset coordinates `p = w + ε·(s, t)`, `(s, t) ∈ [−1, 1]²`:
 //! a box missing the unit disk is pruned (exact), otherwise the condition's
 //! polynomial is enclosed with outward-rounded intervals (`exact::Interval`,
 //! `cos ρ`, `sin ρ` from `enclosure::sin_cos_interval`); if the sign is not
 //! decided, the widest coordinate is halved. The subdivision tree is written
-//! in preorder (`P` proved, `X` pruned, a digit = split that coordinate) and
-//! re-verified by `check::feeding_tolerance`.
+//! in preorder (`P` proved, `X` pruned, `E` excluded, a split of coordinate
+//! `d` written as the digit `d` for `d < 10` and the letter `a + (d − 10)`
+//! above; coordinates `2i`, `2i + 1` are `s`, `t` of the `i`-th listed
+//! vertex) and re-verified by `check::feeding_tolerance`.
 
 use rayon::prelude::*;
 use serde_json::{Value, json};
@@ -42,6 +56,7 @@ use crate::geom::QPoint;
 use super::feeding_class::FeedingClass;
 use super::feeding_error::FeedingError;
 use super::feeding_push::{LeftPlan, PushStructure};
+use super::feeding_topology::{FreeSigns, Requirement, cases, possibly_stable};
 
 /// What a condition says.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,11 +86,22 @@ pub struct Condition {
     pub need: Sign,
     /// The vertices it involves (distinct, in the order the boxes are listed).
     pub vars: Vec<usize>,
+    /// Requirements of its topological case (empty: every member).
+    pub excl: Vec<Requirement>,
 }
 
 impl Condition {
     /// Stable identifier (`"convex v3"`, `"half-rho e2"`, …).
     pub fn id(&self) -> String {
+        let base = self.base_id();
+        if self.excl.is_empty() {
+            return base;
+        }
+        let reqs: Vec<String> = self.excl.iter().map(Requirement::id).collect();
+        format!("{base} v{} if {}", self.j, reqs.join(" "))
+    }
+
+    fn base_id(&self) -> String {
         match self.kind {
             CondKind::Convex => format!("convex v{}", self.at),
             CondKind::EdgeA => format!("edge-a e{}", self.at),
@@ -96,8 +122,46 @@ fn distinct(v: &[usize]) -> Vec<usize> {
     out
 }
 
-/// Every condition of the proof for `plan` on the class.
+/// Every condition of the proof for `plan` on the class, with no
+/// topological change allowed (every edge sign fixed).
 pub fn conditions(s: &PushStructure, plan: &LeftPlan) -> Vec<Condition> {
+    let n = s.a.len();
+    proof_conditions(s, plan, &FreeSigns::none(n)).unwrap_or_default()
+}
+
+/// The sign conditions `edge-a e_k`, `edge-b e_k` of every edge.
+pub fn sign_conditions(s: &PushStructure) -> Vec<Condition> {
+    let n = s.a.len();
+    let mut out = Vec::new();
+    for k in 0..n {
+        let q = (k + 1) % n;
+        for (kind, need) in [(CondKind::EdgeA, s.a[k]), (CondKind::EdgeB, s.b[k])] {
+            out.push(Condition {
+                kind,
+                at: k,
+                j: k,
+                need,
+                vars: vec![k, q],
+                excl: Vec::new(),
+            });
+        }
+    }
+    out
+}
+
+/// Most vertices one condition may involve (36 split coordinates).
+pub const MAX_VARS: usize = 18;
+
+/// Every condition of the proof when the signs in `free` may change
+/// (§3.5): convexity, the fixed signs, and the `half-open`/`half-rho` pair
+/// of every case. Errors when the anchor's own sign is free, when more
+/// edges may be stable than the plan has actions, or when a case involves
+/// more than [`MAX_VARS`] vertices.
+pub fn proof_conditions(
+    s: &PushStructure,
+    plan: &LeftPlan,
+    free: &FreeSigns,
+) -> Result<Vec<Condition>, String> {
     let n = s.a.len();
     let mut out = Vec::new();
     for k in 0..n {
@@ -108,48 +172,67 @@ pub fn conditions(s: &PushStructure, plan: &LeftPlan) -> Vec<Condition> {
             j: k,
             need: Sign::Positive,
             vars: distinct(&[p, k, q]),
+            excl: Vec::new(),
         });
     }
-    for k in 0..n {
-        let q = (k + 1) % n;
-        out.push(Condition {
-            kind: CondKind::EdgeA,
-            at: k,
-            j: k,
-            need: s.a[k],
-            vars: vec![k, q],
-        });
-        out.push(Condition {
-            kind: CondKind::EdgeB,
-            at: k,
-            j: k,
-            need: s.b[k],
-            vars: vec![k, q],
-        });
+    for c in sign_conditions(s) {
+        let is_free = if c.kind == CondKind::EdgeA {
+            free.a[c.at]
+        } else {
+            free.b[c.at]
+        };
+        if !is_free {
+            out.push(c);
+        }
     }
-    for k in s.stable_edges() {
-        let Some(j) = s.left_vertex[k] else { continue };
-        let vars = distinct(&[j, k, (k + 1) % n]);
-        out.push(Condition {
-            kind: CondKind::HalfOpen,
-            at: k,
-            j,
-            need: Sign::Positive,
-            vars: vars.clone(),
-        });
-        out.push(Condition {
-            kind: CondKind::HalfRho,
-            at: k,
-            j,
-            need: if k == plan.anchor {
-                Sign::Positive
-            } else {
-                Sign::Negative
-            },
-            vars,
-        });
+    if free.a[plan.anchor] || free.b[plan.anchor] {
+        return Err(format!(
+            "the anchor edge e{} may become unstable",
+            plan.anchor
+        ));
     }
-    out
+    let ps = possibly_stable(s, free);
+    if ps.len() > plan.actions {
+        return Err(format!(
+            "{} edges may be stable but the plan has {} actions",
+            ps.len(),
+            plan.actions
+        ));
+    }
+    for case in cases(s, free) {
+        let (k, j) = (case.edge, case.j);
+        let mut v = vec![j, k, (k + 1) % n];
+        for r in &case.requires {
+            v.push(r.edge);
+            v.push((r.edge + 1) % n);
+        }
+        let vars = distinct(&v);
+        if vars.len() > MAX_VARS {
+            return Err(format!(
+                "the case of edge e{k} bounded by v{j} involves {} vertices",
+                vars.len()
+            ));
+        }
+        let eff = free.effective(s);
+        for kind in [CondKind::HalfOpen, CondKind::HalfRho] {
+            if kind == CondKind::HalfOpen && j == k && eff.a[k] {
+                continue; // |l| = α_r ∈ (0, π/2) when A_k < 0 (feeding_topology)
+            }
+            let need = match kind {
+                CondKind::HalfRho if k != plan.anchor => Sign::Negative,
+                _ => Sign::Positive,
+            };
+            out.push(Condition {
+                kind,
+                at: k,
+                j,
+                need,
+                vars: vars.clone(),
+                excl: case.requires.clone(),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// A box in offset coordinates: per variable `[s_lo, s_hi, t_lo, t_hi]`
@@ -170,17 +253,40 @@ pub fn enclose(
     sc: (Interval, Interval),
     bx: &OffsetBox,
 ) -> Interval {
+    enclose_expr(c.kind, c.at, c.j, &c.vars, w, eps, sc, bx)
+}
+
+/// `true` iff some requirement of the condition's case is certified
+/// violated (strictly the other sign) on the box.
+pub fn excluded(c: &Condition, w: &[IvPoint], eps: Interval, bx: &OffsetBox) -> bool {
+    let sc = (Interval::point(0.0), Interval::point(1.0));
+    c.excl.iter().any(|r| {
+        let v = enclose_expr(r.kind, r.edge, r.edge, &c.vars, w, eps, sc, bx);
+        v.sign() == Some(r.need.flip())
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+fn enclose_expr(
+    kind: CondKind,
+    k: usize,
+    j: usize,
+    vars: &[usize],
+    w: &[IvPoint],
+    eps: Interval,
+    sc: (Interval, Interval),
+    bx: &OffsetBox,
+) -> Interval {
     let n = w.len();
     let pos = |v: usize| -> IvPoint {
-        let slot = c.vars.iter().position(|&x| x == v).unwrap_or(0);
+        let slot = vars.iter().position(|&x| x == v).unwrap_or(0);
         let b = bx[slot];
         (w[v].0 + eps * iv(b[0], b[1]), w[v].1 + eps * iv(b[2], b[3]))
     };
     let sub = |a: IvPoint, b: IvPoint| (a.0 - b.0, a.1 - b.1);
     let cross = |a: IvPoint, b: IvPoint| a.0 * b.1 - a.1 * b.0;
     let dot = |a: IvPoint, b: IvPoint| a.0 * b.0 + a.1 * b.1;
-    let k = c.at;
-    match c.kind {
+    match kind {
         CondKind::Convex => {
             let (p, q) = (pos((k + n - 1) % n), pos((k + 1) % n));
             let m = pos(k);
@@ -189,13 +295,13 @@ pub fn enclose(
         CondKind::EdgeA | CondKind::EdgeB => {
             let (a, b) = (pos(k), pos((k + 1) % n));
             let d = sub(b, a);
-            dot(if c.kind == CondKind::EdgeA { a } else { b }, d)
+            dot(if kind == CondKind::EdgeA { a } else { b }, d)
         }
         CondKind::HalfOpen | CondKind::HalfRho => {
             let d = sub(pos((k + 1) % n), pos(k));
             let nk = (d.1, -d.0);
-            let u = pos(c.j);
-            let u = if c.kind == CondKind::HalfRho {
+            let u = pos(j);
+            let u = if kind == CondKind::HalfRho {
                 let (s, co) = sc;
                 (co * u.0 - s * u.1, s * u.0 + co * u.1)
             } else {
@@ -227,6 +333,15 @@ pub fn misses_disk(bx: &OffsetBox) -> bool {
     })
 }
 
+/// The token of a split of coordinate `d` (`0`–`9`, then `a`–`z`).
+pub fn split_token(d: usize) -> char {
+    if d < 10 {
+        char::from(b'0' + d as u8)
+    } else {
+        char::from(b'a' + (d - 10) as u8)
+    }
+}
+
 /// Deepest subdivision the prover tries.
 pub const MAX_DEPTH: usize = 60;
 
@@ -249,6 +364,10 @@ impl Prover<'_> {
             self.tree.push('P');
             return true;
         }
+        if excluded(self.c, self.w, self.eps, bx) {
+            self.tree.push('E');
+            return true;
+        }
         if depth >= MAX_DEPTH || self.budget == 0 {
             return false;
         }
@@ -262,7 +381,7 @@ impl Prover<'_> {
             }
         }
         let (slot, half) = (best.0 / 2, best.0 % 2);
-        self.tree.push(char::from(b'0' + best.0 as u8));
+        self.tree.push(split_token(best.0));
         let (lo, hi) = (bx[slot][2 * half], bx[slot][2 * half + 1]);
         let mid = (lo + hi) / 2.0;
         bx[slot][2 * half + 1] = mid;
@@ -311,6 +430,9 @@ pub struct RadiusProof {
     pub eps_lo: Rational,
     /// `(condition id, subdivision tree)` for every condition.
     pub trees: Vec<(String, String)>,
+    /// The edge signs left free at ε_lo (`a3`, `b5`): topological changes
+    /// the proof allows.
+    pub free_signs: Vec<String>,
 }
 
 impl RadiusProof {
@@ -327,6 +449,10 @@ pub struct RadiusOptions {
     pub budget: usize,
     /// Bisection steps after the doubling phase.
     pub bisections: usize,
+    /// Allow topological changes of the push function (§3.5): a sign
+    /// that cannot be proved fixed becomes free and its cases are proved.
+    /// `false` is the conservative proof with every sign fixed.
+    pub topology: bool,
 }
 
 impl Default for RadiusOptions {
@@ -334,6 +460,7 @@ impl Default for RadiusOptions {
         RadiusOptions {
             budget: 20_000,
             bisections: 10,
+            topology: true,
         }
     }
 }
@@ -352,6 +479,66 @@ pub fn prove_all(
         .collect()
 }
 
+/// Prove the plan at one radius: the trees (in condition order) and the
+/// free signs, or `None`.
+pub fn prove_at(
+    s: &PushStructure,
+    plan: &LeftPlan,
+    nominal: &[QPoint],
+    eps: &Rational,
+    opts: &RadiusOptions,
+) -> Option<(Vec<(String, String)>, Vec<String>)> {
+    let n = s.a.len();
+    let signs = sign_conditions(s);
+    // A sign either holds with margin or flips: a smaller budget suffices.
+    let sign_budget = if opts.topology {
+        opts.budget / 4
+    } else {
+        opts.budget
+    };
+    let proved: Vec<Option<String>> = signs
+        .par_iter()
+        .map(|c| {
+            prove_condition(c, nominal, eps, &plan.rho, sign_budget).or_else(|| {
+                (sign_budget < opts.budget)
+                    .then(|| prove_condition(c, nominal, eps, &plan.rho, opts.budget))
+                    .flatten()
+            })
+        })
+        .collect();
+    let mut free = FreeSigns::none(n);
+    let mut names = Vec::new();
+    for (c, t) in signs.iter().zip(&proved) {
+        if t.is_none() {
+            if !opts.topology {
+                return None;
+            }
+            let (slot, tag) = if c.kind == CondKind::EdgeA {
+                (&mut free.a[c.at], "a")
+            } else {
+                (&mut free.b[c.at], "b")
+            };
+            *slot = true;
+            names.push(format!("{tag}{}", c.at));
+        }
+    }
+    let all = proof_conditions(s, plan, &free).ok()?;
+    let rest: Vec<Condition> = all
+        .iter()
+        .filter(|c| !matches!(c.kind, CondKind::EdgeA | CondKind::EdgeB))
+        .cloned()
+        .collect();
+    let mut trees = prove_all(&rest, nominal, eps, &plan.rho, opts.budget)?;
+    for (c, t) in signs.iter().zip(proved) {
+        if let Some(t) = t {
+            trees.push((c.id(), t));
+        }
+    }
+    let order: Vec<String> = all.iter().map(Condition::id).collect();
+    trees.sort_by_key(|(id, _)| order.iter().position(|x| x == id));
+    Some((trees, names))
+}
+
 /// The largest radius (on a dyadic grid) the branch and bound proves:
 /// doubling from `2^-16 · min |v_i|`, then bisection.
 pub fn certified_radius(
@@ -360,23 +547,21 @@ pub fn certified_radius(
     opts: &RadiusOptions,
 ) -> Result<RadiusProof, FeedingError> {
     let s = PushStructure::of(&class.nominal)?;
-    let mut conds = conditions(&s, plan);
-    // Tight conditions first, so failing radii fail fast.
-    conds.sort_by_key(|c| c.kind != CondKind::HalfRho);
     let scale = class
         .nominal
         .iter()
         .map(|p| p.norm2().to_f64().sqrt())
         .fold(f64::INFINITY, f64::min);
     let grid = |x: f64| Rational::from_dyadic((x * (1u64 << 40) as f64).floor() as i64, -40);
-    let mut good: Option<(Rational, Vec<(String, String)>)> = None;
+    let attempt = |er: &Rational| prove_at(&s, plan, &class.nominal, er, opts);
+    let mut good: Option<(Rational, Vec<(String, String)>, Vec<String>)> = None;
     let mut bad: Option<f64> = None;
     let mut e = scale / 65536.0;
     for _ in 0..40 {
         let er = grid(e);
-        match prove_all(&conds, &class.nominal, &er, &plan.rho, opts.budget) {
-            Some(t) => {
-                good = Some((er, t));
+        match attempt(&er) {
+            Some((t, f)) => {
+                good = Some((er, t, f));
                 e *= 2.0;
             }
             None => {
@@ -385,7 +570,7 @@ pub fn certified_radius(
             }
         }
     }
-    let (mut lo_r, mut trees) = good.ok_or(FeedingError::NotCertified {
+    let (mut lo_r, mut trees, mut free) = good.ok_or(FeedingError::NotCertified {
         reason: format!(
             "no radius ≥ {:.3e} could be proved; the plan's conditions are (nearly) tight on the nominal part",
             scale / 65536.0
@@ -396,21 +581,21 @@ pub fn certified_radius(
         for _ in 0..opts.bisections {
             let mid = (lo + hi) / 2.0;
             let er = grid(mid);
-            match prove_all(&conds, &class.nominal, &er, &plan.rho, opts.budget) {
-                Some(t) => {
+            match attempt(&er) {
+                Some((t, f)) => {
                     lo = mid;
                     lo_r = er;
                     trees = t;
+                    free = f;
                 }
                 None => hi = mid,
             }
         }
     }
-    let order: Vec<String> = conditions(&s, plan).iter().map(|c| c.id()).collect();
-    trees.sort_by_key(|(id, _)| order.iter().position(|x| x == id));
     Ok(RadiusProof {
         eps_lo: lo_r,
         trees,
+        free_signs: free,
     })
 }
 

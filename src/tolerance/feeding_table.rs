@@ -120,6 +120,9 @@ pub struct Prepared {
     pub proof: super::feeding_radius::RadiusProof,
     /// The failing member just outside, when found.
     pub hi: Option<super::feeding_witness::FailingMember>,
+    /// The certified radius with every edge sign fixed (no topological
+    /// change allowed): the conservative proof, for comparison.
+    pub eps_lo_fixed: Rational,
 }
 
 /// Plan, certify the radius and search the failing member.
@@ -128,6 +131,13 @@ pub fn prepare(part: &Part) -> Result<Prepared, FeedingError> {
     let structure = PushStructure::of(&class.nominal)?;
     let plan: LeftPlan = nominal_plan(&class.nominal, &structure)?;
     let proof = certified_radius(&class, &plan, &RadiusOptions::default())?;
+    let fixed = RadiusOptions {
+        topology: false,
+        ..RadiusOptions::default()
+    };
+    let eps_lo_fixed = certified_radius(&class, &plan, &fixed)
+        .map(|p| p.eps_lo)
+        .unwrap_or(Rational::ZERO);
     let hi = failing_member(&class, &plan, &proof.eps_lo).ok();
     Ok(Prepared {
         part: part.clone(),
@@ -136,6 +146,7 @@ pub fn prepare(part: &Part) -> Result<Prepared, FeedingError> {
         plan,
         proof,
         hi,
+        eps_lo_fixed,
     })
 }
 

@@ -37,6 +37,7 @@ pub mod feeding_lemmas;
 pub mod feeding_push;
 pub mod feeding_radius;
 pub mod feeding_table;
+pub mod feeding_topology;
 pub mod feeding_witness;
 
 pub mod fixture_bounds;
