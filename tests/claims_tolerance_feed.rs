@@ -70,14 +70,11 @@ fn tol_feed_lemma3_case2_bounds() {
 
 #[test]
 fn tol_feed_sec3_5_max_eps() {
-    let (_, ev) = run_claim("tol.feed.sec3-5.max-eps").expect("claim");
-    eprintln!("{}: {}", ev.status(), ev.detail());
-    assert!(
-        matches!(ev.status(), "refuted" | "not-checkable"),
-        "{}",
-        ev.detail()
-    );
+    // The printed topological step stops below the certified ε_lo (6-gon).
+    let ev = expect("tol.feed.sec3-5.max-eps", "refuted");
+    assert!(ev.detail().contains("does not compute the largest ε"));
     assert!(ev.detail().contains("ε_lo"));
+    assert!(ev.instance().is_some());
 }
 
 #[test]

@@ -149,8 +149,11 @@ pub(crate) fn certificates(claim: &Claim, _ctx: &ClaimContext) -> Vec<FamilyCert
     let Ok(rows) = checks::prepared() else {
         return Vec::new();
     };
+    // The 3–5-gons, and for §3.5 also the 6-gon (its certified ε_lo is above
+    // the printed algorithm's ε) and the 8-gon (a proof with a topological change).
+    let sec35 = claim.id == "tol.feed.sec3-5.max-eps";
     rows.iter()
-        .filter(|p| p.class.len() <= 5)
+        .filter(|p| p.class.len() <= 5 || (sec35 && matches!(p.class.len(), 6 | 8)))
         .map(|p| FamilyCertificate {
             witness: p.class.name.clone(),
             producer: "tolerance::feeding_radius (branch and bound)".into(),

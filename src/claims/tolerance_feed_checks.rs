@@ -17,10 +17,12 @@ use crate::tolerance::feeding_lemmas::{
     lemma3_printed_bound, paper_style_eps, printed_bounds, true_range,
 };
 use crate::tolerance::feeding_push::{Verdict, dyadic_near, edge_normal, judge};
-use crate::tolerance::feeding_radius::{CondKind, Condition, prove_condition};
+use crate::tolerance::feeding_radius::{
+    CondKind, Condition, RadiusOptions, prove_at, prove_condition,
+};
 use crate::tolerance::feeding_table::{Prepared, TABLE1_EDGES, prepare, run_levels, table1_part};
 use crate::tolerance::feeding_topology::paper_topological_eps;
-use crate::tolerance::feeding_witness::perfect_part_check_fails;
+use crate::tolerance::feeding_witness::{failing_member, perfect_part_check_fails};
 
 use super::registry::{ClaimContext, Evidence};
 
@@ -471,19 +473,81 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
             paper.map(|x| format!("{x:.6}")).unwrap_or_else(|| "undefined".into()),
         ));
         if let Some(pe) = paper {
-            if pe <= p.proof.eps_lo.to_f64() {
-                valid += 1;
-            }
-            if let Some(h) = hi
-                && refuting.is_none()
-                && h.eps_hi.to_f64() < pe
-                && perfect_part_check_fails(&h.drawn, &p.plan) == Ok(true)
+            // Decide the paper's ε on this part: below ε_lo, or proved at a
+            // dyadic just above it (larger budget), or a failing member below it.
+            let at = Rational::from_dyadic((pe * (1u64 << 40) as f64).ceil() as i64, -40);
+            let opts = RadiusOptions {
+                budget: 100_000,
+                ..RadiusOptions::default()
+            };
+            if pe <= p.proof.eps_lo.to_f64()
+                || prove_at(&p.structure, &p.plan, &p.class.nominal, &at, &opts).is_some()
             {
-                refuting = Some((p, h.clone(), pe));
+                valid += 1;
+                if let Some(l) = lines.last_mut() {
+                    l.push_str(" — the paper's ε is certified valid here");
+                }
+            } else if refuting.is_none() {
+                let start = Rational::from_dyadic((pe * 0.9 * (1u64 << 40) as f64) as i64, -40);
+                let below = hi
+                    .filter(|h| h.eps_hi.to_f64() < pe)
+                    .cloned()
+                    .or_else(|| failing_member(&p.class, &p.plan, &start).ok())
+                    .filter(|h| h.eps_hi.to_f64() < pe);
+                if let Some(h) = below
+                    && perfect_part_check_fails(&h.drawn, &p.plan) == Ok(true)
+                {
+                    if let Some(l) = lines.last_mut() {
+                        l.push_str(&format!(
+                            " — exact failing member at ε = {:.6}, below the paper's ε",
+                            h.eps_hi.to_f64()
+                        ));
+                    }
+                    refuting = Some((p, h, pe));
+                }
             }
         }
     }
+    // "The largest ε": a part where the printed algorithm stops below the
+    // certified ε_lo (by more than the bisection step).
+    let not_largest = rows.iter().find_map(|p| {
+        let e0 = paper_style_eps(&p.class.nominal, &p.structure, p.plan.anchor)?.0;
+        let (pe, visited) = paper_topological_eps(
+            &p.class.nominal,
+            &p.structure,
+            p.plan.anchor,
+            p.plan.actions,
+            e0,
+        );
+        (pe < 0.99 * p.proof.eps_lo.to_f64()).then(|| (p, pe, e0, visited))
+    });
     match refuting {
+        None if not_largest.is_some() => {
+            let Some((p, pe, e0, visited)) = not_largest else {
+                return not_checkable("unreachable");
+            };
+            let cut = visited.iter().find(|c| c.violates);
+            Evidence::Refuted {
+                detail: format!(
+                    "The §3.5 algorithm as printed does not compute the largest ε: on {} Eqs. 2–4 give {e0:.6}; the topological step then visits the sign flips of α_r/α_l in increasing critical radius (the paper's bounds atan(ε/|cv|) + atan(2ε/|e|) reaching the nominal angle) and cuts ε at {pe:.6}, the critical radius of the flip of {}, whose changed push function violates the condition by Eqs. 2–4. But the certified, topology-aware branch and bound proves that the nominal plan feeds every member of Δ(P, ε_lo = {} ≈ {:.6}) (certificate in proofs/, re-checked by `pushproof check`): the flip cannot happen below ε_lo (the paper's bound adds the turns of the ray cv_(k+1) and of the edge normal, which share the moving vertex). No part had an exact failing member below the paper's ε. All parts: {}.",
+                    p.class.name,
+                    cut.map(|c| format!(
+                        "{} of edge {}",
+                        if c.kind == CondKind::EdgeA {
+                            "α_r"
+                        } else {
+                            "α_l"
+                        },
+                        c.edge
+                    ))
+                    .unwrap_or_else(|| "a sign".into()),
+                    p.proof.eps_lo.to_exact_string(),
+                    p.proof.eps_lo.to_f64(),
+                    lines.join("; ")
+                ),
+                instance: json!({"part": part_to_json(&p.part), "nominal_com_frame": pts(&p.class.nominal), "angles": p.plan.angles(), "paper_eps_eqs_2_4": e0, "paper_eps_with_topology": pe, "certified_eps_lo": p.proof.eps_lo.to_exact_string(), "eps_hi": p.hi.as_ref().map(|h| h.eps_hi.to_exact_string())}),
+            }
+        }
         Some((p, h, pe)) => Evidence::Refuted {
             detail: format!(
                 "The ε the paper's §3.5 algorithm computes (Eqs. 2–4, then the topological step: visit the sign flips of α_r/α_l in increasing critical radius, evaluate the flipped structure with Eqs. 2–4, cut ε at the first violating flip) is not a valid radius: on {} it is {pe:.6}, but an exact member of Δ(P, ε_hi = {} ≈ {:.6}) (own centre-of-mass frame, membership verified exactly; search condition {}) is not fed by the plan, verified by the perfect-part checker. pushproof's certified handling (each sign that may flip is left free and every resulting topological case is proved by branch and bound with exclusion leaves) gives the brackets below. All parts: {}.",
@@ -497,13 +561,13 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
         },
         None if valid == rows.len() => Evidence::ConfirmedCertified {
             detail: format!(
-                "On all nine Table 1 parts the paper's §3.5 ε (Eqs. 2–4 with the topological step) is at most the certified ε_lo, so it is a valid radius; certified brackets: {}.",
+                "On all nine Table 1 parts the paper's §3.5 ε (Eqs. 2–4, then the topological step: sign flips of α_r/α_l visited in increasing critical radius, the flipped structure evaluated with Eqs. 2–4, ε cut at the first violating flip) is a valid radius: at most the certified ε_lo, or proved directly at (a dyadic just above) it by the topology-aware branch and bound. Whether it is the *largest* is not claimed: ε_hi (an exact failing member) is above it. Certified brackets: {}.",
                 lines.join("; ")
             ),
         },
         None => Evidence::NotCheckable {
             reason: format!(
-                "No part had a failing member below the paper's §3.5 ε, and on {} of 9 parts it lies above the certified ε_lo, inside [ε_lo, ε_hi], where neither validity nor failure is proved. {}.",
+                "No part had a failing member below the paper's §3.5 ε, and on {} of 9 parts it could not be proved valid either (it lies inside [ε_lo, ε_hi]). {}.",
                 rows.len() - valid,
                 lines.join("; ")
             ),
