@@ -95,7 +95,10 @@ struct Cond {
     excl: Vec<(Kind, usize, Sign)>,
 }
 
-fn req_id(r: &(Kind, usize, Sign)) -> String {
+/// A closed requirement `(kind, edge, sign)` of a case.
+type Req = (Kind, usize, Sign);
+
+fn req_id(r: &Req) -> String {
     let tag = if r.0 == Kind::EdgeA { "a" } else { "b" };
     let sg = if r.2 == Sign::Positive { "+" } else { "-" };
     format!("{tag}{}{sg}", r.1)
@@ -461,7 +464,7 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             req.push((Kind::EdgeB, k, Sign::Positive));
         }
         // Walk clockwise from v_k: the first vertex v with B_{v−1} > 0 bounds l(e_k).
-        let mut found: Vec<(usize, Vec<(Kind, usize, Sign)>)> = Vec::new();
+        let mut found: Vec<(usize, Vec<Req>)> = Vec::new();
         let mut v = k;
         for _ in 0..n {
             let e = (v + n - 1) % n;

@@ -519,7 +519,7 @@ pub(crate) fn check_max_eps(_ctx: &ClaimContext) -> Evidence {
             p.plan.actions,
             e0,
         );
-        (pe < 0.99 * p.proof.eps_lo.to_f64()).then(|| (p, pe, e0, visited))
+        (pe < 0.99 * p.proof.eps_lo.to_f64()).then_some((p, pe, e0, visited))
     });
     match refuting {
         None if not_largest.is_some() => {

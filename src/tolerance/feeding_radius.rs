@@ -479,6 +479,9 @@ pub fn prove_all(
         .collect()
 }
 
+/// `(condition id, subdivision tree)` pairs.
+pub type Trees = Vec<(String, String)>;
+
 /// Prove the plan at one radius: the trees (in condition order) and the
 /// free signs, or `None`.
 pub fn prove_at(
@@ -487,7 +490,7 @@ pub fn prove_at(
     nominal: &[QPoint],
     eps: &Rational,
     opts: &RadiusOptions,
-) -> Option<(Vec<(String, String)>, Vec<String>)> {
+) -> Option<(Trees, Vec<String>)> {
     let n = s.a.len();
     let signs = sign_conditions(s);
     // A sign either holds with margin or flips: a smaller budget suffices.
@@ -554,7 +557,7 @@ pub fn certified_radius(
         .fold(f64::INFINITY, f64::min);
     let grid = |x: f64| Rational::from_dyadic((x * (1u64 << 40) as f64).floor() as i64, -40);
     let attempt = |er: &Rational| prove_at(&s, plan, &class.nominal, er, opts);
-    let mut good: Option<(Rational, Vec<(String, String)>, Vec<String>)> = None;
+    let mut good: Option<(Rational, Trees, Vec<String>)> = None;
     let mut bad: Option<f64> = None;
     let mut e = scale / 65536.0;
     for _ in 0..40 {
