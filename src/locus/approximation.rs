@@ -18,7 +18,7 @@
 //!   instances `P*[x̃_j]`, `x̃_j` a rational in the enclosure of `m_j` (`m_j`
 //!   itself is usually irrational). Each `P*[x̃]` is a valid instance
 //!   (`P_I ⊆ P*[x̃] ⊆ P_E` for every real `x̃`, see
-//!   [`minmax_instance`]), so each vertex of `I` is a
+//!   [`minmax_instance`](super::minmax::minmax_instance)), so each vertex of `I` is a
 //!   true point of `COM(P_I, P_E)`. `COM` is convex — the pairs
 //!   `(area(R), ∫_R p)` over measurable `R ⊆ Q` form a convex set
 //!   (Lyapunov's convexity theorem for the non-atomic vector measure
@@ -44,7 +44,7 @@ use super::convex::{in_convex, nested_hausdorff2, ring_area};
 use super::directions::{check_positively_spanning, spanning_directions};
 use super::error::LocusError;
 use super::largest_displacement::{Lemma1Proof, Lemma1Witness, largest_displacement_with};
-use super::minmax::{functional, minmax_instance};
+use super::minmax::functional;
 use super::pair::TolerancePair;
 
 /// Default precision (bits) of the enclosures of `m_j` and of the outward
@@ -273,8 +273,15 @@ fn facet(
             if enc.contains(&x) { x } else { enc.mid() }
         }
     };
-    let inst = minmax_instance(pair, u, &witness_x);
-    let proj = functional(u, &inst.centroid);
+    // The exact centroid of P*[x̃] from A, M and ∫s at x̃ (the same value
+    // as clipping, `minmax_instance`; the tests pin the two together).
+    let (_, witness_centroid) =
+        d.eval
+            .instance_at(&witness_x)
+            .ok_or_else(|| LocusError::Internal {
+                what: "the witness instance has no area".into(),
+            })?;
+    let proj = functional(u, &witness_centroid);
     if d.m.cmp_rational(&proj) == std::cmp::Ordering::Less {
         return Err(LocusError::Internal {
             what: "a witness centroid lies beyond its facet (Theorem 2)".into(),
@@ -286,7 +293,7 @@ fn facet(
         m_enclosure: enc,
         bound,
         witness_x,
-        witness_centroid: inst.centroid,
+        witness_centroid,
         lemma1: d.witness,
     })
 }

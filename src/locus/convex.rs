@@ -204,7 +204,29 @@ pub fn ring_area(poly: &[QPoint]) -> Rational {
     if poly.len() < 3 {
         return Rational::ZERO;
     }
-    (crate::geom::twice_signed_area(poly) * Rational::pow2(-1)).abs()
+    let n = poly.len();
+    let terms: Vec<Rational> = (0..n)
+        .filter_map(|i| Some(poly.get(i)?.cross(poly.get((i + 1) % n)?)))
+        .collect();
+    (balanced_sum(terms) * Rational::pow2(-1)).abs()
+}
+
+/// `Σ terms`, added pairwise in a balanced tree: the vertices of the
+/// locus polygons have large, mostly distinct denominators, and a running
+/// sum would carry an ever larger common denominator through every step.
+pub(crate) fn balanced_sum(mut terms: Vec<Rational>) -> Rational {
+    while terms.len() > 1 {
+        let mut next = Vec::with_capacity(terms.len().div_ceil(2));
+        let mut it = terms.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => a + b,
+                None => a,
+            });
+        }
+        terms = next;
+    }
+    terms.pop().unwrap_or(Rational::ZERO)
 }
 
 #[cfg(test)]

@@ -194,6 +194,64 @@ impl LargestDisplacement {
     }
 }
 
+/// Width `2^-ISOLATION_BITS` of the isolating interval of `m` as computed
+/// (the locus's default enclosures, 64 bits, need no further bisection).
+pub const ISOLATION_BITS: u32 = 72;
+
+/// A bracket `[l, h] ⊆ [lo, hi]` at most `2^-bits` wide with `F(l) > 0 ≥
+/// F(h)`, for `F` strictly decreasing on `[lo, hi]` with `F(lo) > 0 > F(hi)`
+/// (the root piece's cubic): Newton's method from the regula-falsi point,
+/// iterates rounded to `bits + 4` fractional bits, then the two signs at the
+/// ends checked **exactly**, which with the monotonicity of `F` proves that
+/// the root is in `(l, h]`. `None` (use the whole piece) if the iteration
+/// does not settle or a sign check fails: the guesses decide nothing.
+fn newton_bracket(
+    f: &Poly,
+    lo: &Rational,
+    hi: &Rational,
+    bits: u32,
+) -> Option<(Rational, Rational)> {
+    let df = f.derivative();
+    let (f_lo, f_hi) = (f.eval(lo), f.eval(hi));
+    if f_lo.sign() != Sign::Positive || f_hi.sign() != Sign::Negative {
+        return None;
+    }
+    let prec = bits + 4;
+    let settle = Rational::pow2(-(prec as i32) + 2);
+    let clamp = |x: Rational| -> Rational {
+        if &x < lo {
+            lo.clone()
+        } else if &x > hi {
+            hi.clone()
+        } else {
+            x
+        }
+    };
+    let secant = lo + &((hi - lo) * &f_lo * (&f_lo - &f_hi).recip()?);
+    let mut x = clamp(secant.floor_dyadic(prec));
+    let mut settled = false;
+    for _ in 0..48 {
+        let d = df.eval(&x);
+        let step = f.eval(&x) * d.recip()?;
+        let next = clamp((&x - &step).floor_dyadic(prec));
+        let moved = (&next - &x).abs();
+        x = next;
+        if moved <= settle {
+            settled = true;
+            break;
+        }
+    }
+    if !settled {
+        return None;
+    }
+    let half_w = Rational::pow2(-(bits as i32) - 1);
+    let l = Rational::max(&(&x - &half_w), lo);
+    let h = Rational::min(&(&x + &half_w), hi);
+    let l_ok = &l == lo || f.sign_at(&l) == Sign::Positive;
+    let h_ok = f.sign_at(&h) != Sign::Positive;
+    (l_ok && h_ok && l < h).then_some((l, h))
+}
+
 fn fail(piece: usize, fact: &str) -> LocusError {
     LocusError::Lemma1Violated {
         piece,
@@ -328,8 +386,8 @@ pub fn largest_displacement_with(
             sweep = Some(sw);
         }
         Lemma1Proof::Structural => {
-            f_at_start = eval.signs_at(eval.x_min()).1;
-            f_at_end = eval.signs_at(eval.x_max()).1;
+            f_at_start = eval.signs_at_break(0).map_or(Sign::Zero, |s| s.1);
+            f_at_end = eval.signs_at_break(np).map_or(Sign::Zero, |s| s.1);
             root_piece = eval.root_piece().map(|r| r.0);
         }
     }
@@ -343,8 +401,15 @@ pub fn largest_displacement_with(
         .piece(root_piece)
         .ok_or_else(|| internal("root piece out of range"))?;
     if proof == Lemma1Proof::Structural {
-        let (vl, vh) = (eval.values_at(&rp.lo), eval.values_at(&rp.hi));
-        let s = (eval.signs_at(&rp.lo), eval.signs_at(&rp.hi));
+        let (Some(vl), Some(vh)) = (
+            eval.values_at_break(root_piece),
+            eval.values_at_break(root_piece + 1),
+        ) else {
+            return Err(internal("root piece values missing"));
+        };
+        // Signs of A and F = M − x·A at both ends, from the exact values.
+        let sg = |(a, m): &(Rational, Rational), x: &Rational| (a.sign(), (m - &(x * a)).sign());
+        let s = (sg(&vl, &rp.lo), sg(&vh, &rp.hi));
         let dens = (rp.density.sign_at(&rp.lo), rp.density.sign_at(&rp.hi));
         facts.push(piece_facts(root_piece, &rp, s, dens, Some((vl, vh)))?);
     } else if sweep.as_ref().and_then(|s| s.piece(root_piece)).as_ref() != Some(&rp) {
@@ -370,7 +435,10 @@ pub fn largest_displacement_with(
     } else if let Some(r) = linear_root {
         Algebraic::from_rational(&r)
     } else {
-        Algebraic::new(&fp, rp.lo.clone(), rp.hi.clone())
+        let (lo, hi) = newton_bracket(&fp, &rp.lo, &rp.hi, ISOLATION_BITS)
+            .unwrap_or_else(|| (rp.lo.clone(), rp.hi.clone()));
+        Algebraic::new(&fp, lo, hi)
+            .or_else(|| Algebraic::new(&fp, rp.lo.clone(), rp.hi.clone()))
             .ok_or_else(|| fail(root_piece, "the piece's cubic has no single isolated root"))?
     };
     let c_proj = functional(u, pair.inner_centroid());

@@ -99,6 +99,132 @@ impl MinmaxPiece {
     }
 }
 
+/// Piece `[lo, hi]` with density `δ(t) = α + β·t` and the values
+/// `A(hi)`, `M(hi)` at its upper end: `A(x) = A(hi) + ∫_x^{hi} δ` (degree
+/// ≤ 2) and `M(x) = M(hi) + ∫_x^{hi} t·δ` (degree ≤ 3), exactly. The one
+/// construction of the piece polynomials, shared by the sweep
+/// ([`MinmaxPieces::piece`]) and the direct evaluator
+/// ([`MinmaxEval::piece`](super::slab::MinmaxEval::piece)).
+pub(crate) fn piece_from_density(
+    lo: &Rational,
+    hi: &Rational,
+    al: Rational,
+    be: Rational,
+    a_hi: Rational,
+    m_hi: Rational,
+) -> Option<MinmaxPiece> {
+    let half = Rational::pow2(-1);
+    let third = Rational::from_frac(1, 3)?;
+    let (hb, ha, tb) = (&be * &half, &al * &half, &be * &third);
+    // Λ(x) = α x + β x²/2,  Μ(x) = α x²/2 + β x³/3.
+    let hi2 = hi * hi;
+    let lam_hi = &al * hi + &(&hb * &hi2);
+    let mu_hi = &ha * &hi2 + &(&tb * &(&hi2 * hi));
+    let area = Poly::new(vec![a_hi + lam_hi, -&al, -&hb]);
+    let moment = Poly::new(vec![m_hi + mu_hi, Rational::ZERO, -ha, -tb]);
+    Some(MinmaxPiece {
+        lo: lo.clone(),
+        hi: hi.clone(),
+        density: Poly::new(vec![al, be]),
+        area,
+        moment,
+    })
+}
+
+/// What the sweep and the direct evaluator share: the direction, `|u|²`,
+/// and the area and first moment `∫ t` of `P_I` and `P_E`, with their
+/// accessors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MinmaxTotals {
+    dir: Dir,
+    norm2: Rational,
+    inner_area: Rational,
+    inner_moment: Rational,
+    outer_area: Rational,
+    outer_moment: Rational,
+}
+
+impl MinmaxTotals {
+    /// The totals of `pair` for direction `dir` (`|u|² > 0`).
+    pub fn new(pair: &TolerancePair, dir: &Dir) -> Result<MinmaxTotals, LocusError> {
+        let norm2 = dir.x().square() + dir.y().square();
+        if norm2.is_zero() {
+            return Err(LocusError::Internal {
+                what: "zero direction vector".into(),
+            });
+        }
+        let inner_area = pair.inner_area().clone();
+        let inner_moment = &inner_area * &functional(dir, pair.inner_centroid());
+        let outer_area = pair.outer_area().clone();
+        let outer_moment = &outer_area * &functional(dir, pair.outer_centroid());
+        Ok(MinmaxTotals {
+            dir: dir.clone(),
+            norm2,
+            inner_area,
+            inner_moment,
+            outer_area,
+            outer_moment,
+        })
+    }
+
+    /// The direction.
+    pub fn dir(&self) -> &Dir {
+        &self.dir
+    }
+
+    /// `|u|²`.
+    pub fn norm2(&self) -> &Rational {
+        &self.norm2
+    }
+
+    /// Area of `P_I`.
+    pub fn inner_area(&self) -> &Rational {
+        &self.inner_area
+    }
+
+    /// `∫_{P_I} t`.
+    pub fn inner_moment(&self) -> &Rational {
+        &self.inner_moment
+    }
+
+    /// Area of `P_E`.
+    pub fn outer_area(&self) -> &Rational {
+        &self.outer_area
+    }
+
+    /// `∫_{P_E} t`.
+    pub fn outer_moment(&self) -> &Rational {
+        &self.outer_moment
+    }
+
+    /// `(2|u|²·area(P_I), 6|u|²·∫_{P_I} t)`: the scaled values above every
+    /// breakpoint.
+    pub fn scaled_inner(&self) -> (Rational, Rational) {
+        (
+            &self.norm2 * &Rational::from_int(2) * &self.inner_area,
+            &self.norm2 * &Rational::from_int(6) * &self.inner_moment,
+        )
+    }
+
+    /// `(2|u|²·area(P_E), 6|u|²·∫_{P_E} t)`: the scaled values below every
+    /// breakpoint.
+    pub fn scaled_outer(&self) -> (Rational, Rational) {
+        (
+            &self.norm2 * &Rational::from_int(2) * &self.outer_area,
+            &self.norm2 * &Rational::from_int(6) * &self.outer_moment,
+        )
+    }
+
+    /// `(A, M)` from the scaled values `(2|u|²·A, 6|u|²·M)`.
+    pub fn unscale(&self, a2: &Rational, m6: &Rational) -> Option<(Rational, Rational)> {
+        let inv = self.norm2.recip()?;
+        Some((
+            a2 * &(&inv * &Rational::pow2(-1)),
+            m6 * &(&inv * &Rational::from_frac(1, 6)?),
+        ))
+    }
+}
+
 /// Every ring of the pair (P_E's outline and holes with weight `true`, P_I's
 /// with `false`) with each vertex `p` projected to `(⟨u, p⟩, ⟨u⊥, p⟩)`, and
 /// `|u|²`. Shared by the piecewise sweep and the slab evaluator.
@@ -135,25 +261,20 @@ pub(crate) fn projected_rings(
 /// exact piecewise polynomials (see the [module docs](self)).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MinmaxPieces {
-    dir: Dir,
-    norm2: Rational,
+    totals: MinmaxTotals,
     /// Sorted distinct vertex projections `b_0 < … < b_N` (`N ≥ 1`).
     breaks: Vec<Rational>,
     /// Per piece: `ℓ = |u|²·δ_Q` at its lower and upper end, and its slope.
     sections: Vec<(Rational, Rational, Rational)>,
     /// Per breakpoint: `(2|u|²·A(b_i), 6|u|²·M(b_i))`.
     scaled: Vec<(Rational, Rational)>,
-    inner_area: Rational,
-    inner_moment: Rational,
-    outer_area: Rational,
-    outer_moment: Rational,
 }
 
 impl MinmaxPieces {
     /// The piecewise polynomials of `A` and `M` for direction `dir`, in
     /// `O(n log n)` exact operations.
     pub fn new(pair: &TolerancePair, dir: &Dir) -> Result<MinmaxPieces, LocusError> {
-        let (norm2, rings) = projected_rings(pair, dir)?;
+        let (_, rings) = projected_rings(pair, dir)?;
         let ts: Vec<&Vec<(Rational, Rational)>> = rings.iter().map(|(r, _)| r).collect();
         let mut breaks: Vec<Rational> = ts
             .iter()
@@ -218,14 +339,9 @@ impl MinmaxPieces {
             sections.push((l.clone(), l_hi.clone(), beta.clone()));
             l = l_hi;
         }
-        let inner_area = pair.inner_area().clone();
-        let inner_moment = &inner_area * &functional(dir, pair.inner_centroid());
-        let outer_area = pair.outer_area().clone();
-        let outer_moment = &outer_area * &functional(dir, pair.outer_centroid());
-        let two_n2 = &norm2 * &Rational::from_int(2);
-        let six_n2 = &norm2 * &Rational::from_int(6);
+        let totals = MinmaxTotals::new(pair, dir)?;
         let mut scaled: Vec<(Rational, Rational)> = Vec::with_capacity(n);
-        let (mut a2, mut m6) = (&two_n2 * &inner_area, &six_n2 * &inner_moment);
+        let (mut a2, mut m6) = totals.scaled_inner();
         scaled.push((a2.clone(), m6.clone()));
         for j in (0..n - 1).rev() {
             let (Some((l_lo, l_hi, _)), Some(lo), Some(hi)) =
@@ -241,33 +357,33 @@ impl MinmaxPieces {
             scaled.push((a2.clone(), m6.clone()));
         }
         scaled.reverse();
-        if a2 != &two_n2 * &outer_area || m6 != &six_n2 * &outer_moment {
+        if (a2, m6) != totals.scaled_outer() {
             return Err(LocusError::Internal {
                 what: "the swept area/moment at the lowest breakpoint differ from those of P_E"
                     .into(),
             });
         }
         Ok(MinmaxPieces {
-            dir: dir.clone(),
-            norm2,
+            totals,
             breaks,
             sections,
             scaled,
-            inner_area,
-            inner_moment,
-            outer_area,
-            outer_moment,
         })
+    }
+
+    /// The direction, `|u|²` and the totals of `P_I` and `P_E`.
+    pub fn totals(&self) -> &MinmaxTotals {
+        &self.totals
     }
 
     /// The direction.
     pub fn dir(&self) -> &Dir {
-        &self.dir
+        self.totals.dir()
     }
 
     /// `|u|²`.
     pub fn norm2(&self) -> &Rational {
-        &self.norm2
+        self.totals.norm2()
     }
 
     /// Number of pieces `N` (at least 1).
@@ -285,31 +401,12 @@ impl MinmaxPieces {
     pub fn piece(&self, j: usize) -> Option<MinmaxPiece> {
         let (l_lo, _, beta) = self.sections.get(j)?;
         let (lo, hi) = (self.breaks.get(j)?, self.breaks.get(j + 1)?);
-        let (a2, m6) = self.scaled.get(j + 1)?;
-        let inv = self.norm2.recip()?;
+        let (a_hi, m_hi) = self.values_at_break(j + 1)?;
+        let inv = self.norm2().recip()?;
         // δ(t) = α + β·t with α = (ℓ_lo − β·lo)/|u|², β = slope/|u|².
         let al = (l_lo - &(beta * lo)) * &inv;
         let be = beta * &inv;
-        let half = Rational::pow2(-1);
-        let third = Rational::from_frac(1, 3)?;
-        let a_hi = a2 * &(&inv * &half);
-        let m_hi = m6 * &(&inv * &Rational::from_frac(1, 6)?);
-        let hb = &be * &half;
-        let ha = &al * &half;
-        let tb = &be * &third;
-        // Λ(x) = α x + β x²/2,  Μ(x) = α x²/2 + β x³/3.
-        let hi2 = hi * hi;
-        let lam_hi = &al * hi + &(&hb * &hi2);
-        let mu_hi = &ha * &hi2 + &(&tb * &(&hi2 * hi));
-        let area = Poly::new(vec![a_hi + lam_hi, -&al, -&hb]);
-        let moment = Poly::new(vec![m_hi + mu_hi, Rational::ZERO, -ha, -tb]);
-        Some(MinmaxPiece {
-            lo: lo.clone(),
-            hi: hi.clone(),
-            density: Poly::new(vec![al, be]),
-            area,
-            moment,
-        })
+        piece_from_density(lo, hi, al, be, a_hi, m_hi)
     }
 
     /// All pieces with their polynomials (builds every one).
@@ -334,11 +431,7 @@ impl MinmaxPieces {
     /// `(A(b_i), M(b_i))` at breakpoint `i` (exact, by division).
     pub fn values_at_break(&self, i: usize) -> Option<(Rational, Rational)> {
         let (a2, m6) = self.scaled.get(i)?;
-        let inv = self.norm2.recip()?;
-        Some((
-            a2 * &(&inv * &Rational::pow2(-1)),
-            m6 * &(&inv * &Rational::from_frac(1, 6)?),
-        ))
+        self.totals.unscale(a2, m6)
     }
 
     /// Signs of `A(b_i)` and of `F(b_i) = M(b_i) − b_i·A(b_i)` (from the
@@ -357,32 +450,32 @@ impl MinmaxPieces {
 
     /// The lowest vertex projection `b_0 = min_{P_E} t`.
     pub fn x_min(&self) -> &Rational {
-        self.breaks.first().unwrap_or(&self.inner_area)
+        self.breaks.first().unwrap_or(self.totals.inner_area())
     }
 
     /// The highest vertex projection `X_r = max_{P_E} t`.
     pub fn x_max(&self) -> &Rational {
-        self.breaks.last().unwrap_or(&self.inner_area)
+        self.breaks.last().unwrap_or(self.totals.inner_area())
     }
 
     /// Area of `P_I`.
     pub fn inner_area(&self) -> &Rational {
-        &self.inner_area
+        self.totals.inner_area()
     }
 
     /// `∫_{P_I} t`.
     pub fn inner_moment(&self) -> &Rational {
-        &self.inner_moment
+        self.totals.inner_moment()
     }
 
     /// Area of `P_E`.
     pub fn outer_area(&self) -> &Rational {
-        &self.outer_area
+        self.totals.outer_area()
     }
 
     /// `∫_{P_E} t`.
     pub fn outer_moment(&self) -> &Rational {
-        &self.outer_moment
+        self.totals.outer_moment()
     }
 
     /// Where `x` lies (binary search, exact).
@@ -400,8 +493,8 @@ impl MinmaxPieces {
     /// `A(x)` for any rational `x`.
     pub fn area_at(&self, x: &Rational) -> Rational {
         match self.locate(x) {
-            Position::Below => self.outer_area.clone(),
-            Position::Above => self.inner_area.clone(),
+            Position::Below => self.outer_area().clone(),
+            Position::Above => self.inner_area().clone(),
             Position::Piece(j) => self.piece(j).map(|p| p.area.eval(x)).unwrap_or_default(),
         }
     }
@@ -409,8 +502,8 @@ impl MinmaxPieces {
     /// `M(x)` for any rational `x`.
     pub fn moment_at(&self, x: &Rational) -> Rational {
         match self.locate(x) {
-            Position::Below => self.outer_moment.clone(),
-            Position::Above => self.inner_moment.clone(),
+            Position::Below => self.outer_moment().clone(),
+            Position::Above => self.inner_moment().clone(),
             Position::Piece(j) => self.piece(j).map(|p| p.moment.eval(x)).unwrap_or_default(),
         }
     }

@@ -57,6 +57,7 @@ pub mod fat_convex_bound;
 pub mod fatness;
 pub mod figure3;
 pub mod hammer;
+mod integer_rings;
 pub mod largest_displacement;
 pub mod minmax;
 pub mod pair;
@@ -79,7 +80,7 @@ pub use largest_displacement::{
     largest_displacement, largest_displacement_with,
 };
 pub use minmax::{
-    MinmaxInstance, MinmaxPiece, MinmaxPieces, Position, functional, minmax_instance,
+    MinmaxInstance, MinmaxPiece, MinmaxPieces, MinmaxTotals, Position, functional, minmax_instance,
 };
 pub use pair::{TolerancePair, check_containment, region_location};
 pub use slab::MinmaxEval;

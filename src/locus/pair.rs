@@ -43,6 +43,7 @@ use crate::geom::{
 };
 
 use super::error::LocusError;
+use super::integer_rings::IntegerRings;
 
 /// A pair of validated regions with `P_I ⊆ P_E` established exactly.
 ///
@@ -57,6 +58,9 @@ pub struct TolerancePair {
     inner_centroid: QPoint,
     outer_area: Rational,
     outer_centroid: QPoint,
+    /// Both regions' rings on one common denominator (integer vertices),
+    /// for the exact per-direction sums.
+    integer: IntegerRings,
 }
 
 impl TolerancePair {
@@ -81,7 +85,9 @@ impl TolerancePair {
                 what: "area(P_E) < area(P_I) after the containment test".into(),
             });
         }
+        let integer = IntegerRings::new(&inner_n, &outer_n);
         Ok(TolerancePair {
+            integer,
             inner: inner_n,
             outer: outer_n,
             inner_area,
@@ -125,6 +131,11 @@ impl TolerancePair {
     /// then every instance is `P_I` and the locus is one point.
     pub fn is_rigid(&self) -> bool {
         self.inner_area == self.outer_area
+    }
+
+    /// The rings on a common denominator (see [`IntegerRings`]).
+    pub(crate) fn integer_rings(&self) -> &IntegerRings {
+        &self.integer
     }
 
     /// Total vertex count of both regions.
