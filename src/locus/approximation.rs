@@ -32,8 +32,11 @@
 //!   root; it bounds the distance of both approximations to `COM`.
 //!
 //! Cost: `O(k·n log n)` exact operations for the `k` directions (with
-//! [`Lemma1Proof::Structural`]), `O(k·n)` for the witnesses' clipping,
-//! `O(k²)` for the outer polygon and the filtered gap.
+//! [`Lemma1Proof::Structural`]; integer sums on the pair's common
+//! denominator, see [`super::slab`]), the witness centroids from the same
+//! sums (`O(log n)` plus the edges cut by the level line, equal to
+//! clipping: pinned by the tests), `O(k²)` for the outer polygon and the
+//! filtered gap.
 
 use rayon::prelude::*;
 

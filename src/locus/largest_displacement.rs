@@ -31,7 +31,12 @@
 //! strictly decreasing on ℝ, and with `F(b_0) > 0 > F(b_N)` (checked) it has
 //! exactly one root `m`, found in the piece where `F` changes sign and
 //! isolated from that piece's cubic `F_j` by a Sturm count
-//! ([`Algebraic::new`]).
+//! ([`Algebraic::new`]). The isolating interval is first narrowed to
+//! `2^-`[`ISOLATION_BITS`] by Newton's method (iterates rounded to dyadics);
+//! the narrowed bracket is accepted only after the exact signs `F_j(l) > 0 ≥
+//! F_j(h)` — with `F_j` strictly decreasing on the piece that proves the
+//! root is in `(l, h]` — and the Sturm count confirms it; otherwise the
+//! whole piece is used. The guesses decide nothing.
 //!
 //! *Theorem 2 from `F(m) = 0`.* For any instance `P_I ⊆ P ⊆ P_E`,
 //! `∫_P (t − m) = ∫_{P_I} (t − m) + ∫_{P∖P_I} (t − m) ≤ ∫_{P_I} (t − m) +

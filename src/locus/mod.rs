@@ -12,7 +12,9 @@
 //!   sweep over all pieces ([`MinmaxPieces`]), plus the objects themselves
 //!   by clipping ([`minmax_instance`]);
 //! * [`slab`]: the same quantities evaluated directly at any `x` or on one
-//!   piece in `O(n)` after one sort ([`MinmaxEval`]);
+//!   piece after one sort ([`MinmaxEval`]), on integers (the pair's
+//!   vertices on one common denominator) except for the few edges a level
+//!   line cuts; also the exact centroid of `P*[x]` from `A`, `M` and `∫s`;
 //! * [`largest_displacement`](mod@largest_displacement): Theorem 2's `m` as
 //!   an exact [`Algebraic`](crate::exact::Algebraic), with Lemma 1 checked
 //!   exactly per instance ([`Lemma1Witness`], three proof modes

@@ -168,6 +168,10 @@ pub struct MinmaxEval {
     base: QSums,
     inv_k2: Rational,
     inv_k3: Rational,
+    /// `K²·2|u|²·area(P_I)` and `K³·6|u|²·∫_{P_I} t`: the sign of `F` at a
+    /// scaled level `X` is that of `K³·6|u|²·F = c_m + six − X·(c_a + 3·two)`
+    /// with `c_a = 3·K²·2|u|²·area(P_I)`, `c_m = K³·6|u|²·∫_{P_I} t`.
+    sign_base: (Rational, Rational, Rational),
 }
 
 impl MinmaxEval {
@@ -237,7 +241,9 @@ impl MinmaxEval {
         let (Some(inv_k2), Some(inv_k3)) = (k2.recip(), k3.recip()) else {
             return Err(internal("zero scale"));
         };
+        let sign_base = (&ia * &k2, &ia * &k2 * &Rational::from_int(3), &im * &k3);
         let ev = MinmaxEval {
+            sign_base,
             base: (ia, im, is),
             inv_k2,
             inv_k3,
@@ -386,16 +392,43 @@ impl MinmaxEval {
         self.totals.unscale(&a2, &m6)
     }
 
-    /// Signs of `A` and of `F = M − x·A` at the scaled level.
+    /// Signs of `A` and of `F = M − x·A` at the scaled level: only the
+    /// area and `t`-moment sums, integers except for the edges the level
+    /// cuts, combined with the constants of `sign_base` (all scale factors
+    /// are positive).
     fn signs_at_level(&self, lv: &Level) -> (Sign, Sign) {
-        let (a2, m6, _) = self.combine(&self.raw_sums(lv));
-        // x = X/K.
-        let x = match self.k.recip() {
-            Some(inv) => &lv.x * &inv,
-            None => Rational::ZERO,
+        let idx = self.edges.partition_point(|e| lv.above(&e.t_lo));
+        let (mut two, mut six) = match self.suffix.get(idx) {
+            Some(s) => (s.two.clone(), s.six.clone()),
+            None => (IBig::ZERO, IBig::ZERO),
         };
-        let f6 = &m6 - &(&(&x * &a2) * &Rational::from_int(3));
-        (a2.sign(), f6.sign())
+        let (ka, ca, cm) = &self.sign_base;
+        let cut: Vec<&SlabEdge> = self
+            .edges
+            .iter()
+            .take(idx)
+            .filter(|e| lv.below(&e.t_hi))
+            .collect();
+        if lv.integral && cut.is_empty() {
+            // Integer level, no cut edge: K³·6|u|²·F = c_m + six − X·(c_a + 3·two).
+            let three_two_x = &(&two * &IBig::from(3u8)) * &lv.floor;
+            six -= &three_two_x;
+            let x = Rational::from_ibig(lv.floor.clone());
+            let f = cm + &Rational::from_ibig(six) - &(&x * ca);
+            return ((ka + &Rational::from_ibig(two)).sign(), f.sign());
+        }
+        let (mut q2, mut q6) = (
+            Rational::from_ibig(std::mem::take(&mut two)),
+            Rational::from_ibig(std::mem::take(&mut six)),
+        );
+        for e in cut {
+            if let Some((a, m, _)) = e.tail(&lv.x) {
+                q2 += &a;
+                q6 += &m;
+            }
+        }
+        let f = cm + &q6 - &(&lv.x * &(ca + &(&q2 * &Rational::from_int(3))));
+        ((ka + &q2).sign(), f.sign())
     }
 
     /// Signs of `A(x)` and `F(x) = M(x) − x·A(x)`.
