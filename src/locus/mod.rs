@@ -12,7 +12,9 @@
 //!   sweep over all pieces ([`MinmaxPieces`]), plus the objects themselves
 //!   by clipping ([`minmax_instance`]);
 //! * [`slab`]: the same quantities evaluated directly at any `x` or on one
-//!   piece in `O(n)` after one sort ([`MinmaxEval`]);
+//!   piece after one sort ([`MinmaxEval`]), on integers (the pair's
+//!   vertices on one common denominator) except for the few edges a level
+//!   line cuts; also the exact centroid of `P*[x]` from `A`, `M` and `∫s`;
 //! * [`largest_displacement`](mod@largest_displacement): Theorem 2's `m` as
 //!   an exact [`Algebraic`](crate::exact::Algebraic), with Lemma 1 checked
 //!   exactly per instance ([`Lemma1Witness`], three proof modes
@@ -57,6 +59,7 @@ pub mod fat_convex_bound;
 pub mod fatness;
 pub mod figure3;
 pub mod hammer;
+mod integer_rings;
 pub mod largest_displacement;
 pub mod minmax;
 pub mod pair;
@@ -79,7 +82,7 @@ pub use largest_displacement::{
     largest_displacement, largest_displacement_with,
 };
 pub use minmax::{
-    MinmaxInstance, MinmaxPiece, MinmaxPieces, Position, functional, minmax_instance,
+    MinmaxInstance, MinmaxPiece, MinmaxPieces, MinmaxTotals, Position, functional, minmax_instance,
 };
 pub use pair::{TolerancePair, check_containment, region_location};
 pub use slab::MinmaxEval;
