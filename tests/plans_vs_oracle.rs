@@ -27,7 +27,7 @@ const KNOWN_LIMITS: &[&str] = &[
     "chen-ierardi on a part with a semi-stable point: half-steps are undefined at the set-valued step (PlanError::Unsupported)",
     "near-degenerate parts: certify may report NOT ROBUST when a planned set lands within 2^-512 rad of a break (CertifyError::NotRobust)",
     "near-degenerate parts: the f64 planner may return a plan that exact execution refutes (CertifyError::NotOriented / ClaimMismatch) — the float failure the certifier exists to catch; the test asserts certify rejects it rather than accepting",
-    "chen-ierardi + push-squeeze: the basic-action iteration (proved for push and squeeze functions only) may not converge on a composite push-squeeze function, e.g. the mirror-symmetric kite (-1000,0), (-141,-990), (1000,0), (-141,990) found by CI's proptest (PlanError::NoPlan); the test then requires Goldberg's push-squeeze plan of the same part to exist (it is certified, checked and simulated in the same loop)",
+    "chen-ierardi: when the longest half-step is tied (e.g. the push-squeeze function of the mirror-symmetric kite (-1000,0), (-141,-990), (1000,0), (-141,990), whose rests come in pairs half a turn apart) basic actions fix both ends of the arc of possible orientations and the planner needs a stretching action (Chen-Ierardi Lemma 2.5, proved for push functions only); where none shortens the arc it returns PlanError::Unsupported naming `--planner goldberg` (checked below), never NoPlan",
 ];
 
 /// Oracle samples per plan.
@@ -125,18 +125,11 @@ fn exercise(
         for action in [Action::Push, Action::Squeeze, Action::PushSqueeze] {
             let pl = match plan(part, action, planner, &PlanOptions::default()) {
                 Ok(p) => p,
-                Err(PlanError::Unsupported { .. }) if planner == Planner::ChenIerardi => continue, // KNOWN_LIMITS[1..3]
-                Err(PlanError::NoPlan { .. })
-                    if planner == Planner::ChenIerardi
-                        && action == Action::PushSqueeze
-                        && family != Family::NearDegenerate =>
-                {
-                    // KNOWN_LIMITS[5]: Goldberg must orient the same part.
-                    if plan(part, action, Planner::Goldberg, &PlanOptions::default()).is_err() {
-                        return Err(format!(
-                            "neither planner orients the part by push-squeeze: {:?}",
-                            part.region.outline
-                        ));
+                Err(PlanError::Unsupported { reason }) if planner == Planner::ChenIerardi => {
+                    // KNOWN_LIMITS[1], [2], [5]: typed, and the user is sent to Goldberg
+                    // (which orients the same part: it ran first in this loop).
+                    if !reason.contains("--planner goldberg") {
+                        return Err(format!("{action:?}: Unsupported without the Goldberg hint: {reason}"));
                     }
                     continue;
                 }
@@ -261,6 +254,67 @@ proptest! {
         if let Some((part, outline, holes)) = build(fam, radii, jitter, eps) {
             let r = exercise(&part, outline, holes, fam);
             prop_assert!(r.is_ok(), "{:?}: {}", fam, r.unwrap_err());
+        }
+    }
+}
+
+/// The instance behind KNOWN_LIMITS[5]: four tied longest half-steps. Basic
+/// actions alone stall on the arc between the two rests π apart; with the
+/// stretching action and re-anchoring the basic-action planner orients it,
+/// and the plan is certified, checked and confirmed by the oracle.
+#[test]
+fn chen_ierardi_push_squeeze_orients_the_mirror_symmetric_kite() {
+    let pts = [(-1000, 0), (-141, -990), (1000, 0), (-141, 990)];
+    let part = Part::new(QRegion::simple(ipts(&pts)), None, None, None).unwrap();
+    let pl = plan(
+        &part,
+        Action::PushSqueeze,
+        Planner::ChenIerardi,
+        &PlanOptions::default(),
+    )
+    .expect("Chen–Ierardi orients the kite by push-squeeze");
+    // Within Chen–Ierardi's 2n − 1 (n = 4), as Goldberg's shortest plan (5 actions).
+    assert!(pl.angles.len() <= 2 * 4 - 1, "{:?}", pl.angles);
+    let f: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
+    let n = exercise(&part, f, vec![], Family::Convex).unwrap();
+    assert!(n >= 3 * SAMPLES, "only {n} oracle comparisons");
+}
+
+/// A mirror-symmetric polygon (about the x-axis): the upper half from `ys`
+/// at the x-coordinates `xs` (distinct, sorted), mirrored.
+fn mirrored(xs: &[i64], ys: &[i64]) -> Vec<(i64, i64)> {
+    let mut up: Vec<(i64, i64)> = xs.iter().zip(ys).map(|(&x, &y)| (x, y)).collect();
+    up.sort();
+    up.dedup_by_key(|p| p.0);
+    let (l, r) = (-1000, 1000);
+    let mut v = vec![(r, 0)];
+    v.extend(up.iter().rev().copied());
+    v.push((l, 0));
+    v.extend(up.iter().map(|&(x, y)| (x, -y)));
+    v
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, max_shrink_iters: 100, .. ProptestConfig::default() })]
+
+    /// Mirror-symmetric parts tie their longest half-steps, the case that
+    /// needs Chen–Ierardi's stretching action (KNOWN_LIMITS[5]).
+    #[test]
+    fn mirror_symmetric_parts_are_planned_certified_and_confirmed(
+        n in 1usize..5,
+        xs in prop::collection::vec(-990i64..990, 5),
+        ys in prop::collection::vec(100i64..1000, 5),
+    ) {
+        let pts = mirrored(&xs[..n], &ys[..n]);
+        if let Ok(part) = Part::new(QRegion::simple(ipts(&pts)), None, None, None) {
+            let f: Vec<(f64, f64)> = part
+                .region
+                .outline
+                .iter()
+                .map(|p| (p.x.to_f64(), p.y.to_f64()))
+                .collect();
+            let r = exercise(&part, f, vec![], Family::Star);
+            prop_assert!(r.is_ok(), "{:?}: {}", pts, r.unwrap_err());
         }
     }
 }

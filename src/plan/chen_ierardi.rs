@@ -80,10 +80,41 @@ pub fn basic_rotation(sf: &AngleSteps, tol: f64) -> Result<(f64, bool, f64), Pla
     Ok((alpha, right, alpha - mu))
 }
 
+/// Where Chen–Ierardi's method stops applying, the caller is pointed to the
+/// planner that handles every monotone step function.
+const USE_GOLDBERG: &str = "use the Goldberg planner (`--planner goldberg`), whose search handles any monotone step function";
+
+fn unsupported(reason: String) -> PlanError {
+    PlanError::Unsupported {
+        reason: format!("{reason}; {USE_GOLDBERG}"),
+    }
+}
+
 /// Chen–Ierardi plan: relative rotations and predicted sets.
+///
+/// The set of possible orientations is kept as an arc `[b, a]` ending at the
+/// anchor `a` (right half-step; mirrored for a left one). A basic action keeps
+/// `a` and strictly raises `b` unless `b` is itself a rest whose half-step on
+/// the rotation side has the longest length `α` (a tie, e.g. on a mirror-
+/// symmetric part, or the push-squeeze function of any part whose rests come in
+/// pairs half a turn apart): then the basic action fixes both ends, and the
+/// stretching lemma (Chen–Ierardi Lemma 2.5, eccentricity paper §3 after
+/// Lemma 2) is applied: one action that maps `[b, a]` onto a shorter arc
+/// `[v, v']`, after which the next basic action is taken *relative to the
+/// anchor* — rotated by `a − v'` more — so that `v'` lands back on `a` and `v`
+/// on `b + δ` (`δ` the shortening), with `μ < δ` so that `b + δ + α − μ` lies
+/// beyond `r(b)`. Each stretch-plus-basic pair therefore raises `b` strictly,
+/// and the plan ends after finitely many actions. Where no stretching action
+/// exists (the lemma is proved for push functions only), the planner returns
+/// [`PlanError::Unsupported`].
 pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, PlanError> {
-    let (_, right, rot) = basic_rotation(sf, tol)?;
-    let shift = if right { rot } else { -rot };
+    let hs = half_steps(sf).map_err(|e| match e {
+        PlanError::Unsupported { reason } => unsupported(reason),
+        e => e,
+    })?;
+    let (alpha, right, rot) = basic_rotation(sf, tol)?;
+    let mu = alpha - rot;
+    let dir = if right { 1.0 } else { -1.0 };
     // The interval of possible orientations after the first action, as in
     // Lemma 2's proof: everything but the longest half-step, so it ends at `a`
     // (right half-step) or starts at `a` (left half-step).
@@ -104,54 +135,70 @@ pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, Pla
             mod_period(sf.rests[prev] - sf.rests[a], sf.period),
         )
     };
+    // Rests fixed by every basic action: their half-step on the rotation side
+    // is (up to `tol`) the longest one.
+    let mut fixed = vec![false; r];
+    for (j, &(l, rr)) in hs.iter().enumerate() {
+        let side = if right { rr } else { l };
+        if side >= alpha - tol {
+            fixed[sf.steps[j].first] = true;
+        }
+    }
     let mut steps = vec![PlanStep {
         shift: 0.0,
         state_lo: lo,
         state_span: span,
         margin: f64::INFINITY,
     }];
-    let limit = 2 * sf.rests.len() + 4;
-    let mut stalled = 0;
-    while !(sf.rests.len() == 1 || is_single(sf, lo, span)) {
+    let limit = 4 * r + 8;
+    // Rotation still owed to bring the anchor end back onto `a` after a
+    // stretching action, and the `μ` of the next basic action.
+    let mut pending: Option<(f64, f64)> = None;
+    while !(r == 1 || is_single(sf, lo, span)) {
         if steps.len() > limit {
-            return Err(PlanError::NoPlan {
-                reason: format!("basic actions did not orient the part within {limit} actions"),
-            });
+            return Err(unsupported(format!(
+                "basic and stretching actions did not orient the part within {limit} actions"
+            )));
         }
-        let (a, s) = match sf.image_raw(lo + shift, span, tol) {
-            Some(im) if stalled < 2 => im,
-            _ => {
-                // stretching action: best break-aligned shift
-                let (best_shift, im) = stretch(sf, lo, span, tol).ok_or(PlanError::NoPlan {
-                    reason: "no stretching action shrinks the set of orientations".into(),
+        let far = nearest_rest(sf, if right { lo } else { lo + span });
+        let stuck = pending.is_none() && fixed[far] && far != a;
+        let basic = if stuck {
+            None
+        } else {
+            let (correction, m) = pending.unwrap_or((0.0, mu));
+            let shift = correction + dir * (alpha - m);
+            sf.image_raw(lo + shift, span, tol).map(|im| (shift, im))
+        };
+        let (shift, im, stretched) = match basic {
+            Some((shift, im)) => (shift, im, false),
+            None => {
+                let (shift, im) = stretch(sf, lo, span, tol).ok_or_else(|| {
+                    unsupported(format!(
+                        "no stretching action shortens the {span:.6}-rad arc of possible orientations \
+                         (Chen–Ierardi's stretching lemma is proved for push functions only)"
+                    ))
                 })?;
-                stalled = 0;
-                let m = margin(sf, lo + best_shift, span);
-                steps.push(PlanStep {
-                    shift: best_shift,
-                    state_lo: im.0,
-                    state_span: im.1,
-                    margin: m,
-                });
-                lo = im.0;
-                span = im.1;
-                continue;
+                (shift, im, true)
             }
         };
-        if s >= span - tol && !is_single(sf, a, s) {
-            stalled += 1;
-        } else {
-            stalled = 0;
-        }
         let m = margin(sf, lo + shift, span);
         steps.push(PlanStep {
             shift,
-            state_lo: a,
-            state_span: s,
+            state_lo: im.0,
+            state_span: im.1,
             margin: m,
         });
-        lo = a;
-        span = s;
+        pending = if stretched {
+            // Put the image's anchor end back on `a` with the next action,
+            // and keep that action's overshoot `μ` below the shortening `δ`.
+            let anchor_end = if right { im.0 + im.1 } else { im.0 };
+            let delta = span - im.1;
+            Some((signed_mod(sf.rests[a] - anchor_end, sf.period), mu.min(delta / 2.0)))
+        } else {
+            None
+        };
+        lo = im.0;
+        span = im.1;
     }
     Ok(steps)
 }
@@ -160,35 +207,60 @@ fn is_single(sf: &AngleSteps, _lo: f64, span: f64) -> bool {
     span == 0.0 || sf.rests.len() == 1
 }
 
+/// `x mod t` in `[−t/2, t/2)`.
+fn signed_mod(x: f64, t: f64) -> f64 {
+    let m = mod_period(x, t);
+    if m >= t / 2.0 { m - t } else { m }
+}
+
+/// Index of the rest nearest to angle `x` (mod the period).
+fn nearest_rest(sf: &AngleSteps, x: f64) -> usize {
+    let mut best = (0usize, f64::INFINITY);
+    for (i, &q) in sf.rests.iter().enumerate() {
+        let d = signed_mod(x - q, sf.period).abs();
+        if d < best.1 {
+            best = (i, d);
+        }
+    }
+    best.0
+}
+
 fn margin(sf: &AngleSteps, lo: f64, span: f64) -> f64 {
     let (a, _) = sf.slack(lo);
     let (_, b) = sf.slack(lo + span);
     a.min(b)
 }
 
-/// The stretching action: among all placements of the set centred in a run of
-/// consecutive steps wider than the set, the one whose image spans least
-/// (ties: the most room).
+/// The stretching action: over every combinatorial placement of the arc
+/// `[lo, lo + span]` — its lower end in step `j`, its upper end in step
+/// `j + c` — the one whose image is shortest (ties: the most room), placed in
+/// the middle of its feasible range; `None` when no placement shortens the
+/// arc by more than `tol`.
 fn stretch(sf: &AngleSteps, lo: f64, span: f64, tol: f64) -> Option<(f64, (f64, f64))> {
     let n = sf.len();
     let mut best: Option<(f64, (f64, f64), f64)> = None;
     for j in 0..n {
-        for c in 1..=n {
-            let width = sf.break_lifted(j + c) - sf.break_lifted(j);
-            let room = width - span;
-            if room <= 2.0 * tol {
+        for c in 0..=n {
+            let jj = j + c;
+            let x_lo = sf.break_lifted(j).max(sf.break_lifted(jj) - span);
+            let x_hi = sf.break_lifted(j + 1).min(sf.break_lifted(jj + 1) - span);
+            let room = x_hi - x_lo;
+            if room <= 4.0 * tol {
                 continue;
             }
-            let target = sf.break_lifted(j) + room / 2.0;
-            let shift = mod_period(target - lo, sf.period);
-            if let Some(im) = sf.image(lo + shift, span, tol) {
-                let better = match &best {
-                    None => true,
-                    Some(b) => im.1 < b.1.1 - tol || (im.1 <= b.1.1 + tol && room > b.2),
-                };
-                if im.1 < span - tol && better {
-                    best = Some((shift, im, room));
-                }
+            let shift = signed_mod((x_lo + x_hi) / 2.0 - lo, sf.period);
+            let Some(im) = sf.image_raw(lo + shift, span, tol) else {
+                continue;
+            };
+            if im.1 >= span - tol {
+                continue;
+            }
+            let better = match &best {
+                None => true,
+                Some(b) => im.1 < b.1.1 - tol || (im.1 <= b.1.1 + tol && room > b.2),
+            };
+            if better {
+                best = Some((shift, im, room));
             }
         }
     }
