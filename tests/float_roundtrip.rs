@@ -65,10 +65,16 @@ fn assert_plan_round_trips(x: f64, y: f64) {
     ] {
         let back = parse_plan(&text, "roundtrip").unwrap();
         for (a, b) in pf.angles.iter().zip(&back.angles) {
-            assert!(same_bits(*a, *b), "angle {a:e} read back as {b:e} from {text}");
+            assert!(
+                same_bits(*a, *b),
+                "angle {a:e} read back as {b:e} from {text}"
+            );
         }
         for (a, b) in pf.final_orientations.iter().zip(&back.final_orientations) {
-            assert!(same_bits(*a, *b), "final orientation {a:e} read back as {b:e}");
+            assert!(
+                same_bits(*a, *b),
+                "final orientation {a:e} read back as {b:e}"
+            );
         }
         let m = back.margins.unwrap()[0];
         assert!(same_bits(x, m), "margin {x:e} read back as {m:e}");
@@ -200,6 +206,9 @@ fn long_decimals_are_read_correctly_rounded() {
         let v: Value = serde_json::from_str(t).unwrap();
         let got = v.as_f64().unwrap();
         let want: f64 = t.parse().unwrap();
-        assert!(same_bits(got, want), "{t}: serde_json {got:e}, correctly rounded {want:e}");
+        assert!(
+            same_bits(got, want),
+            "{t}: serde_json {got:e}, correctly rounded {want:e}"
+        );
     }
 }

@@ -129,7 +129,9 @@ fn exercise(
                     // KNOWN_LIMITS[1], [2], [5]: typed, and the user is sent to Goldberg
                     // (which orients the same part: it ran first in this loop).
                     if !reason.contains("--planner goldberg") {
-                        return Err(format!("{action:?}: Unsupported without the Goldberg hint: {reason}"));
+                        return Err(format!(
+                            "{action:?}: Unsupported without the Goldberg hint: {reason}"
+                        ));
                     }
                     continue;
                 }

@@ -193,7 +193,10 @@ pub fn basic_action_plan(sf: &AngleSteps, tol: f64) -> Result<Vec<PlanStep>, Pla
             // and keep that action's overshoot `μ` below the shortening `δ`.
             let anchor_end = if right { im.0 + im.1 } else { im.0 };
             let delta = span - im.1;
-            Some((signed_mod(sf.rests[a] - anchor_end, sf.period), mu.min(delta / 2.0)))
+            Some((
+                signed_mod(sf.rests[a] - anchor_end, sf.period),
+                mu.min(delta / 2.0),
+            ))
         } else {
             None
         };
