@@ -6,20 +6,11 @@
 
 use std::path::Path;
 
-use pushproof::claims::{Evidence, all_claims, run_claim};
+use pushproof::claims::all_claims;
 
-fn expect(id: &str, status: &str) -> Evidence {
-    let (claim, ev) = match run_claim(id) {
-        Ok(x) => x,
-        Err(e) => panic!("{id}: {e}"),
-    };
-    eprintln!("{} [{}]: {}", claim.id, ev.status(), ev.detail());
-    if let Some(inst) = ev.instance() {
-        eprintln!("  instance: {inst}");
-    }
-    assert_eq!(ev.status(), status, "{id}: {}", ev.detail());
-    ev
-}
+#[path = "support/claim_status.rs"]
+mod claim_status;
+use claim_status::expect;
 
 #[test]
 fn ecc_def1_eccentricity() {

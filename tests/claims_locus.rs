@@ -5,20 +5,11 @@
 
 use pushproof::check::check_document;
 use pushproof::claims::artifacts::{build_artifacts, proof_certificates};
-use pushproof::claims::{ClaimContext, Evidence, find_claim, run_claim};
+use pushproof::claims::{ClaimContext, Evidence, find_claim};
 
-fn expect(id: &str, status: &str) -> Evidence {
-    let (claim, ev) = match run_claim(id) {
-        Ok(x) => x,
-        Err(e) => panic!("{id}: {e}"),
-    };
-    eprintln!("{} [{}]: {}", claim.id, ev.status(), ev.detail());
-    if let Some(inst) = ev.instance() {
-        eprintln!("  instance: {inst}");
-    }
-    assert_eq!(ev.status(), status, "{id}: {}", ev.detail());
-    ev
-}
+#[path = "support/claim_status.rs"]
+mod claim_status;
+use claim_status::expect;
 
 /// The claim's proof bundle holds certificates the trusted checker accepts.
 fn certificates_verify(id: &str, ev: &Evidence) {

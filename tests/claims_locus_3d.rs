@@ -1,20 +1,9 @@
 //! Runs every registered 3D claim of the COM-locus paper and pins its
 //! status. Each test's name is the claim id with `.` and `-` replaced by `_`.
 
-use pushproof::claims::{Evidence, run_claim};
-
-fn expect(id: &str, status: &str) -> Evidence {
-    let (claim, ev) = match run_claim(id) {
-        Ok(x) => x,
-        Err(e) => panic!("{id}: {e}"),
-    };
-    eprintln!("{} [{}]: {}", claim.id, ev.status(), ev.detail());
-    if let Some(inst) = ev.instance() {
-        eprintln!("  instance: {inst}");
-    }
-    assert_eq!(ev.status(), status, "{id}: {}", ev.detail());
-    ev
-}
+#[path = "support/claim_status.rs"]
+mod claim_status;
+use claim_status::expect;
 
 #[test]
 fn locus_lemma1_fixed_point_3d() {

@@ -5,7 +5,6 @@
 
 use proptest::prelude::*;
 
-use pushproof::claims::{Evidence, run_claim};
 use pushproof::exact::{Rational, enclosure};
 use pushproof::geom::QPoint;
 use pushproof::locus::comb::{Comb, comb_facts, comb_offset_cover};
@@ -14,18 +13,9 @@ use pushproof::locus::hammer::{chord_ratio_in_direction, hammer_distance, max_ch
 use pushproof::locus::steiner::steiner_check;
 use pushproof::locus::thin_box::{ThinBox, thin_box_boundaries, thin_box_facts};
 
-fn expect(id: &str, status: &str) -> Evidence {
-    let (claim, ev) = match run_claim(id) {
-        Ok(x) => x,
-        Err(e) => panic!("{id}: {e}"),
-    };
-    eprintln!("{} [{}]: {}", claim.id, ev.status(), ev.detail());
-    if let Some(inst) = ev.instance() {
-        eprintln!("  instance: {inst}");
-    }
-    assert_eq!(ev.status(), status, "{id}: {}", ev.detail());
-    ev
-}
+#[path = "support/claim_status.rs"]
+mod claim_status;
+use claim_status::expect;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::from_frac(n, d).unwrap()
