@@ -276,7 +276,8 @@ fn chen_ierardi_push_squeeze_orients_the_mirror_symmetric_kite() {
     )
     .expect("Chen–Ierardi orients the kite by push-squeeze");
     // Within Chen–Ierardi's 2n − 1 (n = 4), as Goldberg's shortest plan (5 actions).
-    assert!(pl.angles.len() <= 2 * 4 - 1, "{:?}", pl.angles);
+    let bound = 2 * pts.len() - 1;
+    assert!(pl.angles.len() <= bound, "{:?}", pl.angles);
     let f: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x as f64, y as f64)).collect();
     let n = exercise(&part, f, vec![], Family::Convex).unwrap();
     assert!(n >= 3 * SAMPLES, "only {n} oracle comparisons");
