@@ -22,8 +22,6 @@ use super::rational::Rational;
 
 mod algebraic;
 mod sturm;
-#[cfg(test)]
-mod tests;
 
 pub use algebraic::{Algebraic, Bracket, RootInterval};
 pub use sturm::Sturm;
@@ -340,3 +338,8 @@ impl Neg for Poly {
         -&self
     }
 }
+
+// Last in the file: `tests/architecture.rs` scans source lines up to the
+// first `#[cfg(test)]`.
+#[cfg(test)]
+mod tests;

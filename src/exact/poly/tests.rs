@@ -1,5 +1,8 @@
 //! Tests of polynomials, root isolation and algebraic numbers.
 
+// Only compiled under `cfg(test)`; the attribute also marks the rest of the
+// file as test code for `tests/architecture.rs`.
+#[cfg(test)]
 use std::cmp::Ordering;
 
 use super::*;
