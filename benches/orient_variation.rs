@@ -1,17 +1,30 @@
-//! Critical intervals + Algorithm 2 (h = 20) for toleranced parts with
-//! n = 16, 256, 4096 total vertices: the f64 path (classification, push
-//! bounds, Algorithm 2) and the exact ("certified") classification with
-//! algebraic endpoints (n = 16 only in the bench: at n ≈ 200 one exact run
-//! takes seconds, see the final report; `examples/orient_debug.rs` times it once).
+//! Issue 5 speed acceptance: critical intervals + Algorithm 2 (h = 20) for
+//! toleranced parts with n = 16, 256, 4096 total vertices —
+//!
+//! * `f64`: the f64 classification, `Φ_L*`/`Φ_U*` (Theorem 4.8) and
+//!   Algorithm 2 (target: < 5 ms at n = 4096);
+//! * `exact`: the exact classification with algebraic endpoints
+//!   (`ZoneExact::critical_intervals`, target: < 1 s at n = 256) plus
+//!   Algorithm 2;
+//! * `certified`: the whole certified pipeline — plan, build the
+//!   `toleranced-push-plan` certificate and re-check it with the trusted
+//!   checker (`check_document`).
+//!
+//! Sizes above `ORIENT_BENCH_EXACT_MAX_N` (default 4096) are skipped for
+//! the exact and certified groups (set it lower to time an old build).
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use pushproof::certify::toleranced::certify_toleranced_plan;
+use pushproof::check::check_document;
 use pushproof::exact::Rational;
 use pushproof::geom::QPoint;
 use pushproof::io::toleranced_part::TolerancedPart;
 use pushproof::mech::variation::{PushBoundsF64, ZoneExact, ZoneF64};
-use pushproof::plan::variation::{VariationOptions, plan_with_bounds};
+use pushproof::plan::variation::{VariationOptions, VariationPlan, plan_with_bounds};
+use serde_json::json;
 use std::f64::consts::TAU;
 use std::hint::black_box;
+use std::time::Duration;
 
 /// A near-regular toleranced polygon pair with `n` vertices in total
 /// (`P_I`: n/2 vertices on the unit circle rounded to 2^-24; `P_E`: the same
@@ -34,35 +47,62 @@ fn part(n: usize) -> TolerancedPart {
     TolerancedPart::new(ring(1.0, 0.0), ring(out, 0.5), origin, None, "bench").expect("bench part")
 }
 
+fn alg2(pb: &PushBoundsF64) -> VariationPlan {
+    plan_with_bounds(
+        pb,
+        &VariationOptions {
+            pushes: 20,
+            ..Default::default()
+        },
+    )
+}
+
 fn bench(c: &mut Criterion) {
+    let exact_max: usize = std::env::var("ORIENT_BENCH_EXACT_MAX_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(4096);
     let mut g = c.benchmark_group("orient_variation");
     g.sample_size(10);
+    g.warm_up_time(Duration::from_millis(300));
+    g.measurement_time(Duration::from_secs(2));
     for n in [16usize, 256, 4096] {
         let t = part(n);
-        eprintln!("n = {n}: |P_I| + |P_E| = {}", t.n());
+        let pb = PushBoundsF64::new(ZoneF64::new(&t));
+        let plan = alg2(&pb);
+        eprintln!(
+            "n = {n}: |P_I| + |P_E| = {}, {} critical intervals, {} pushes",
+            t.n(),
+            pb.critical.intervals.len(),
+            plan.steps.len()
+        );
         g.bench_function(format!("f64 critical+alg2 h=20 n={n}"), |b| {
+            b.iter(|| black_box(alg2(&PushBoundsF64::new(ZoneF64::new(&t)))))
+        });
+        if n > exact_max {
+            continue;
+        }
+        g.bench_function(format!("exact critical+alg2 h=20 n={n}"), |b| {
             b.iter(|| {
-                let pb = PushBoundsF64::new(ZoneF64::new(&t));
-                black_box(plan_with_bounds(
-                    &pb,
-                    &VariationOptions {
-                        pushes: 20,
-                        ..Default::default()
-                    },
-                ))
+                let e = ZoneExact::new(&t)
+                    .critical_intervals()
+                    .map(|c| c.intervals.len());
+                black_box((e, alg2(&PushBoundsF64::new(ZoneF64::new(&t)))))
             })
         });
-        if n <= 16 {
-            g.bench_function(format!("exact critical intervals n={n}"), |b| {
-                b.iter(|| {
-                    black_box(
-                        ZoneExact::new(&t)
-                            .critical_intervals()
-                            .map(|c| c.intervals.len()),
-                    )
-                })
-            });
-        }
+        g.bench_function(format!("certified plan+certify+check h=20 n={n}"), |b| {
+            b.iter(|| {
+                let p = alg2(&PushBoundsF64::new(ZoneF64::new(&t)));
+                let doc = json!({
+                    "part": t.to_json(),
+                    "action": "push",
+                    "angles": p.angles(),
+                    "final_interval": p.final_interval,
+                });
+                let cert = certify_toleranced_plan(&doc, "bench");
+                black_box(cert.map(|c| check_document(&c).map(|r| r.is_valid())))
+            })
+        });
     }
     g.finish();
 }

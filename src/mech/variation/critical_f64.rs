@@ -116,20 +116,32 @@ impl Visibility {
     }
 }
 
+/// A horizontal-visibility scan `(f, θ, level, forward) ↦ first hit`
+/// ([`ZoneF64::first_hit`], or the linear oracle in tests).
+pub(crate) type HitFn<'a> = &'a dyn Fn(Func, f64, f64, bool) -> Option<f64>;
+
 impl ZoneF64 {
     /// The horizontal visibility at level `δ_E(θ)` from `θ`.
     pub fn visibility(&self, theta: f64) -> Visibility {
+        self.visibility_with(theta, &|f, t, l, fw| self.first_hit(f, t, l, fw))
+    }
+
+    fn visibility_with(&self, theta: f64, hit: HitFn<'_>) -> Visibility {
         let d = self.delta_outer(theta);
         Visibility {
-            b_upper: self.first_hit(Func::RInner, theta, d, true),
-            e_upper: self.first_hit(Func::ROuter, theta, d, true),
-            b_lower: self.first_hit(Func::RInner, theta, d, false),
-            e_lower: self.first_hit(Func::ROuter, theta, d, false),
+            b_upper: hit(Func::RInner, theta, d, true),
+            e_upper: hit(Func::ROuter, theta, d, true),
+            b_lower: hit(Func::RInner, theta, d, false),
+            e_lower: hit(Func::ROuter, theta, d, false),
         }
     }
 
     /// The type of `θ` from the definitions (Lemma 3.1, Observation 3.2, §3.2).
     pub fn kind_at(&self, theta: f64) -> CriticalKind {
+        self.kind_at_with(theta, &|f, t, l, fw| self.first_hit(f, t, l, fw))
+    }
+
+    fn kind_at_with(&self, theta: f64, hit: HitFn<'_>) -> CriticalKind {
         if self.delta_outer(theta) < self.r_inner(theta) {
             return if self.r_outer_increasing(theta) {
                 CriticalKind::CwUnstable
@@ -137,7 +149,7 @@ impl ZoneF64 {
                 CriticalKind::CcwUnstable
             };
         }
-        let v = self.visibility(theta);
+        let v = self.visibility_with(theta, hit);
         match (v.is_r(), v.is_l()) {
             (true, true) => CriticalKind::RL,
             (true, false) => CriticalKind::R,
@@ -148,12 +160,16 @@ impl ZoneF64 {
 
     /// Every candidate endpoint of Lemma 3.5, in `[0, 2π)`, sorted, deduplicated.
     pub fn candidate_endpoints(&self) -> Vec<f64> {
+        self.candidate_endpoints_with(&|f, t, l, fw| self.first_hit(f, t, l, fw))
+    }
+
+    fn candidate_endpoints_with(&self, hit: HitFn<'_>) -> Vec<f64> {
         let mut c = self.delta_equals_r_inner();
         let o = &self.outer;
         for j in 0..o.v.len() {
             c.push(o.normal[j]);
             for fw in [true, false] {
-                if let Some(t) = self.first_hit(Func::DeltaOuter, o.normal[j], o.dist[j], fw) {
+                if let Some(t) = hit(Func::DeltaOuter, o.normal[j], o.dist[j], fw) {
                     c.push(wrap(t));
                 }
             }
@@ -161,7 +177,7 @@ impl ZoneF64 {
         let i = &self.inner;
         for k in 0..i.v.len() {
             for fw in [true, false] {
-                if let Some(t) = self.first_hit(Func::DeltaOuter, i.vangle[k], i.vnorm[k], fw) {
+                if let Some(t) = hit(Func::DeltaOuter, i.vangle[k], i.vnorm[k], fw) {
                     c.push(wrap(t));
                 }
             }
@@ -174,12 +190,18 @@ impl ZoneF64 {
         c
     }
 
-    /// The critical intervals (Lemma 3.5), f64.
+    /// The critical intervals (Lemma 3.5), f64: `O(n log n)` (every
+    /// visibility scan is a [`ZoneF64::first_hit`] tree query).
     pub fn critical_intervals(&self) -> CriticalF64 {
-        let c = self.candidate_endpoints();
+        self.critical_intervals_with(&|f, t, l, fw| self.first_hit(f, t, l, fw))
+    }
+
+    /// The same classification with the visibility scans done by `hit`.
+    pub(crate) fn critical_intervals_with(&self, hit: HitFn<'_>) -> CriticalF64 {
+        let c = self.candidate_endpoints_with(hit);
         let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
         if c.is_empty() {
-            let kind = self.kind_at(0.0);
+            let kind = self.kind_at_with(0.0, hit);
             return CriticalF64 {
                 intervals: vec![CriticalIntervalF64 {
                     lo: 0.0,
@@ -192,7 +214,7 @@ impl ZoneF64 {
         for k in 0..m {
             let lo = c[k];
             let hi = if k + 1 < m { c[k + 1] } else { c[0] + TAU };
-            let kind = self.kind_at(0.5 * (lo + hi));
+            let kind = self.kind_at_with(0.5 * (lo + hi), hit);
             match gaps.last_mut() {
                 Some(g) if g.kind == kind => g.hi = hi,
                 _ => gaps.push(CriticalIntervalF64 { lo, hi, kind }),
@@ -216,8 +238,24 @@ impl ZoneF64 {
 }
 
 impl CriticalF64 {
-    /// Index of the interval containing `θ` (ties go to the interval on the right).
+    /// Index of the interval containing `θ` (ties go to the interval on the
+    /// right). Binary search on the left ends (ascending; the last interval
+    /// may wrap past `2π`), `O(log m)`.
     pub fn locate(&self, theta: f64) -> usize {
+        let t = wrap(theta);
+        let m = self.intervals.len();
+        let k = self.intervals.partition_point(|iv| iv.lo <= t);
+        let cand = if k == 0 { m.saturating_sub(1) } else { k - 1 };
+        if let Some(iv) = self.intervals.get(cand)
+            && [t, t + TAU].iter().any(|&s| s >= iv.lo && s < iv.hi)
+        {
+            return cand;
+        }
+        self.locate_linear(theta)
+    }
+
+    /// The linear scan behind [`Self::locate`] (fallback and test oracle).
+    pub(crate) fn locate_linear(&self, theta: f64) -> usize {
         let t = wrap(theta);
         for (k, iv) in self.intervals.iter().enumerate() {
             for s in [t, t + TAU] {

@@ -13,7 +13,10 @@
 mod critical_exact;
 mod critical_f64;
 mod exact_dir;
+#[cfg(test)]
+mod f64_oracle_tests;
 mod generate;
+mod level_search;
 mod push_bounds_f64;
 mod zone_f64;
 

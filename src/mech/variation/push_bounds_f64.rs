@@ -33,11 +33,35 @@ pub struct PushBoundsF64 {
 }
 
 impl PushBoundsF64 {
-    /// Build from the zone (computes the critical intervals; Theorem 4.8).
+    /// Build from the zone (computes the critical intervals; Theorem 4.8):
+    /// `O(n log n)` — one tree query per interval, nearest R/L intervals
+    /// found in two linear passes.
     pub fn new(zone: ZoneF64) -> PushBoundsF64 {
         let critical = zone.critical_intervals();
         let ivs = &critical.intervals;
         let m = ivs.len();
+        // Nearest R-type interval ccw of each interval (offset 1..=m) and
+        // nearest L-type interval cw, in one pass each over two turns.
+        let mut next_r: Vec<Option<usize>> = vec![None; m];
+        let mut seen: Option<usize> = None;
+        for i in (0..2 * m).rev() {
+            if i < m {
+                next_r[i] = seen.map(|p| p % m);
+            }
+            if ivs[i % m].kind.is_r() {
+                seen = Some(i);
+            }
+        }
+        let mut prev_l: Vec<Option<usize>> = vec![None; m];
+        let mut seen: Option<usize> = None;
+        for i in 0..2 * m {
+            if i >= m {
+                prev_l[i - m] = seen.map(|p| p % m);
+            }
+            if ivs[i % m].kind.is_l() {
+                seen = Some(i);
+            }
+        }
         let mut upper_const = vec![None; m];
         let mut lower_const = vec![None; m];
         for k in 0..m {
@@ -45,50 +69,34 @@ impl PushBoundsF64 {
             upper_const[k] = match iv.kind {
                 CriticalKind::CwUnstable => Some(iv.lo),
                 k2 if k2.is_r() => None,
-                _ => {
-                    // Next R-type interval ccw.
-                    let mut val = None;
-                    for s in 1..=m {
-                        let j = ivs[(k + s) % m];
-                        if j.kind.is_r() {
-                            let mut tm = j.lo;
-                            while tm < iv.hi - 1e-9 {
-                                tm += TAU;
-                            }
-                            let d = zone.delta_outer(tm);
-                            val = Some(
-                                zone.first_hit(Func::RInner, tm, d, true)
-                                    .unwrap_or(tm + TAU),
-                            );
-                            break;
+                _ => Some(match next_r[k] {
+                    Some(j) => {
+                        let mut tm = ivs[j].lo;
+                        while tm < iv.hi - 1e-9 {
+                            tm += TAU;
                         }
+                        let d = zone.delta_outer(tm);
+                        zone.first_hit(Func::RInner, tm, d, true)
+                            .unwrap_or(tm + TAU)
                     }
-                    Some(val.unwrap_or(f64::INFINITY))
-                }
+                    None => f64::INFINITY,
+                }),
             };
             lower_const[k] = match iv.kind {
                 CriticalKind::CcwUnstable => Some(iv.hi),
                 k2 if k2.is_l() => None,
-                _ => {
-                    let mut val = None;
-                    for s in 1..=m {
-                        let idx = (k + m * 2 - s) % m;
-                        let j = ivs[idx];
-                        if j.kind.is_l() {
-                            let mut tm = j.hi;
-                            while tm > iv.lo + 1e-9 {
-                                tm -= TAU;
-                            }
-                            let d = zone.delta_outer(tm);
-                            val = Some(
-                                zone.first_hit(Func::RInner, tm, d, false)
-                                    .unwrap_or(tm - TAU),
-                            );
-                            break;
+                _ => Some(match prev_l[k] {
+                    Some(j) => {
+                        let mut tm = ivs[j].hi;
+                        while tm > iv.lo + 1e-9 {
+                            tm -= TAU;
                         }
+                        let d = zone.delta_outer(tm);
+                        zone.first_hit(Func::RInner, tm, d, false)
+                            .unwrap_or(tm - TAU)
                     }
-                    Some(val.unwrap_or(f64::NEG_INFINITY))
-                }
+                    None => f64::NEG_INFINITY,
+                }),
             };
         }
         PushBoundsF64 {

@@ -12,6 +12,7 @@
 
 use std::f64::consts::TAU;
 
+use super::level_search::LevelTree;
 use crate::io::toleranced_part::TolerancedPart;
 
 /// Angles closer than this (radians) are treated as equal by the f64 path.
@@ -133,6 +134,90 @@ pub struct ZoneF64 {
     pub inner: ConvexF64,
     /// `P_E`.
     pub outer: ConvexF64,
+    /// Piece tables of `r_I`, `r_E`, `δ_E` (in [`Func`] order) with their
+    /// level-search trees.
+    tables: [PieceTable; 3],
+}
+
+/// The pieces of one bounding function over one turn, in ccw order from the
+/// smallest breakpoint in `[0, 2π)`, and the [`LevelTree`] over them.
+#[derive(Clone, Debug)]
+struct PieceTable {
+    pieces: Vec<Piece>,
+    starts: Vec<f64>,
+    tree: LevelTree,
+}
+
+impl PieceTable {
+    /// Radius pieces of `c` (`secant = false`) or distance pieces (`true`).
+    fn new(c: &ConvexF64, secant: bool) -> PieceTable {
+        let n = c.v.len();
+        let order = if secant { &c.by_vangle } else { &c.by_normal };
+        let brk = |k: usize| {
+            if secant {
+                c.vangle[order[k]]
+            } else {
+                c.normal[order[k]]
+            }
+        };
+        let mut pieces = Vec::with_capacity(n);
+        for p in 0..n {
+            let lo = brk(p);
+            let hi = if p + 1 < n { brk(p + 1) } else { brk(0) + TAU };
+            let e = order[p];
+            pieces.push(if secant {
+                Piece {
+                    lo,
+                    hi,
+                    amp: c.dist[e],
+                    phase: c.normal[e],
+                    secant,
+                }
+            } else {
+                let i = (e + 1) % n;
+                Piece {
+                    lo,
+                    hi,
+                    amp: c.vnorm[i],
+                    phase: c.vangle[i],
+                    secant,
+                }
+            });
+        }
+        let widen = |x: f64| 1e-9 * (1.0 + x.abs());
+        let (mut mins, mut maxs) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for p in &pieces {
+            let (a, b) = (p.value(p.lo), p.value(p.hi));
+            let ph = p.phase + ((p.lo - p.phase) / TAU).ceil() * TAU;
+            let inside = ph <= p.hi;
+            let (mut lo, mut hi) = (a.min(b), a.max(b));
+            if inside {
+                if secant {
+                    lo = lo.min(p.amp);
+                } else {
+                    hi = hi.max(p.amp);
+                }
+            }
+            mins.push(lo - widen(lo));
+            maxs.push(hi + widen(hi));
+        }
+        let starts = pieces.iter().map(|p| p.lo).collect();
+        PieceTable {
+            tree: LevelTree::new(&mins, &maxs),
+            pieces,
+            starts,
+        }
+    }
+
+    /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`.
+    fn lifted(&self, idx: usize, base: f64) -> Piece {
+        let n = self.pieces.len();
+        let mut p = self.pieces[idx % n];
+        let off = base + TAU * ((idx / n) as f64 - 2.0);
+        p.lo += off;
+        p.hi += off;
+        p
+    }
 }
 
 /// One piece of a bounding function on `[lo, hi]` (lifted angles):
@@ -146,15 +231,83 @@ struct Piece {
     secant: bool,
 }
 
+impl Piece {
+    /// The closed form at `t`.
+    fn value(&self, t: f64) -> f64 {
+        if self.secant {
+            self.amp / (t - self.phase).cos()
+        } else {
+            self.amp * (t - self.phase).cos()
+        }
+    }
+
+    /// The first (forward) or last (backward) solution of `f = level` in
+    /// the piece strictly beyond `θ` (by [`ANGLE_EPS`]) and within `limit`.
+    fn solve(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
+        // Solutions of amp cos(x − phase) = level or amp / cos = level.
+        let c = if self.secant {
+            self.amp / level
+        } else {
+            level / self.amp
+        };
+        if c > 1.0 {
+            return None;
+        }
+        let w = c.max(-1.0).acos();
+        let mut sols = [self.phase - w, self.phase + w];
+        for s in &mut sols {
+            // Lift into the piece.
+            *s += ((self.lo - *s) / TAU).ceil() * TAU;
+        }
+        let mut best: Option<f64> = None;
+        for s in sols {
+            for s in [s, s + TAU, s - TAU] {
+                if s < self.lo - 1e-15 || s > self.hi + 1e-15 {
+                    continue;
+                }
+                let ok = if forward {
+                    s > theta + ANGLE_EPS
+                } else {
+                    s < theta - ANGLE_EPS
+                };
+                if ok && (s - theta).abs() <= limit {
+                    best = Some(match best {
+                        None => s,
+                        Some(b) if forward => b.min(s),
+                        Some(b) => b.max(s),
+                    });
+                }
+            }
+        }
+        best
+    }
+}
+
 impl ZoneF64 {
     /// From a validated toleranced part.
     pub fn new(part: &TolerancedPart) -> ZoneF64 {
         let f = |r: &[crate::geom::QPoint]| -> Vec<[f64; 2]> {
             r.iter().map(|p| [p.x.to_f64(), p.y.to_f64()]).collect()
         };
+        let inner = ConvexF64::new(f(&part.inner));
+        let outer = ConvexF64::new(f(&part.outer));
+        let tables = [
+            PieceTable::new(&inner, false),
+            PieceTable::new(&outer, false),
+            PieceTable::new(&outer, true),
+        ];
         ZoneF64 {
-            inner: ConvexF64::new(f(&part.inner)),
-            outer: ConvexF64::new(f(&part.outer)),
+            inner,
+            outer,
+            tables,
+        }
+    }
+
+    fn table(&self, f: Func) -> &PieceTable {
+        match f {
+            Func::RInner => &self.tables[0],
+            Func::ROuter => &self.tables[1],
+            Func::DeltaOuter => &self.tables[2],
         }
     }
 
@@ -190,6 +343,77 @@ impl ZoneF64 {
         t.cos() * p[1] - t.sin() * p[0] > 0.0
     }
 
+    /// The first angle `θ' > θ` (`forward`) or `θ' < θ` (backward), within
+    /// one full turn, where `f(θ') = level`; `None` if there is none.
+    /// Angles are lifted (returned relative to `θ`, not reduced).
+    ///
+    /// `O(log n)`: after the piece containing `θ`, the sign of `f − level`
+    /// at the piece end says whether the next root is in the first piece
+    /// whose minimum drops to `level` or whose maximum rises to it, and the
+    /// [`LevelTree`] finds that piece (see [`super::level_search`]).
+    pub fn first_hit(&self, f: Func, theta: f64, level: f64, forward: bool) -> Option<f64> {
+        let tab = self.table(f);
+        let n = tab.pieces.len();
+        if n == 0 {
+            return None;
+        }
+        let probe = if forward {
+            theta + 1e-13
+        } else {
+            theta - 1e-13
+        };
+        let w = wrap(probe);
+        let mut base = probe - w;
+        let k = tab.starts.partition_point(|&s| s <= w);
+        let p0 = if k == 0 {
+            base -= TAU;
+            n - 1
+        } else {
+            k - 1
+        };
+        let limit = TAU + 1e-9;
+        let tol = 1e-9 * (1.0 + level.abs());
+        let mut idx = p0 + 2 * n;
+        let top = tab.tree.len() - 1;
+        loop {
+            let p = tab.lifted(idx, base);
+            let near = if forward { p.lo - theta } else { theta - p.hi };
+            if near > limit {
+                return None;
+            }
+            if let Some(s) = p.solve(theta, level, forward, limit) {
+                return Some(s);
+            }
+            let end = if forward { p.hi } else { p.lo };
+            if (end - theta).abs() > limit {
+                return None;
+            }
+            let v = p.value(end) - level;
+            let next = if v.abs() <= tol {
+                if forward {
+                    Some(idx + 1)
+                } else {
+                    idx.checked_sub(1)
+                }
+            } else {
+                let below = v > 0.0;
+                let x = if below { level + tol } else { level - tol };
+                if forward {
+                    tab.tree.first(idx + 1, top, x, below)
+                } else if idx == 0 {
+                    None
+                } else {
+                    tab.tree.last(0, idx - 1, x, below)
+                }
+            };
+            match next {
+                Some(j) if j <= top => idx = j,
+                _ => return None,
+            }
+        }
+    }
+
+    #[cfg(test)]
     fn piece_at(&self, f: Func, t: f64, forward: bool) -> Piece {
         // The piece containing t (for forward scans the one starting at or
         // before t; for backward the one ending at or after t).
@@ -231,10 +455,16 @@ impl ZoneF64 {
         }
     }
 
-    /// The first angle `θ' > θ` (`forward`) or `θ' < θ` (backward), within
-    /// one full turn, where `f(θ') = level`; `None` if there is none.
-    /// Angles are lifted (returned relative to `θ`, not reduced).
-    pub fn first_hit(&self, f: Func, theta: f64, level: f64, forward: bool) -> Option<f64> {
+    /// The pre-tree scan (walks every piece from `θ`; `O(n)` per query),
+    /// kept as the test oracle of [`Self::first_hit`].
+    #[cfg(test)]
+    pub(crate) fn first_hit_linear(
+        &self,
+        f: Func,
+        theta: f64,
+        level: f64,
+        forward: bool,
+    ) -> Option<f64> {
         let mut t = theta;
         let limit = TAU + 1e-9;
         for _ in 0..(self.inner.v.len() + self.outer.v.len() + 4) {
@@ -328,6 +558,7 @@ impl ZoneF64 {
 
 /// Lift the cyclic range `[a, b]` (ccw from `a` to `b`) so that it contains
 /// `t ∈ [0, 2π)`: returns `(lo, hi)` with `lo ≤ t ≤ hi`.
+#[cfg(test)]
 fn lift_range(a: f64, b: f64, t: f64) -> (f64, f64) {
     let mut lo = a;
     let mut hi = b;

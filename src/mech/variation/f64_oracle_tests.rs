@@ -1,0 +1,201 @@
+//! Tests: the `O(n log n)` f64 visibility scans, classification and push
+//! bounds against the pre-tree code kept as an oracle (the piece-by-piece
+//! walk [`ZoneF64::first_hit_linear`], the linear interval search, the
+//! per-interval scan for the nearest R/L-type interval).
+
+use std::f64::consts::TAU;
+
+use proptest::prelude::*;
+
+use super::critical_f64::{CriticalF64, CriticalKind};
+use super::zone_f64::{Func, ZoneF64};
+use super::{GenParams, PushBoundsF64, generate_toleranced};
+
+fn params(ni: usize, no: usize, thin: bool) -> GenParams {
+    if thin {
+        GenParams {
+            inner_vertices: ni,
+            outer_vertices: no,
+            inner_radius: (0.97, 1.0),
+            zone: (1.002, 1.01),
+            jitter: 0.002,
+            outer_radius: (1.0, 1.01),
+            denominator: 1 << 20,
+        }
+    } else {
+        GenParams {
+            inner_vertices: ni,
+            outer_vertices: no,
+            ..GenParams::default()
+        }
+    }
+}
+
+fn linear(z: &ZoneF64) -> CriticalF64 {
+    z.critical_intervals_with(&|f, t, l, fw| z.first_hit_linear(f, t, l, fw))
+}
+
+fn same_classification(a: &CriticalF64, b: &CriticalF64) -> Result<(), String> {
+    if a.intervals.len() != b.intervals.len() {
+        return Err(format!(
+            "{} vs {} intervals",
+            a.intervals.len(),
+            b.intervals.len()
+        ));
+    }
+    for (x, y) in a.intervals.iter().zip(&b.intervals) {
+        if x.kind != y.kind || (x.lo - y.lo).abs() > 1e-9 || (x.hi - y.hi).abs() > 1e-9 {
+            return Err(format!("{x:?} vs {y:?}"));
+        }
+    }
+    Ok(())
+}
+
+/// `Φ_U*` from the definitions with the oracle scans (the pre-tree code).
+fn upper_oracle(z: &ZoneF64, c: &CriticalF64, theta: f64) -> f64 {
+    let ivs = &c.intervals;
+    let m = ivs.len();
+    let k = c.locate_linear(theta);
+    let t = lift(c, k, theta);
+    let iv = ivs[k];
+    let v = match iv.kind {
+        CriticalKind::CwUnstable => iv.lo,
+        k2 if k2.is_r() => z
+            .first_hit_linear(Func::RInner, t, z.delta_outer(t), true)
+            .unwrap_or(t + TAU),
+        _ => {
+            let mut val = f64::INFINITY;
+            for s in 1..=m {
+                let j = ivs[(k + s) % m];
+                if j.kind.is_r() {
+                    let mut tm = j.lo;
+                    while tm < iv.hi - 1e-9 {
+                        tm += TAU;
+                    }
+                    val = z
+                        .first_hit_linear(Func::RInner, tm, z.delta_outer(tm), true)
+                        .unwrap_or(tm + TAU);
+                    break;
+                }
+            }
+            val
+        }
+    };
+    v + (theta - t)
+}
+
+/// `Φ_L*` from the definitions with the oracle scans.
+fn lower_oracle(z: &ZoneF64, c: &CriticalF64, theta: f64) -> f64 {
+    let ivs = &c.intervals;
+    let m = ivs.len();
+    let k = c.locate_linear(theta);
+    let t = lift(c, k, theta);
+    let iv = ivs[k];
+    let v = match iv.kind {
+        CriticalKind::CcwUnstable => iv.hi,
+        k2 if k2.is_l() => z
+            .first_hit_linear(Func::RInner, t, z.delta_outer(t), false)
+            .unwrap_or(t - TAU),
+        _ => {
+            let mut val = f64::NEG_INFINITY;
+            for s in 1..=m {
+                let j = ivs[(k + 2 * m - s) % m];
+                if j.kind.is_l() {
+                    let mut tm = j.hi;
+                    while tm > iv.lo + 1e-9 {
+                        tm -= TAU;
+                    }
+                    val = z
+                        .first_hit_linear(Func::RInner, tm, z.delta_outer(tm), false)
+                        .unwrap_or(tm - TAU);
+                    break;
+                }
+            }
+            val
+        }
+    };
+    v + (theta - t)
+}
+
+fn lift(c: &CriticalF64, k: usize, theta: f64) -> f64 {
+    let iv = c.intervals[k];
+    let mut t = theta + ((iv.lo - theta) / TAU).ceil() * TAU;
+    if t >= iv.hi {
+        t -= TAU;
+    }
+    if t < iv.lo {
+        t += TAU;
+    }
+    t
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a.is_infinite() && a == b) || (a - b).abs() <= 1e-9
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    #[test]
+    fn tree_first_hit_matches_the_linear_walk(
+        seed: u64, ni in 3usize..40, no in 0usize..8, thin: bool,
+        queries in proptest::collection::vec((0.0f64..TAU, 0.0f64..TAU, 0u8..3, any::<bool>()), 8),
+    ) {
+        let Some(part) = generate_toleranced(seed, &params(ni, no, thin)) else {
+            return Ok(());
+        };
+        let z = ZoneF64::new(&part);
+        for (theta, at, fsel, fw) in queries {
+            let f = [Func::RInner, Func::ROuter, Func::DeltaOuter][usize::from(fsel)];
+            // Levels that are attained somewhere (any function at any angle).
+            for level in [z.r_inner(at), z.r_outer(at), z.delta_outer(at), z.delta_outer(theta)] {
+                let (a, b) = (z.first_hit(f, theta, level, fw), z.first_hit_linear(f, theta, level, fw));
+                let same = match (a, b) {
+                    (Some(x), Some(y)) => (x - y).abs() <= 1e-9,
+                    (None, None) => true,
+                    _ => false,
+                };
+                prop_assert!(same, "{f:?} from {theta} level {level} fw {fw}: tree {a:?} linear {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn fast_classification_and_push_bounds_match_the_quadratic_oracle(
+        seed: u64, ni in 3usize..40, no in 0usize..8, thin: bool,
+        probes in proptest::collection::vec(0.0f64..TAU, 6),
+    ) {
+        let Some(part) = generate_toleranced(seed, &params(ni, no, thin)) else {
+            return Ok(());
+        };
+        let z = ZoneF64::new(&part);
+        let fast = z.critical_intervals();
+        let slow = linear(&z);
+        if let Err(m) = same_classification(&fast, &slow) {
+            return Err(TestCaseError::fail(format!("seed {seed}: {m}")));
+        }
+        let b = PushBoundsF64::new(z.clone());
+        for t in probes {
+            prop_assert_eq!(b.critical.locate(t), b.critical.locate_linear(t));
+            let (u, uo) = (b.upper(t), upper_oracle(&z, &slow, t));
+            let (l, lo) = (b.lower(t), lower_oracle(&z, &slow, t));
+            prop_assert!(close(u, uo), "seed {seed} Φ_U*({t}) = {u} vs oracle {uo}");
+            prop_assert!(close(l, lo), "seed {seed} Φ_L*({t}) = {l} vs oracle {lo}");
+        }
+    }
+}
+
+#[test]
+fn fast_classification_matches_the_oracle_on_large_thin_zones() {
+    let mut compared = 0;
+    for seed in 0..12u64 {
+        let Some(part) = generate_toleranced(seed, &params(300, 40, true)) else {
+            continue;
+        };
+        let z = ZoneF64::new(&part);
+        same_classification(&z.critical_intervals(), &linear(&z))
+            .unwrap_or_else(|m| panic!("seed {seed}: {m}"));
+        compared += 1;
+    }
+    assert!(compared >= 8);
+}

@@ -1,0 +1,155 @@
+//! The search structure behind every horizontal-visibility query of §3.2
+//! ("the first angle after `θ` where the graph of `f` reaches the level
+//! `ℓ`"): a segment tree over the pieces of a piecewise bounding function
+//! (`r_I`, `r_E` or `δ_E`, one piece per vertex or edge), repeated over four
+//! turns so that a query from any piece sees one full turn in either
+//! direction, holding a lower bound of each piece's minimum and an upper
+//! bound of its maximum.
+//!
+//! A query starts where the sign of `f − ℓ` is known: if `f > ℓ` there, the
+//! first root lies in the first later piece whose minimum is `≤ ℓ` (by
+//! continuity every piece in between stays above `ℓ`); if `f < ℓ`, in the
+//! first piece whose maximum is `≥ ℓ`. [`LevelTree::first`] /
+//! [`LevelTree::last`] find that piece in `O(log n)`, so the visibility scans
+//! cost `O(log n)` each instead of a walk over `O(n)` pieces, and the whole
+//! classification is `O(n log n)`.
+//!
+//! The stored bounds only need to be *conservative* (never above the true
+//! minimum, never below the true maximum): a piece that is reported but
+//! holds no root costs one more query, a piece that is skipped provably holds
+//! none. The exact path stores rigorous f64 enclosures of exact rationals;
+//! the f64 path widens by its tolerance.
+
+/// Min/max segment tree over `4n` leaves (piece `i mod n`).
+#[derive(Clone, Debug)]
+pub(crate) struct LevelTree {
+    /// Pieces per turn.
+    n: usize,
+    /// Leaves in the tree (a power of two ≥ 4n).
+    size: usize,
+    /// Lower bounds of the minima (node-wise minimum).
+    min: Vec<f64>,
+    /// Upper bounds of the maxima (node-wise maximum).
+    max: Vec<f64>,
+}
+
+impl LevelTree {
+    /// From per-piece bounds (`mins[i] ≤ min f` and `maxs[i] ≥ max f` on piece `i`).
+    pub(crate) fn new(mins: &[f64], maxs: &[f64]) -> LevelTree {
+        let n = mins.len().min(maxs.len());
+        let size = (4 * n).max(1).next_power_of_two();
+        let mut min = vec![f64::INFINITY; 2 * size];
+        let mut max = vec![f64::NEG_INFINITY; 2 * size];
+        for i in 0..4 * n {
+            min[size + i] = mins[i % n];
+            max[size + i] = maxs[i % n];
+        }
+        for v in (1..size).rev() {
+            min[v] = min[2 * v].min(min[2 * v + 1]);
+            max[v] = max[2 * v].max(max[2 * v + 1]);
+        }
+        LevelTree { n, size, min, max }
+    }
+
+    /// Number of leaves that are real pieces (`4n`).
+    pub(crate) fn len(&self) -> usize {
+        4 * self.n
+    }
+
+    fn sat(&self, v: usize, x: f64, below: bool) -> bool {
+        if below {
+            self.min[v] <= x
+        } else {
+            self.max[v] >= x
+        }
+    }
+
+    /// The first leaf in `[a, b]` whose minimum may be `≤ x` (`below`) or
+    /// whose maximum may be `≥ x` (`!below`).
+    pub(crate) fn first(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+        if a > b || a >= self.len() {
+            return None;
+        }
+        let b = b.min(self.len() - 1);
+        self.first_in(1, 0, self.size - 1, a, b, x, below)
+    }
+
+    /// The last leaf in `[a, b]` with the same property.
+    pub(crate) fn last(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+        if a > b || a >= self.len() {
+            return None;
+        }
+        let b = b.min(self.len() - 1);
+        self.last_in(1, 0, self.size - 1, a, b, x, below)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn first_in(
+        &self,
+        v: usize,
+        lo: usize,
+        hi: usize,
+        a: usize,
+        b: usize,
+        x: f64,
+        below: bool,
+    ) -> Option<usize> {
+        if hi < a || lo > b || !self.sat(v, x, below) {
+            return None;
+        }
+        if lo == hi {
+            return Some(lo);
+        }
+        let mid = (lo + hi) / 2;
+        self.first_in(2 * v, lo, mid, a, b, x, below)
+            .or_else(|| self.first_in(2 * v + 1, mid + 1, hi, a, b, x, below))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn last_in(
+        &self,
+        v: usize,
+        lo: usize,
+        hi: usize,
+        a: usize,
+        b: usize,
+        x: f64,
+        below: bool,
+    ) -> Option<usize> {
+        if hi < a || lo > b || !self.sat(v, x, below) {
+            return None;
+        }
+        if lo == hi {
+            return Some(lo);
+        }
+        let mid = (lo + hi) / 2;
+        self.last_in(2 * v + 1, mid + 1, hi, a, b, x, below)
+            .or_else(|| self.last_in(2 * v, lo, mid, a, b, x, below))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn level_tree_first_and_last_match_a_linear_scan(
+            vals in proptest::collection::vec((0.0f64..10.0, 0.0f64..10.0), 1..40),
+            a in 0usize..170, len in 0usize..170, x in 0.0f64..10.0, below: bool,
+        ) {
+            let mins: Vec<f64> = vals.iter().map(|v| v.0.min(v.1)).collect();
+            let maxs: Vec<f64> = vals.iter().map(|v| v.0.max(v.1)).collect();
+            let t = LevelTree::new(&mins, &maxs);
+            let n = mins.len();
+            let b = a + len;
+            let ok = |i: usize| if below { mins[i % n] <= x } else { maxs[i % n] >= x };
+            let top = b.min(4 * n - 1);
+            let lin_first = (a..=top).find(|&i| ok(i));
+            let lin_last = (a..=top).rev().find(|&i| ok(i));
+            prop_assert_eq!(t.first(a, b, x, below), lin_first);
+            prop_assert_eq!(t.last(a, b, x, below), lin_last);
+        }
+    }
+}
