@@ -21,6 +21,7 @@ use crate::io::toleranced_part::TolerancedPart;
 
 use super::critical_f64::{CriticalF64, CriticalKind};
 use super::exact_dir::{ExactDir, Lifted};
+use super::level_search::LevelTree;
 use super::zone_f64::Func;
 
 /// Why the exact path cannot decide.
@@ -68,6 +69,9 @@ pub struct ZoneExact {
     r_inner: Vec<Cell>,
     r_outer: Vec<Cell>,
     delta: Vec<Cell>,
+    /// Level-search trees of `r_I`, `r_E`, `δ_E` (in [`Func`] order) over
+    /// rigorous f64 enclosures of each cell's exact `min f²` / `max f²`.
+    trees: [LevelTree; 3],
 }
 
 fn dot(a: &QPoint, x: &Rational, y: &Rational) -> Rational {
@@ -119,7 +123,7 @@ impl ZoneExact {
                 .collect(),
         );
         let delta = cells((0..ne).map(|j| (dir_of(&pe[j]), j)).collect());
-        ZoneExact {
+        let mut z = ZoneExact {
             inner: pi.clone(),
             outer: pe.clone(),
             outer_normal,
@@ -127,6 +131,86 @@ impl ZoneExact {
             r_inner,
             r_outer,
             delta,
+            trees: [
+                LevelTree::new(&[], &[]),
+                LevelTree::new(&[], &[]),
+                LevelTree::new(&[], &[]),
+            ],
+        };
+        z.trees = [
+            z.level_tree(Func::RInner),
+            z.level_tree(Func::ROuter),
+            z.level_tree(Func::DeltaOuter),
+        ];
+        z
+    }
+
+    /// `f(d)²` at the rational direction `d` on cell feature `k` (exact).
+    fn value_sq(&self, f: Func, k: usize, d: &Dir) -> Rational {
+        let n2 = d.x() * d.x() + d.y() * d.y();
+        match f {
+            Func::RInner | Func::ROuter => {
+                let v = if f == Func::RInner {
+                    &self.inner[k]
+                } else {
+                    &self.outer[k]
+                };
+                let p = dot(v, d.x(), d.y());
+                &p * &p / &n2
+            }
+            Func::DeltaOuter => {
+                let nd = dot(&self.outer_normal[k], d.x(), d.y());
+                let c = &self.outer_c[k];
+                c * c * n2 / &(&nd * &nd)
+            }
+        }
+    }
+
+    /// The tree over `f`'s cells: `min f²` (lower end of a rigorous f64
+    /// enclosure of the exact rational) and `max f²` (upper end) per cell —
+    /// at the cell ends, or at the extremum (vertex direction for `r`, edge
+    /// normal for `δ`) when it lies in the cell.
+    fn level_tree(&self, f: Func) -> LevelTree {
+        let t = self.table(f);
+        let (mut mins, mut maxs) = (Vec::with_capacity(t.len()), Vec::with_capacity(t.len()));
+        for c in t {
+            let a = self.value_sq(f, c.feature, &c.start).enclosure();
+            let b = self.value_sq(f, c.feature, &c.end).enclosure();
+            let (mut lo, mut hi) = (a.lo.min(b.lo), a.hi.max(b.hi));
+            let (extremum, ext_sq) = match f {
+                Func::DeltaOuter => {
+                    let nn = &self.outer_normal[c.feature];
+                    let c2 = &self.outer_c[c.feature] * &self.outer_c[c.feature];
+                    (dir_of(nn), c2 / &nn.norm2())
+                }
+                Func::RInner => (
+                    dir_of(&self.inner[c.feature]),
+                    self.inner[c.feature].norm2(),
+                ),
+                Func::ROuter => (
+                    dir_of(&self.outer[c.feature]),
+                    self.outer[c.feature].norm2(),
+                ),
+            };
+            if ExactDir::from_dir(&extremum).in_arc(&c.start, &c.end) {
+                let e = ext_sq.enclosure();
+                if f == Func::DeltaOuter {
+                    lo = lo.min(e.lo);
+                } else {
+                    hi = hi.max(e.hi);
+                }
+            }
+            mins.push(lo);
+            maxs.push(hi);
+        }
+        LevelTree::new(&mins, &maxs)
+    }
+
+    fn tree(&self, f: Func) -> &LevelTree {
+        match f {
+            Func::RInner => &self.trees[0],
+            Func::ROuter => &self.trees[1],
+            Func::DeltaOuter => &self.trees[2],
         }
     }
 
@@ -250,12 +334,65 @@ impl ZoneExact {
             .filter(|r| r.in_arc(&c.start, &c.end))
             .collect();
         let st = &c.exact_start;
-        out.sort_by_key(|a| cyc_key(a, st));
+        out.sort_by(|a, b| cyc_cmp(a, b, st));
         Ok(out)
+    }
+
+    /// The hits of `f = ℓ` in cell `k` visited `step` cells after the cell
+    /// of `from` (step 0: only after `from`; step `n`: the same cell one
+    /// turn on, only before `from`), nearest first.
+    #[allow(clippy::too_many_arguments)]
+    fn hit_in_step(
+        &self,
+        f: Func,
+        k: usize,
+        l2: &Rational,
+        from: &ExactDir,
+        forward: bool,
+        step: usize,
+        n: usize,
+    ) -> Result<Option<Lifted>, ExactVariationError> {
+        let hits = self.hits_in_cell(f, k, l2)?;
+        let st = &self.table(f)[k].exact_start;
+        let ordered: Box<dyn Iterator<Item = &ExactDir>> = if forward {
+            Box::new(hits.iter())
+        } else {
+            Box::new(hits.iter().rev())
+        };
+        for h in ordered {
+            let ok = if step == 0 || step == n {
+                let want = if forward == (step == 0) {
+                    Ordering::Greater
+                } else {
+                    Ordering::Less
+                };
+                cyc_cmp(h, from, st) == want
+            } else {
+                true
+            };
+            if ok {
+                let turn = if forward {
+                    i32::from(*h <= *from)
+                } else {
+                    -i32::from(*h >= *from)
+                };
+                return Ok(Some(Lifted {
+                    turn,
+                    dir: h.clone(),
+                }));
+            }
+        }
+        Ok(None)
     }
 
     /// First `θ' > θ` (forward) or last `θ' < θ` (backward), within one
     /// turn, with `f(θ') = ℓ` (`ℓ²` = `l2`); lifted relative to `θ` (turn 0).
+    ///
+    /// `O(log n)` cells are examined exactly: after the cell of `θ`, the
+    /// exact sign of `f − ℓ` at the cell end says whether the next root lies
+    /// in the first cell with `min f² ≤ ℓ²` or with `max f² ≥ ℓ²`; the
+    /// [`LevelTree`] (rigorous enclosures, so it never skips a cell holding a
+    /// root) finds it, and an exact test confirms it or the search resumes.
     pub fn first_hit(
         &self,
         f: Func,
@@ -265,6 +402,56 @@ impl ZoneExact {
     ) -> Result<Option<Lifted>, ExactVariationError> {
         let t = self.table(f);
         let n = t.len();
+        let tree = self.tree(f);
+        let k0 = self.cell_index(f, from);
+        let lenc = l2.enclosure();
+        let start = k0 + 2 * n;
+        let mut idx = start;
+        loop {
+            let step = idx.abs_diff(start);
+            if step > n {
+                return Ok(None);
+            }
+            let k = idx % n;
+            if let Some(h) = self.hit_in_step(f, k, l2, from, forward, step, n)? {
+                return Ok(Some(h));
+            }
+            if step == n {
+                return Ok(None);
+            }
+            let c = &t[k];
+            let form = self.level_form(f, c.feature, l2);
+            let end = if forward { &c.end } else { &c.start };
+            let next = match Self::form_sign(&form, end) {
+                Sign::Zero => Some(if forward { idx + 1 } else { idx - 1 }),
+                sg => {
+                    let below = sg == Sign::Positive;
+                    let x = if below { lenc.hi } else { lenc.lo };
+                    if forward {
+                        tree.first(idx + 1, start + n, x, below)
+                    } else {
+                        tree.last(start - n, idx - 1, x, below)
+                    }
+                }
+            };
+            match next {
+                Some(j) => idx = j,
+                None => return Ok(None),
+            }
+        }
+    }
+
+    /// The pre-tree scan (every cell from `θ`, `O(n)` exact tests per
+    /// query), kept as the test oracle of [`Self::first_hit`].
+    #[cfg(test)]
+    pub(crate) fn first_hit_linear(
+        &self,
+        f: Func,
+        from: &ExactDir,
+        l2: &Rational,
+        forward: bool,
+    ) -> Result<Option<Lifted>, ExactVariationError> {
+        let n = self.table(f).len();
         let k0 = self.cell_index(f, from);
         for step in 0..=n {
             let k = if forward {
@@ -272,33 +459,8 @@ impl ZoneExact {
             } else {
                 (k0 + n * 2 - step) % n
             };
-            let hits = self.hits_in_cell(f, k, l2)?;
-            let st = &t[k].exact_start;
-            let ordered: Box<dyn Iterator<Item = &ExactDir>> = if forward {
-                Box::new(hits.iter())
-            } else {
-                Box::new(hits.iter().rev())
-            };
-            for h in ordered {
-                let (kh, kf) = (cyc_key(h, st), cyc_key(from, st));
-                let ok = if step == 0 {
-                    if forward { kh > kf } else { kh < kf }
-                } else if step == n {
-                    if forward { kh < kf } else { kh > kf }
-                } else {
-                    true
-                };
-                if ok {
-                    let turn = if forward {
-                        i32::from(*h <= *from)
-                    } else {
-                        -i32::from(*h >= *from)
-                    };
-                    return Ok(Some(Lifted {
-                        turn,
-                        dir: h.clone(),
-                    }));
-                }
+            if let Some(h) = self.hit_in_step(f, k, l2, from, forward, step, n)? {
+                return Ok(Some(h));
             }
         }
         Ok(None)
@@ -306,6 +468,14 @@ impl ZoneExact {
 
     /// The type of the rational direction `m` (Lemma 3.1, Observation 3.2, §3.2).
     pub fn kind_at(&self, m: &Dir) -> Result<CriticalKind, ExactVariationError> {
+        self.kind_at_with(m, &|f, e, l, fw| self.first_hit(f, e, l, fw))
+    }
+
+    fn kind_at_with(
+        &self,
+        m: &Dir,
+        hit: ExactHitFn<'_>,
+    ) -> Result<CriticalKind, ExactVariationError> {
         if self.is_unstable_at(m) {
             return Ok(if self.r_outer_increasing_at(m) == Sign::Positive {
                 CriticalKind::CwUnstable
@@ -315,10 +485,10 @@ impl ZoneExact {
         }
         let l2 = self.delta_sq_at(m);
         let e = ExactDir::from_dir(m);
-        let bu = self.first_hit(Func::RInner, &e, &l2, true)?;
-        let eu = self.first_hit(Func::ROuter, &e, &l2, true)?;
-        let bl = self.first_hit(Func::RInner, &e, &l2, false)?;
-        let el = self.first_hit(Func::ROuter, &e, &l2, false)?;
+        let bu = hit(Func::RInner, &e, &l2, true)?;
+        let eu = hit(Func::ROuter, &e, &l2, true)?;
+        let bl = hit(Func::RInner, &e, &l2, false)?;
+        let el = hit(Func::ROuter, &e, &l2, false)?;
         let r = match (&bu, &eu) {
             (Some(b), Some(x)) => b <= x,
             (Some(_), None) => true,
@@ -378,8 +548,18 @@ impl ZoneExact {
         Ok(out)
     }
 
-    /// The critical intervals with exact endpoints (Lemma 3.5).
+    /// The critical intervals with exact endpoints (Lemma 3.5):
+    /// `O(n log n)` visibility scans (each [`Self::first_hit`] examines
+    /// `O(1)` cells exactly in the typical case).
     pub fn critical_intervals(&self) -> Result<CriticalExact, ExactVariationError> {
+        self.critical_intervals_with(&|f, e, l, fw| self.first_hit(f, e, l, fw))
+    }
+
+    /// The same classification with the visibility scans done by `hit`.
+    pub(crate) fn critical_intervals_with(
+        &self,
+        hit: ExactHitFn<'_>,
+    ) -> Result<CriticalExact, ExactVariationError> {
         let roots = self.delta_equals_r_inner()?;
         let tangencies: Vec<ExactDir> = roots.iter().filter(|r| r.1).map(|r| r.0.clone()).collect();
         let mut c: Vec<ExactDir> = roots.into_iter().map(|r| r.0).collect();
@@ -391,7 +571,7 @@ impl ZoneExact {
             let n2 = self.outer_normal[j].norm2();
             let l2 = c2 / &n2;
             for fw in [true, false] {
-                if let Some(h) = self.first_hit(Func::DeltaOuter, &e, &l2, fw)? {
+                if let Some(h) = hit(Func::DeltaOuter, &e, &l2, fw)? {
                     c.push(h.dir);
                 }
             }
@@ -401,7 +581,7 @@ impl ZoneExact {
             let e = ExactDir::from_dir(&dir_of(v));
             let l2 = v.norm2();
             for fw in [true, false] {
-                if let Some(h) = self.first_hit(Func::DeltaOuter, &e, &l2, fw)? {
+                if let Some(h) = hit(Func::DeltaOuter, &e, &l2, fw)? {
                     c.push(h.dir);
                 }
             }
@@ -418,7 +598,7 @@ impl ZoneExact {
             let probe = lo
                 .rational_between(hi, wraps)
                 .ok_or(ExactVariationError::GapTooNarrow { after: lo.to_f64() })?;
-            let kind = self.kind_at(&probe)?;
+            let kind = self.kind_at_with(&probe, hit)?;
             match intervals.last_mut() {
                 Some(last) if last.kind == kind => {
                     last.hi = Lifted {
@@ -454,10 +634,16 @@ impl ZoneExact {
     }
 }
 
-/// Cyclic key of `e` relative to the start `st` of its cell.
-fn cyc_key(e: &ExactDir, st: &ExactDir) -> (u8, ExactDir) {
-    (u8::from(e < st), e.clone())
+/// Cyclic order of `a` and `b` counted from the start `st` of their cell
+/// (directions before `st` come after the turn).
+fn cyc_cmp(a: &ExactDir, b: &ExactDir, st: &ExactDir) -> Ordering {
+    (a < st).cmp(&(b < st)).then_with(|| a.cmp(b))
 }
+
+/// A visibility scan `(f, from, ℓ², forward) ↦ first hit` ([`ZoneExact::first_hit`]
+/// or the linear oracle in tests).
+pub(crate) type ExactHitFn<'a> =
+    &'a dyn Fn(Func, &ExactDir, &Rational, bool) -> Result<Option<Lifted>, ExactVariationError>;
 
 /// One exact critical interval `(lo, hi)`; `hi` lifted (turn 1 if it wraps).
 #[derive(Clone, Debug)]
@@ -542,5 +728,61 @@ mod tests {
             compared += 1;
         }
         assert!(compared >= 30);
+    }
+
+    #[test]
+    fn tree_first_hit_matches_the_linear_scan_exactly() {
+        use crate::mech::variation::SplitMix;
+        let tau = std::f64::consts::TAU;
+        let mut compared = 0;
+        for seed in 0..30u64 {
+            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
+                continue;
+            };
+            let z = ZoneExact::new(&part);
+            let mut rng = SplitMix(seed);
+            for _ in 0..10 {
+                let e = ExactDir::from_dir(&ExactDir::rational_near(rng.unit() * tau, 20).unwrap());
+                let at = ExactDir::rational_near(rng.unit() * tau, 16).unwrap();
+                let levels = [
+                    z.delta_sq_at(&at),
+                    z.inner[rng.next_u64() as usize % z.inner.len()].norm2(),
+                ];
+                for l2 in &levels {
+                    for f in [Func::RInner, Func::ROuter, Func::DeltaOuter] {
+                        for fw in [true, false] {
+                            let a = z.first_hit(f, &e, l2, fw).unwrap();
+                            let b = z.first_hit_linear(f, &e, l2, fw).unwrap();
+                            assert_eq!(a, b, "seed {seed} {f:?} fw {fw}");
+                            compared += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 2000);
+    }
+
+    #[test]
+    fn tree_classification_matches_the_linear_oracle_exactly() {
+        for seed in 0..12u64 {
+            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
+                continue;
+            };
+            let z = ZoneExact::new(&part);
+            let a = z.critical_intervals().unwrap();
+            let b = z
+                .critical_intervals_with(&|f, e, l, fw| z.first_hit_linear(f, e, l, fw))
+                .unwrap();
+            assert_eq!(a.intervals.len(), b.intervals.len(), "seed {seed}");
+            for (x, y) in a.intervals.iter().zip(&b.intervals) {
+                assert!(
+                    x.kind == y.kind && x.lo == y.lo && x.hi == y.hi,
+                    "seed {seed}"
+                );
+            }
+            assert_eq!(a.tangencies, b.tangencies);
+            assert_eq!(a.coincidences, b.coincidences);
+        }
     }
 }
