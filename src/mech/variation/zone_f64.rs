@@ -161,10 +161,9 @@ impl PieceTable {
             }
         };
         let mut pieces = Vec::with_capacity(n);
-        for p in 0..n {
+        for (p, &e) in order.iter().enumerate() {
             let lo = brk(p);
             let hi = if p + 1 < n { brk(p + 1) } else { brk(0) + TAU };
-            let e = order[p];
             pieces.push(if secant {
                 Piece {
                     lo,
