@@ -285,7 +285,13 @@ pub fn certify(
             }
         })
         .collect::<Result<_, _>>()?;
-    let tf = TransferFunction::new(action, part.hull.clone(), part.com.clone())?;
+    // The same transfer function on the integer grid of the part (every
+    // direction is a positive multiple of the unscaled one; cheaper exact
+    // arithmetic). Certificates record directions normalized, so they are
+    // unchanged.
+    let (hull, com) = crate::geom::integer_frame(&part.hull, &part.com)
+        .unwrap_or_else(|| (part.hull.clone(), part.com.clone()));
+    let tf = TransferFunction::new(action, hull, com)?;
     let sf = &tf.steps;
     let nr = sf.rests.len();
     let k = sf.symmetry;

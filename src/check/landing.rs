@@ -9,6 +9,7 @@ use std::cmp::Ordering;
 use crate::exact::enclosure::{RInterval, angle_of_dir, dir_enclosure};
 use crate::exact::{Dir, Interval, Rational, Sign};
 use crate::geom::{QPoint, canonical_mod, cmp_angle};
+use dashu::integer::IBig;
 
 /// An exact enclosure of a rotated direction: the true direction lies strictly
 /// counter-clockwise of `lo` and strictly clockwise of `hi`, within a tiny arc.
@@ -48,9 +49,49 @@ fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
     (lo, hi)
 }
 
+/// The integer coordinates `(X, Y)` of a positive multiple of the vector
+/// `p`: both coordinates over their common denominator when they share one,
+/// else cross-multiplied by the denominators (`p·dx·dy`). No gcd and no
+/// division, so the products that follow are integer products.
+fn integer_coords(p: &QPoint) -> (IBig, IBig) {
+    let (dx, dy) = (p.x.denom(), p.y.denom());
+    if dx == dy {
+        (p.x.numer().clone(), p.y.numer().clone())
+    } else {
+        (p.x.numer().clone() * dy, p.y.numer().clone() * dx)
+    }
+}
+
+/// A vector with integer coordinates pointing the same way as `p` (a
+/// positive multiple of it, see [`integer_coords`]).
+pub fn integer_direction(p: &QPoint) -> QPoint {
+    if p.x.denom().is_one() && p.y.denom().is_one() {
+        return p.clone();
+    }
+    let (x, y) = integer_coords(p);
+    QPoint::new(Rational::from_ibig(x), Rational::from_ibig(y))
+}
+
+/// The complex product `a·b` (or `a·conj(b)` with `conjugate`) of integer
+/// vectors, as a point with integer coordinates.
+fn integer_product(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> QPoint {
+    let ((ax, ay), (bx, by)) = (a, b);
+    let (x, y) = if conjugate {
+        (ax * bx + ay * by, ay * bx - ax * by)
+    } else {
+        (ax * bx - ay * by, ax * by + ay * bx)
+    };
+    QPoint::new(Rational::from_ibig(x), Rational::from_ibig(y))
+}
+
 /// Enclose `dir` rotated by `delta` radians, to `bits` bits.
+///
+/// The bounds are the complex products of `dir` with the enclosure
+/// directions of `delta`, taken on integer multiples of both
+/// ([`integer_coords`]): the same directions as the rational products, with
+/// integer coordinates (positive scalings do not move a direction).
 pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Enclosed> {
-    let d = to_dir(dir)?;
+    to_dir(dir)?;
     if delta.is_zero() {
         return Some(Enclosed {
             lo: dir.clone(),
@@ -58,15 +99,24 @@ pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Encl
         });
     }
     let (lo, hi) = cached_dir_enclosure(delta, bits);
+    let d = integer_coords(dir);
     Some(Enclosed {
-        lo: to_point(&d.rotate(&lo)),
-        hi: to_point(&d.rotate(&hi)),
+        lo: integer_product(&d, &integer_coords(&to_point(&lo)), false),
+        hi: integer_product(&d, &integer_coords(&to_point(&hi)), false),
     })
 }
 
 /// Position of `x` measured counter-clockwise from `base` on `ℝ / (2π/k)`,
-/// as a direction whose angle is that position.
+/// as a direction whose angle is that position (the complex product
+/// `x·conj(base)` of integer multiples of both: integer coordinates).
 pub fn position(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
+    let q = integer_product(&integer_coords(x), &integer_coords(base), true);
+    canonical_mod(&q, k)
+}
+
+/// [`position`] by rational products (the reference for tests).
+#[cfg(test)]
+fn position_rational(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
     let q = QPoint::new(
         &x.x * &base.x + &x.y * &base.y,
         &x.y * &base.x - &x.x * &base.y,
@@ -285,14 +335,56 @@ pub fn right_room(b: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::same_direction;
 
     /// Exact reference for the filtered position order.
     fn exact_cmp(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Ordering {
-        cmp_angle(&position(x, bx, k), &position(y, by, k))
+        cmp_angle(&position_rational(x, bx, k), &position_rational(y, by, k))
     }
 
     fn exact_zero(x: &QPoint, base: &QPoint, k: u32) -> bool {
-        cmp_angle(&position(x, base, k), &QPoint::from_ints(1, 0)) == Ordering::Equal
+        cmp_angle(&position_rational(x, base, k), &QPoint::from_ints(1, 0)) == Ordering::Equal
+    }
+
+    fn small_point() -> impl proptest::strategy::Strategy<Value = QPoint> {
+        use proptest::prelude::*;
+        (-50i64..50, 1i64..40, -50i64..50, 1i64..40)
+            .prop_filter("nonzero", |(a, _, c, _)| *a != 0 || *c != 0)
+            .prop_map(|(a, b, c, d)| {
+                QPoint::new(
+                    Rational::from_frac(a, b).unwrap(),
+                    Rational::from_frac(c, d).unwrap(),
+                )
+            })
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn integer_position_is_the_rational_position(
+            x in small_point(), b in small_point(), k in proptest::sample::select(vec![1u32, 2, 4]),
+        ) {
+            let (fast, slow) = (position(&x, &b, k), position_rational(&x, &b, k));
+            proptest::prop_assert!(same_direction(&fast, &slow), "{fast:?} vs {slow:?}");
+            proptest::prop_assert!(fast.x.denom().is_one() && fast.y.denom().is_one());
+            let i = integer_direction(&x);
+            proptest::prop_assert!(same_direction(&i, &x));
+        }
+
+        #[test]
+        fn integer_rotation_is_the_rational_rotation(
+            x in small_point(), num in -2000i64..2000, den in 1i64..1000, bits in 1u32..80,
+        ) {
+            let delta = Rational::from_frac(num, den).unwrap();
+            let e = rotate_enclosed(&x, &delta, bits).unwrap();
+            let d = to_dir(&x).unwrap();
+            if delta.is_zero() {
+                proptest::prop_assert!(e.lo == x && e.hi == x);
+            } else {
+                let (lo, hi) = dir_enclosure(&delta, bits);
+                proptest::prop_assert!(same_direction(&e.lo, &to_point(&d.rotate(&lo))));
+                proptest::prop_assert!(same_direction(&e.hi, &to_point(&d.rotate(&hi))));
+            }
+        }
     }
 
     #[test]

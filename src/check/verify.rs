@@ -90,12 +90,25 @@ pub enum UnusableCertificate {
     Part(String),
 }
 
-struct Ctx<'a> {
+struct Ctx<'a, 't> {
     cs: &'a CheckedSteps,
     violations: Vec<Violation>,
+    /// Memo of [`Ctx::names`]: `(is a break, index, text)` → verdict. The
+    /// same rest and break names recur from step to step of a certificate.
+    named: std::collections::HashMap<(bool, usize, &'t str), bool>,
 }
 
-impl Ctx<'_> {
+impl<'t> Ctx<'_, 't> {
+    /// Does `text` name the direction `want` (entry `index` of the rests, or
+    /// of the breaks when `is_break`)? Parsed and compared exactly once per
+    /// distinct `(is_break, index, text)`.
+    fn names(&mut self, is_break: bool, index: usize, text: &'t str, want: &QPoint) -> bool {
+        *self
+            .named
+            .entry((is_break, index, text))
+            .or_insert_with(|| parse_dir(text).is_some_and(|d| same_direction(&d, want)))
+    }
+
     fn invalid(&mut self, step: usize, reason: String) {
         self.violations.push(Violation {
             step,
@@ -112,8 +125,9 @@ impl Ctx<'_> {
     }
 
     /// The rest a reference names, if index and direction agree.
-    fn rest(&mut self, step: usize, field: &str, r: &RestRef) -> Option<QPoint> {
-        let Some(want) = self.cs.rests.get(r.index) else {
+    fn rest(&mut self, step: usize, field: &str, r: &'t RestRef) -> Option<QPoint> {
+        let cs = self.cs;
+        let Some(want) = cs.rests.get(r.index) else {
             self.invalid(
                 step,
                 format!(
@@ -124,21 +138,19 @@ impl Ctx<'_> {
             );
             return None;
         };
-        match parse_dir(&r.dir) {
-            Some(d) if same_direction(&d, want) => Some(want.clone()),
-            _ => {
-                self.invalid(
-                    step,
-                    format!(
-                        "{field}.dir = \"{}\" is not rest {} of the part (which is {})",
-                        r.dir,
-                        r.index,
-                        dir_text(want)
-                    ),
-                );
-                None
-            }
+        if self.names(false, r.index, &r.dir, want) {
+            return Some(want.clone());
         }
+        self.invalid(
+            step,
+            format!(
+                "{field}.dir = \"{}\" is not rest {} of the part (which is {})",
+                r.dir,
+                r.index,
+                dir_text(want)
+            ),
+        );
+        None
     }
 }
 
@@ -193,6 +205,7 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
     let mut ctx = Ctx {
         cs: &cs,
         violations: Vec::new(),
+        named: std::collections::HashMap::new(),
     };
     if cert.symmetry != k {
         ctx.invalid(
@@ -409,11 +422,11 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
 }
 
 /// Check one landing hint; returns the step, the enclosure and the step's ends.
-fn landing(
-    ctx: &mut Ctx<'_>,
+fn landing<'t>(
+    ctx: &mut Ctx<'_, 't>,
     step: usize,
     field: &str,
-    hint: Option<&Landing>,
+    hint: Option<&'t Landing>,
     from: &QPoint,
     delta: &Rational,
 ) -> Option<(usize, Enclosed, QPoint, QPoint)> {
@@ -435,8 +448,10 @@ fn landing(
     }
     let a = cs.breaks[h.step_index].clone();
     let b = cs.breaks[(h.step_index + 1) % n].clone();
-    let matches = |s: &str, want: &QPoint| parse_dir(s).is_some_and(|d| same_direction(&d, want));
-    if !matches(&h.from_break, &a) || !matches(&h.to_break, &b) {
+    let to_index = (h.step_index + 1) % n;
+    if !ctx.names(true, h.step_index, &h.from_break, &a)
+        || !ctx.names(true, to_index, &h.to_break, &b)
+    {
         ctx.invalid(
             step,
             format!(

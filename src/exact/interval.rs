@@ -120,6 +120,24 @@ impl Interval {
         )
     }
 
+    /// Division by an interval of positive finite numbers (`0 < d.lo ≤
+    /// d.hi`, the caller guarantees it): two quotients instead of four, the
+    /// ends chosen by the signs of `self`'s ends, rounded outward.
+    pub fn div_by_positive(&self, d: &Interval) -> Interval {
+        debug_assert!(d.lo > 0.0 && d.hi.is_finite());
+        let lo = if self.lo >= 0.0 {
+            self.lo / d.hi
+        } else {
+            self.lo / d.lo
+        };
+        let hi = if self.hi >= 0.0 {
+            self.hi / d.lo
+        } else {
+            self.hi / d.hi
+        };
+        Interval::out(lo, hi)
+    }
+
     /// Square root of the non-negative part; `None` if entirely negative.
     pub fn sqrt(&self) -> Option<Interval> {
         if self.hi < 0.0 {
@@ -217,5 +235,24 @@ mod tests {
             Interval::point(1.0).div(&Interval::new_unchecked(-1.0, 1.0)),
             Interval::ENTIRE
         );
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn division_by_positive_intervals_matches_the_general_division(
+            a in -1e6f64..1e6, b in -1e6f64..1e6, c in 1e-3f64..1e6, d in 1e-3f64..1e6,
+        ) {
+            let x = Interval::new_unchecked(a.min(b), a.max(b));
+            let y = Interval::new_unchecked(c.min(d), c.max(d));
+            let (fast, general) = (x.div_by_positive(&y), x.div(&y));
+            // Both are valid enclosures from the same rounded quotients.
+            proptest::prop_assert_eq!(fast, general);
+            // And they contain the exact quotient of the corner values.
+            for (p, q) in [(x.lo, y.lo), (x.lo, y.hi), (x.hi, y.lo), (x.hi, y.hi)] {
+                let exact = Rational::from_f64(p).unwrap() / Rational::from_f64(q).unwrap();
+                proptest::prop_assert!(Rational::from_f64(fast.lo).unwrap() <= exact);
+                proptest::prop_assert!(exact <= Rational::from_f64(fast.hi).unwrap());
+            }
+        }
     }
 }

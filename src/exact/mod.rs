@@ -8,6 +8,7 @@
 
 mod dir;
 pub mod enclosure;
+mod enclosure_f64;
 mod interval;
 pub mod poly;
 mod predicates;

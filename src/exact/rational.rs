@@ -168,6 +168,32 @@ impl Rational {
     /// correctly rounded quotient (a long division) is used instead.
     pub fn enclosure(&self) -> Interval {
         let (n, d) = (self.0.numerator(), self.0.denominator());
+        let (sign, nw) = n.as_sign_words();
+        if let Some((nlo, nhi)) = magnitude_bounds(nw) {
+            let ni = match sign {
+                DSign::Positive => Interval::new_unchecked(nlo, nhi),
+                DSign::Negative => Interval::new_unchecked(-nhi, -nlo),
+            };
+            if d.is_one() {
+                return ni;
+            }
+            if let Some((dlo, dhi)) = magnitude_bounds(d.as_words()) {
+                // A denominator is at least 1, so its bounds are positive.
+                let q = ni.div_by_positive(&Interval::new_unchecked(dlo, dhi));
+                if q.lo.is_finite() && q.hi.is_finite() {
+                    // arch: f64-ok (screens the fast path)
+                    return q;
+                }
+            }
+        }
+        self.enclosure_rounded()
+    }
+
+    /// The previous enclosure (dashu's correctly rounded conversions of the
+    /// numerator and denominator), kept as the reference of the tests.
+    #[cfg(test)]
+    fn enclosure_by_dashu_rounding(&self) -> Interval {
+        let (n, d) = (self.0.numerator(), self.0.denominator());
         let part = |a: Approximation<f64, _>| match a {
             // arch: f64-ok (builds the enclosure from the rounding outcome)
             Approximation::Exact(v) => Interval::point(v),
@@ -320,6 +346,11 @@ fn parse_decimal(t: &str, whole: &str) -> Result<Rational, ParseRationalError> {
     if scale.abs() > 4000 {
         return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
     }
+    if scale == 0 && !int_part.is_empty() && int_part.len() <= 18 {
+        // A plain integer of at most 18 digits fits an i64 exactly.
+        let v: i64 = int_part.parse().map_err(|_| bad())?;
+        return Ok(Rational::from_int(if neg { -v } else { v }));
+    }
     let all = format!("{int_part}{frac_part}");
     let all = if all.is_empty() { "0".to_string() } else { all };
     let n: IBig = all.parse().map_err(|_| bad())?;
@@ -447,6 +478,60 @@ impl std::iter::Sum for Rational {
     }
 }
 
+/// Rigorous bounds `lo ≤ m ≤ hi` in f64 of the magnitude `m` given by its
+/// little-endian words, read from its top bits only (no allocation, no long
+/// shift): `None` when `m` may be beyond the f64 range.
+///
+/// One word `w`: `w as f64` is exact for `w ≤ 2^53`, else within half an ulp
+/// and widened by one ulp each side. More words: `t` = the top 64 significant
+/// bits (`2^63 ≤ t < 2^64`) and `s` the number of bits below them, so
+/// `t·2^s ≤ m < (t + 1)·2^s`; `f = t as f64` is within half an ulp (`2^10`)
+/// of `t`, so `[next_down(f), next_up(f)]` covers `[t, t + 1]`. Scaling by
+/// `2^s` (an exact power of two built from its bits) is exact while the
+/// result stays finite (checked; `s ≤ 896`).
+fn magnitude_bounds(words: &[dashu::integer::Word]) -> Option<(f64, f64)> {
+    const WB: u32 = dashu::integer::Word::BITS;
+    let len = words.len();
+    match len {
+        0 => return Some((0.0, 0.0)),
+        1 => {
+            let w = u64::from(words[0]);
+            let f = w as f64; // arch: f64-ok (rounded, then widened below)
+            return Some(if w <= 1 << 53 {
+                (f, f)
+            } else {
+                (f.next_down(), f.next_up())
+            });
+        }
+        _ => {}
+    }
+    // The top 64 significant bits from (up to) the top 128 bits.
+    let take = (128 / WB) as usize;
+    let k = len.min(take);
+    let mut top: u128 = 0;
+    for w in words[len - k..].iter().rev() {
+        top = (top << WB) | u128::from(*w);
+    }
+    let below_top128 = (len - k) as u64 * u64::from(WB);
+    let lz = top.leading_zeros();
+    let avail = 128 - lz; // significant bits in `top` (> 64 when len ≥ 2 and WB = 64)
+    let (t, shift) = if avail > 64 {
+        (
+            (top >> (avail - 64)) as u64,
+            below_top128 + u64::from(avail - 64),
+        )
+    } else {
+        (top as u64, below_top128)
+    };
+    if shift > 896 {
+        return None;
+    }
+    let f = t as f64; // arch: f64-ok (rounded, then widened below)
+    let scale = f64::from_bits((1023 + shift) << 52);
+    let (lo, hi) = (f.next_down() * scale, f.next_up() * scale);
+    hi.is_finite().then_some((lo, hi)) // arch: f64-ok (screens the fast path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -483,6 +568,93 @@ mod tests {
         assert_eq!(r.to_f64_exact(), Some(0.1));
         assert!(r.is_dyadic());
         assert!(Rational::from_f64(f64::NAN).is_none());
+    }
+
+    /// Exact bounds check of an enclosure against the value.
+    fn encloses(iv: Interval, v: &Rational) -> bool {
+        (iv.lo == f64::NEG_INFINITY || Rational::from_f64(iv.lo).is_some_and(|lo| &lo <= v))
+            && (iv.hi == f64::INFINITY || Rational::from_f64(iv.hi).is_some_and(|hi| v <= &hi))
+    }
+
+    #[test]
+    fn word_enclosure_contains_value_and_is_tight() {
+        // Integers and fractions around word boundaries, powers of two, and
+        // long numbers with and without low bits below the top 128.
+        let mut vals = Vec::new();
+        for e in [
+            0u32, 1, 52, 53, 54, 63, 64, 65, 127, 128, 129, 200, 700, 890, 1000,
+        ] {
+            let p = IBig::ONE << e as usize;
+            for off in [-1i64, 0, 1, 12345] {
+                let n = &p + IBig::from(off);
+                vals.push(Rational::from_ibig(n.clone()));
+                vals.push(-Rational::from_ibig(n.clone()));
+                for d in [3u64, 7, 1 << 40, u64::MAX] {
+                    vals.push(Rational::from_ibig(n.clone()) / Rational::from_ubig(UBig::from(d)));
+                    if n != IBig::ZERO {
+                        vals.push(
+                            Rational::from_ubig(UBig::from(d)) / Rational::from_ibig(n.clone()),
+                        );
+                    }
+                }
+            }
+        }
+        vals.push(Rational::ZERO);
+        for v in &vals {
+            let fast = v.enclosure();
+            assert!(encloses(fast, v), "{v} not in {fast:?}");
+            let old = v.enclosure_by_dashu_rounding();
+            assert!(encloses(old, v));
+            // Not much wider than the old enclosure (a few ulps).
+            if old.lo.is_finite() && old.hi.is_finite() && old.lo != 0.0 {
+                let (w_new, w_old) = (fast.hi - fast.lo, old.hi - old.lo);
+                assert!(
+                    w_new <= 8.0 * w_old.max(old.hi.abs() * f64::EPSILON),
+                    "{v}: {fast:?} vs {old:?}"
+                );
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn word_enclosure_contains_random_fractions(
+            a in proptest::collection::vec(proptest::num::u64::ANY, 1..6),
+            b in proptest::collection::vec(proptest::num::u64::ANY, 1..6),
+            neg in proptest::bool::ANY,
+        ) {
+            let big = |w: &[u64]| w.iter().fold(UBig::ZERO, |acc, x| (acc << 64) + UBig::from(*x));
+            let (n, d) = (big(&a), big(&b));
+            proptest::prop_assume!(!d.is_zero());
+            let mut v = Rational::from_ubig(n) / Rational::from_ubig(d);
+            if neg {
+                v = -v;
+            }
+            proptest::prop_assert!(encloses(v.enclosure(), &v));
+        }
+    }
+
+    #[test]
+    fn integer_fast_path_parses_like_the_general_path() {
+        for text in [
+            "0",
+            "-0",
+            "+7",
+            "-123456789012345678",
+            "999999999999999999",
+            "12",
+            "-1e0",
+            "00042",
+        ] {
+            let fast = Rational::parse(text).unwrap();
+            let digits = text.trim_start_matches(['+', '-']).trim_end_matches("e0");
+            let mut n: IBig = digits.parse().unwrap();
+            if text.starts_with('-') {
+                n = -n;
+            }
+            assert_eq!(fast, Rational::from_ibig(n), "{text}");
+        }
+        assert!(Rational::parse("-").is_err() && Rational::parse("1-2").is_err());
     }
 
     #[test]

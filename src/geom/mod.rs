@@ -4,6 +4,7 @@
 
 mod angle_order;
 mod hull;
+mod integer_frame;
 mod mass;
 mod point;
 mod region;
@@ -11,6 +12,7 @@ mod scalar;
 
 pub use angle_order::{canonical_mod, cmp_angle, same_direction};
 pub use hull::convex_hull;
+pub use integer_frame::integer_frame;
 pub use mass::{area_centroid, twice_signed_area};
 pub use point::{Point, QPoint};
 pub use region::{QRegion, Region};

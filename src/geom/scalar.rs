@@ -104,7 +104,9 @@ impl Scalar for Rational {
         Rational::from_int(n)
     }
     fn sign(&self) -> Sign {
-        filtered_sign(self.enclosure(), || self.clone())
+        // The sign of the reduced numerator: exact, and cheaper than any
+        // enclosure (the filter would only add work here).
+        Rational::sign(self)
     }
     fn orient2d(a: &Point<Rational>, b: &Point<Rational>, c: &Point<Rational>) -> Orientation {
         let (ax, ay) = (a.x.enclosure(), a.y.enclosure());
