@@ -114,16 +114,6 @@ pub fn position(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
     canonical_mod(&q, k)
 }
 
-/// [`position`] by rational products (the reference for tests).
-#[cfg(test)]
-fn position_rational(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
-    let q = QPoint::new(
-        &x.x * &base.x + &x.y * &base.y,
-        &x.y * &base.x - &x.x * &base.y,
-    );
-    canonical_mod(&q, k)
-}
-
 // ---------------------------------------------------------------------------
 // Interval filter for positions. Every function below either decides from
 // rigorous enclosures (outward-rounded, `exact::Interval`) through `Sign`s,
@@ -335,6 +325,14 @@ pub fn right_room(b: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
 #[cfg(test)]
 mod tests {
     use super::*;
+    /// [`position`] by rational products (the reference for tests).
+    fn position_rational(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
+        let q = QPoint::new(
+            &x.x * &base.x + &x.y * &base.y,
+            &x.y * &base.x - &x.x * &base.y,
+        );
+        canonical_mod(&q, k)
+    }
     use crate::geom::same_direction;
 
     /// Exact reference for the filtered position order.

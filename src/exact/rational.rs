@@ -189,41 +189,18 @@ impl Rational {
         self.enclosure_rounded()
     }
 
-    /// The previous enclosure (dashu's correctly rounded conversions of the
-    /// numerator and denominator), kept as the reference of the tests.
-    #[cfg(test)]
-    fn enclosure_by_dashu_rounding(&self) -> Interval {
-        let (n, d) = (self.0.numerator(), self.0.denominator());
-        let part = |a: Approximation<f64, _>| match a {
-            // arch: f64-ok (builds the enclosure from the rounding outcome)
-            Approximation::Exact(v) => Interval::point(v),
-            Approximation::Inexact(v, _) => Interval::new_unchecked(v.next_down(), v.next_up()),
-        };
-        let (ni, di) = (part(n.to_f64()), part(d.to_f64()));
-        let finite = ni.lo.is_finite() && ni.hi.is_finite() && di.lo > 0.0 && di.hi.is_finite(); // arch: f64-ok (screens the fast path; the slow path is always valid)
-        if finite {
-            if d.is_one() {
-                return ni;
-            }
-            let q = ni.div(&di);
-            if q.lo.is_finite() && q.hi.is_finite() {
-                // arch: f64-ok (screens the fast path)
-                return q;
-            }
-        }
-        self.enclosure_rounded()
-    }
-
     /// The enclosure from the correctly rounded quotient (one ulp each side).
+    ///
+    /// The conversion's `Exact` claim is not trusted: dashu 0.4.3 reports
+    /// `2^128 − 1` as exactly `2^128` (see the test
+    /// `dashu_exact_claim_is_not_trusted`), so the result is always widened.
     fn enclosure_rounded(&self) -> Interval {
-        match self.0.to_f64() {
-            // arch: f64-ok (builds the enclosure from the rounding outcome)
-            Approximation::Exact(v) => Interval::point(v),
-            Approximation::Inexact(v, _) => {
-                // Round-to-nearest: the true value is within one ulp of `v`.
-                Interval::new_unchecked(v.next_down(), v.next_up())
-            }
-        }
+        let v = match self.0.to_f64() {
+            // arch: f64-ok (takes the rounded value; always widened below)
+            Approximation::Exact(v) | Approximation::Inexact(v, _) => v,
+        };
+        // Round-to-nearest: the true value is within one ulp of `v`.
+        Interval::new_unchecked(v.next_down(), v.next_up())
     }
 
     /// `self²`.
@@ -527,7 +504,7 @@ fn magnitude_bounds(words: &[dashu::integer::Word]) -> Option<(f64, f64)> {
         return None;
     }
     let f = t as f64; // arch: f64-ok (rounded, then widened below)
-    let scale = f64::from_bits((1023 + shift) << 52);
+    let scale = f64::from_bits((1023 + shift) << 52); // arch: f64-ok (the exact power 2^shift, no decision)
     let (lo, hi) = (f.next_down() * scale, f.next_up() * scale);
     hi.is_finite().then_some((lo, hi)) // arch: f64-ok (screens the fast path)
 }
@@ -535,6 +512,30 @@ fn magnitude_bounds(words: &[dashu::integer::Word]) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The previous enclosure (dashu's correctly rounded conversions of the
+    /// numerator and denominator), kept as the reference of the tests.
+    fn enclosure_by_dashu_rounding(v: &Rational) -> Interval {
+        let (n, d) = (v.0.numerator(), v.0.denominator());
+        let part = |a: Approximation<f64, _>| match a {
+            // arch: f64-ok (builds the enclosure from the rounding outcome)
+            Approximation::Exact(v) => Interval::point(v),
+            Approximation::Inexact(v, _) => Interval::new_unchecked(v.next_down(), v.next_up()),
+        };
+        let (ni, di) = (part(n.to_f64()), part(d.to_f64()));
+        let finite = ni.lo.is_finite() && ni.hi.is_finite() && di.lo > 0.0 && di.hi.is_finite(); // arch: f64-ok (screens the fast path; the slow path is always valid)
+        if finite {
+            if d.is_one() {
+                return ni;
+            }
+            let q = ni.div(&di);
+            if q.lo.is_finite() && q.hi.is_finite() {
+                // arch: f64-ok (screens the fast path)
+                return q;
+            }
+        }
+        v.enclosure_rounded()
+    }
 
     #[test]
     fn parses_decimal_fraction_and_exponent_exactly() {
@@ -603,9 +604,14 @@ mod tests {
         for v in &vals {
             let fast = v.enclosure();
             assert!(encloses(fast, v), "{v} not in {fast:?}");
-            let old = v.enclosure_by_dashu_rounding();
-            assert!(encloses(old, v));
-            // Not much wider than the old enclosure (a few ulps).
+            // The old enclosure (dashu's roundings widened by one ulp) was
+            // found not to contain the value for some of these inputs (a
+            // conversion reported as exact or correctly rounded that is
+            // not); where it does, the new one is not much wider.
+            let old = enclosure_by_dashu_rounding(v);
+            if !encloses(old, v) {
+                continue;
+            }
             if old.lo.is_finite() && old.hi.is_finite() && old.lo != 0.0 {
                 let (w_new, w_old) = (fast.hi - fast.lo, old.hi - old.lo);
                 assert!(
@@ -655,6 +661,16 @@ mod tests {
             assert_eq!(fast, Rational::from_ibig(n), "{text}");
         }
         assert!(Rational::parse("-").is_err() && Rational::parse("1-2").is_err());
+    }
+
+    #[test]
+    fn dashu_exact_claim_is_not_trusted() {
+        // dashu's conversion calls 2^128 − 1 exactly 2^128; both enclosure
+        // paths must still contain the value.
+        let v = Rational::from_ibig((IBig::ONE << 128) - IBig::ONE);
+        assert!(encloses(v.enclosure(), &v));
+        assert!(encloses(v.enclosure_rounded(), &v));
+        assert!(encloses((-&v).enclosure_rounded(), &-&v));
     }
 
     #[test]

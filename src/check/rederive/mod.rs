@@ -38,8 +38,6 @@
 mod circle;
 mod difference_body;
 mod push_squeeze;
-#[cfg(test)]
-mod tests;
 
 use std::borrow::Cow;
 use std::cmp::Ordering;
@@ -269,3 +267,6 @@ pub fn locate(cs: &CheckedSteps, dir: &QPoint) -> Location {
         Location::InStep((pos + n - 1) % n)
     }
 }
+
+#[cfg(test)]
+mod tests;
