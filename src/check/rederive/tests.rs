@@ -1,5 +1,8 @@
 //! Tests of the checker's re-derivation (exact cases, discrete descent).
 
+// The whole file is the `#[cfg(test)]` module of its parent; the marker
+// below also tells `tests/architecture.rs` where test code starts.
+#[cfg(test)]
 use super::circle::neg;
 use super::push_squeeze::{Images, composite_images};
 use super::*;

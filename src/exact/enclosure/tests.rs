@@ -1,5 +1,8 @@
 //! Tests of the certified enclosures against exact bounds and each other.
 
+// The whole file is the `#[cfg(test)]` module of its parent; the marker
+// below also tells `tests/architecture.rs` where test code starts.
+#[cfg(test)]
 use super::*;
 
 fn q(s: &str) -> Rational {
