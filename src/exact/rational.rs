@@ -466,6 +466,9 @@ impl std::iter::Sum for Rational {
 /// of `t`, so `[next_down(f), next_up(f)]` covers `[t, t + 1]`. Scaling by
 /// `2^s` (an exact power of two built from its bits) is exact while the
 /// result stays finite (checked; `s ≤ 896`).
+// `Word` is `u64` on 64-bit targets (the conversions are then no-ops) and
+// narrower elsewhere.
+#[allow(clippy::useless_conversion)]
 fn magnitude_bounds(words: &[dashu::integer::Word]) -> Option<(f64, f64)> {
     const WB: u32 = dashu::integer::Word::BITS;
     let len = words.len();
