@@ -8,7 +8,8 @@
 //!    or branches is a violation, unless it is in `exact/interval.rs` (the
 //!    outward-rounded enclosure arithmetic itself, whose every result provably
 //!    contains the exact value) or carries the marker `arch: f64-ok (reason)`.
-//!    Unit-test modules (after `#[cfg(test)]`) are not scanned.
+//!    Items under `#[cfg(test)]` (and `tests.rs` files declared so) are not
+//!    scanned; the code after such an item is.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -27,18 +28,84 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
     out
 }
 
-/// Source lines outside `#[cfg(test)]` modules, comments stripped (markers kept).
+/// Strip string and char literals so braces inside them are not counted.
+fn strip_literals(code: &str) -> String {
+    let mut out = String::new();
+    let mut chars = code.chars().peekable();
+    let mut in_str = false;
+    while let Some(c) = chars.next() {
+        if in_str {
+            match c {
+                '\\' => {
+                    chars.next();
+                }
+                '"' => in_str = false,
+                _ => {}
+            }
+        } else if c == '"' {
+            in_str = true;
+        } else if c == '\'' && chars.clone().nth(1) == Some('\'') {
+            // a char literal such as '{'
+            chars.next();
+            chars.next();
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// Source lines outside `#[cfg(test)]` items, comments stripped (markers kept).
+///
+/// Only the item that follows a `#[cfg(test)]` attribute is skipped (up to
+/// its closing brace or semicolon); code after it is scanned again. A file
+/// named `tests.rs` is skipped whole, but only if its parent `mod.rs`
+/// declares it as `#[cfg(test)] mod tests;` (asserted).
 fn code_lines(path: &Path) -> Vec<(usize, String, String)> {
+    if path.file_name().is_some_and(|n| n == "tests.rs") {
+        let parent = path.with_file_name("mod.rs");
+        let decl = fs::read_to_string(&parent).unwrap_or_default();
+        let lines: Vec<&str> = decl.lines().map(str::trim).collect();
+        let declared_test_only = lines
+            .windows(2)
+            .any(|w| w[0] == "#[cfg(test)]" && w[1] == "mod tests;");
+        assert!(
+            declared_test_only,
+            "{} is skipped as test code, so {} must declare it as `#[cfg(test)]` + `mod tests;`",
+            path.display(),
+            parent.display()
+        );
+        return Vec::new();
+    }
     let text = fs::read_to_string(path).unwrap();
     let mut out = Vec::new();
+    let mut pending = false;
+    let mut depth: i64 = 0;
     for (i, line) in text.lines().enumerate() {
-        if line.trim_start().starts_with("#[cfg(test)]") {
-            break;
-        }
         let (code, comment) = match line.find("//") {
             Some(j) => (&line[..j], &line[j..]),
             None => (line, ""),
         };
+        let trimmed = code.trim();
+        if depth > 0 || pending {
+            if depth == 0 && trimmed.starts_with("#[") {
+                continue; // further attributes of the skipped item
+            }
+            let bare = strip_literals(code);
+            let opens = bare.matches('{').count() as i64;
+            let closes = bare.matches('}').count() as i64;
+            let had_open = depth > 0 || opens > 0;
+            depth += opens - closes;
+            if depth <= 0 && (had_open || trimmed.ends_with(';')) {
+                depth = 0;
+                pending = false;
+            }
+            continue;
+        }
+        if trimmed.starts_with("#[cfg(test)]") {
+            pending = true;
+            continue;
+        }
         out.push((i + 1, code.to_string(), comment.to_string()));
     }
     out
@@ -114,6 +181,10 @@ fn check_never_imports_plan_mech_or_certify() {
                 "crate::claims",
                 "crate::report",
                 "crate::locus",
+                "crate::locus3d",
+                "crate::geom3",
+                "crate::tolerance",
+                "crate::cli",
                 "super::super::locus",
                 "pushproof::plan",
                 "pushproof::mech",
@@ -189,4 +260,19 @@ fn the_scanner_would_catch_a_planted_violation() {
     assert!(!decides("let v: f64 = x.to_f64();"));
     assert!(!decides("pub fn to_f64_exact(&self) -> Option<f64> {"));
     assert!(decides("if x.hi > 0.4 {"));
+}
+
+#[test]
+fn scanner_skips_only_the_cfg_test_item() {
+    let dir = std::env::temp_dir().join(format!("pushproof-arch-{}", std::process::id()));
+    fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("sample.rs");
+    fs::write(
+        &f,
+        "fn a() {}\n#[cfg(test)]\n#[allow(dead_code)]\nfn helper() {\n    let s = \"}\";\n    if x { }\n}\nfn b() -> bool { 1.0 < 2.0 }\n#[cfg(test)]\nuse foo::bar;\nfn c() {}\n#[cfg(test)]\nmod tests {\n    fn t() {}\n}\nfn d() {}\n",
+    )
+    .unwrap();
+    let kept: Vec<usize> = code_lines(&f).into_iter().map(|(n, _, _)| n).collect();
+    fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(kept, vec![1, 8, 11, 16], "lines scanned");
 }
