@@ -34,7 +34,28 @@ pub enum ParseRationalError {
     /// The exponent is too large to represent sensibly.
     #[error("'{0}' has an exponent outside ±4000")]
     ExponentTooLarge(String),
+    /// More significant decimal digits than [`MAX_DECIMAL_DIGITS`].
+    #[error(
+        "'{text}…' has {digits} significant digits; at most {limit} are accepted (about 4096 bits; write the number as an exact fraction p/q)"
+    )]
+    TooManyDigits {
+        /// The start of the text.
+        text: String,
+        /// Its significant digits.
+        digits: usize,
+        /// [`MAX_DECIMAL_DIGITS`].
+        limit: usize,
+    },
 }
+
+/// Most significant decimal digits [`Rational::parse`] accepts in one decimal
+/// (leading zeros of the integer part and trailing zeros of the fraction do
+/// not count): 1240 digits ≈ 4119 bits, just over the crate's largest number
+/// limit (`io::number::MAX_NUMBER_BITS` = 4096). The bound also keeps the
+/// reduction of the parsed fraction away from dashu-int 0.4.3's
+/// divide-and-conquer division, which panics ("not enough memory allocated")
+/// on some gcds of ~13 000-bit operands (found by `fuzz/part_json`).
+pub const MAX_DECIMAL_DIGITS: usize = 1240;
 
 impl Rational {
     /// Zero.
@@ -319,6 +340,24 @@ fn parse_decimal(t: &str, whole: &str) -> Result<Rational, ParseRationalError> {
     if exp.unsigned_abs() > 100_000 || frac_part.len() > 100_000 {
         return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
     }
+    // Trailing zeros of the fraction only scale the value: drop them so they
+    // neither count as digits nor build a needlessly large power of ten.
+    let frac_part = frac_part.trim_end_matches('0');
+    let int_sig = int_part.trim_start_matches('0');
+    let digits = if int_sig.is_empty() {
+        frac_part.trim_start_matches('0').len()
+    } else {
+        int_sig.len() + frac_part.len()
+    };
+    if digits > MAX_DECIMAL_DIGITS {
+        return Err(ParseRationalError::TooManyDigits {
+            text: whole.chars().take(24).collect(),
+            digits,
+            limit: MAX_DECIMAL_DIGITS,
+        });
+    }
+    // Leading zeros of the fraction stay: they fix the scale.
+    let int_part = if int_sig.is_empty() { "0" } else { int_sig };
     let scale = exp - frac_part.len() as i64;
     if scale.abs() > 4000 {
         return Err(ParseRationalError::ExponentTooLarge(whole.to_string()));
@@ -563,6 +602,36 @@ mod tests {
         // exponent arithmetic must not overflow
         assert!(Rational::parse("1.5e-9223372036854775808").is_err());
         assert!(Rational::parse("1e9223372036854775807").is_err());
+    }
+
+    #[test]
+    fn long_decimals_are_bounded_and_zeros_do_not_count() {
+        // fuzz/part_json crash: a 3984-digit decimal made dashu-int panic
+        // while reducing the fraction; now a typed error.
+        let long = format!("17.{}528398052", "1".repeat(3970));
+        assert!(matches!(
+            Rational::parse(&long),
+            Err(ParseRationalError::TooManyDigits { .. })
+        ));
+        let ok = format!("0.{}5{}", "0".repeat(1500), "0".repeat(5000));
+        let tiny = Rational::parse(&ok).unwrap();
+        assert_eq!(
+            tiny * Rational::from_ibig(IBig::from(10u8).pow(1501)),
+            Rational::from_int(5)
+        );
+        assert_eq!(
+            Rational::parse("0.0500").unwrap(),
+            Rational::from_frac(1, 20).unwrap()
+        );
+        assert_eq!(
+            Rational::parse("-000120.250").unwrap(),
+            Rational::from_frac(-481, 4).unwrap()
+        );
+        assert_eq!(Rational::parse("00.0").unwrap(), Rational::ZERO);
+        assert_eq!(Rational::parse("1.50e2").unwrap(), Rational::from_int(150));
+        let max = "7".repeat(MAX_DECIMAL_DIGITS);
+        assert!(Rational::parse(&max).is_ok());
+        assert!(Rational::parse(&format!("{max}7")).is_err());
     }
 
     #[test]
