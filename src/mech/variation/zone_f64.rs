@@ -468,42 +468,10 @@ impl ZoneF64 {
         let limit = TAU + 1e-9;
         for _ in 0..(self.inner.v.len() + self.outer.v.len() + 4) {
             let p = self.piece_at(f, t, forward);
-            // Solutions of amp cos(x − phase) = level or amp / cos = level.
-            let c = if p.secant {
-                p.amp / level
-            } else {
-                level / p.amp
-            };
-            if c <= 1.0 {
-                let w = c.max(-1.0).acos();
-                let mut sols = [p.phase - w, p.phase + w];
-                for s in &mut sols {
-                    // Lift into the piece.
-                    *s += ((p.lo - *s) / TAU).ceil() * TAU;
-                }
-                let mut best: Option<f64> = None;
-                for s in sols {
-                    for s in [s, s + TAU, s - TAU] {
-                        if s < p.lo - 1e-15 || s > p.hi + 1e-15 {
-                            continue;
-                        }
-                        let ok = if forward {
-                            s > theta + ANGLE_EPS
-                        } else {
-                            s < theta - ANGLE_EPS
-                        };
-                        if ok && (s - theta).abs() <= limit {
-                            best = Some(match best {
-                                None => s,
-                                Some(b) if forward => b.min(s),
-                                Some(b) => b.max(s),
-                            });
-                        }
-                    }
-                }
-                if best.is_some() {
-                    return best;
-                }
+            // The same per-piece solver as the tree scan: the oracle checks
+            // the walk over pieces, not the closed form.
+            if let Some(s) = p.solve(theta, level, forward, limit) {
+                return Some(s);
             }
             t = if forward { p.hi } else { p.lo };
             if (t - theta).abs() > limit {
