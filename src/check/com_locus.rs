@@ -740,10 +740,5 @@ fn report(
     summary: Vec<String>,
     details: Value,
 ) -> DocumentReport {
-    DocumentReport {
-        kind: KIND.into(),
-        violations,
-        summary,
-        details,
-    }
+    DocumentReport::new(KIND, violations, summary, details)
 }

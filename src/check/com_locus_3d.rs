@@ -255,12 +255,7 @@ fn report(
     summary: Vec<String>,
     details: Value,
 ) -> DocumentReport {
-    DocumentReport {
-        kind: KIND.into(),
-        violations,
-        summary,
-        details,
-    }
+    DocumentReport::new(KIND, violations, summary, details)
 }
 
 fn pstr(p: &P3) -> String {

@@ -96,6 +96,21 @@ pub struct DocumentReport {
 }
 
 impl DocumentReport {
+    /// A report of certificate kind `kind` with its violations, summary lines and details.
+    pub fn new(
+        kind: &str,
+        violations: Vec<DocumentViolation>,
+        summary: Vec<String>,
+        details: Value,
+    ) -> Self {
+        Self {
+            kind: kind.into(),
+            violations,
+            summary,
+            details,
+        }
+    }
+
     /// `true` iff there is no violation.
     pub fn is_valid(&self) -> bool {
         self.violations.is_empty()

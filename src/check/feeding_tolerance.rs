@@ -597,10 +597,5 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
 }
 
 fn report(violations: Vec<DocumentViolation>, details: Value) -> DocumentReport {
-    DocumentReport {
-        kind: KIND.into(),
-        violations,
-        summary: Vec::new(),
-        details,
-    }
+    DocumentReport::new(KIND, violations, Vec::new(), details)
 }

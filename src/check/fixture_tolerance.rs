@@ -390,15 +390,12 @@ fn bad(viol: &mut Vec<DocumentViolation>, loc: &str, reason: String) {
 }
 
 fn report(violations: Vec<DocumentViolation>, eps: &Rational, leaves: usize) -> DocumentReport {
-    DocumentReport {
-        kind: KIND.into(),
-        violations,
-        summary: vec![format!(
-            "every member of the box class with ε = {} ({:.6e}) is immobilised by the design ({} cover leaves)",
-            eps.to_exact_string(),
-            eps.to_f64(), // arch: f64-ok (display only)
-            leaves
-        )],
-        details: json!({"epsilon": eps.to_exact_string(), "leaves": leaves}),
-    }
+    let summary = vec![format!(
+        "every member of the box class with ε = {} ({:.6e}) is immobilised by the design ({} cover leaves)",
+        eps.to_exact_string(),
+        eps.to_f64(), // arch: f64-ok (display only)
+        leaves
+    )];
+    let details = json!({"epsilon": eps.to_exact_string(), "leaves": leaves});
+    DocumentReport::new(KIND, violations, summary, details)
 }
