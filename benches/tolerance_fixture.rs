@@ -1,7 +1,9 @@
 //! Certified fixture tolerance radius (paper §4.4 + branch-and-bound proof)
-//! for convex parts with n = 4 … 64 vertices (n = 4 has too few distinct
-//! contact vertices, so the series starts at the first n with a valid
-//! design: 5, then 8, 16, 32, 64).
+//! for convex parts with n = 4 … 64 vertices. A quadrilateral has no valid
+//! design (§4.2 needs five distinct vertices v₁, v₂, v_p, v_c1, v_c2), so
+//! n = 4 measures the time to the typed refusal; n = 5, 8, 16, 32, 64
+//! measure the full bracket (estimate, proof, trusted re-check, ε_hi
+//! member) for the first design of the part that certifies.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -58,9 +60,13 @@ fn design_for(part: &Part) -> Option<FixtureDesign> {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("fixture_certified_radius");
     g.sample_size(10);
-    for n in [5usize, 8, 16, 32, 64] {
+    for n in [4usize, 5, 8, 16, 32, 64] {
         let part = ngon(n);
-        let Some(d) = design_for(&part) else { continue };
+        let d = design_for(&part).unwrap_or(FixtureDesign {
+            bottom_edge: 0,
+            clamp_edge: 2,
+            height: Rational::ONE,
+        });
         g.bench_function(format!("n={n}"), |b| {
             b.iter(|| certified_radius(&part, &d).map(|r| r.eps_lo))
         });

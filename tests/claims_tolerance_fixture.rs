@@ -204,3 +204,111 @@ fn fixture_figures_are_in_sync() {
         );
     }
 }
+
+/// `ε_lo` of the four Table 2 designs as certified by the earlier pure
+/// interval branch and bound (committed `proofs/tol.fixture.*` before the
+/// exact line bound): the faster proof must never certify less.
+const EPS_LO_BASELINE: [&str; 4] = [
+    "68968789/16777216",
+    "38095897/16777216",
+    "13749811/8388608",
+    "51063053/16777216",
+];
+
+#[test]
+fn certified_eps_lo_is_never_below_the_interval_branch_and_bound_baseline() {
+    for ((_, cr), base) in brackets().iter().zip(EPS_LO_BASELINE) {
+        let base = Rational::parse(base).unwrap();
+        assert!(cr.eps_lo >= base, "{} < {}", cr.eps_lo, base);
+        let (eh, _, _) = cr.eps_hi.as_ref().expect("ε_hi found");
+        assert!(&cr.eps_lo < eh);
+    }
+}
+
+/// The regular-ish n-gons of `benches/tolerance_fixture.rs`.
+fn ngon(n: usize) -> pushproof::geom::Part {
+    use pushproof::geom::{Part, Point, QRegion};
+    let pts = (0..n)
+        .map(|k| {
+            let phi = std::f64::consts::TAU * (k as f64 + 0.37) / n as f64;
+            let t = Rational::from_f64((phi / 2.0).tan())
+                .unwrap()
+                .floor_dyadic(12);
+            let d = Rational::ONE + t.square();
+            let x = Rational::from_int(40) * (Rational::ONE - t.square()) / d.clone();
+            let y = Rational::from_int(50) * t / d;
+            Point::new(&x + &(&y * &Rational::from_frac(1, 7).unwrap()), y)
+        })
+        .collect();
+    Part::new(QRegion::simple(pts), None, None, None).unwrap()
+}
+
+/// For n = 5 … 64 the first design with a height range certifies with a
+/// handful of leaves, the checker accepts it, random exact members at
+/// `ε_lo` are immobilised and the `ε_hi` member is not (exact tests).
+#[test]
+fn ngon_series_certifies_with_few_leaves_and_brackets_the_radius() {
+    use pushproof::tolerance::fixture_design::height_range;
+    use pushproof::tolerance::fixture_frame::FixtureFrame;
+    for n in [5usize, 8, 16, 32, 64] {
+        let part = ngon(n);
+        let nh = part.hull.len();
+        let cr = (0..nh)
+            .flat_map(|b| (0..nh).map(move |c| (b, c)))
+            .find_map(|(b, c)| {
+                let (lo, hi) = height_range(&part, b, c)?;
+                let f = FixtureFrame::new(&part, b)?;
+                let mid = ((&f.field.enclosure(&lo, 64).hi + &f.field.enclosure(&hi, 64).lo)
+                    * Rational::from_frac(1, 2).unwrap())
+                .floor_dyadic(16);
+                let d = FixtureDesign {
+                    bottom_edge: b,
+                    clamp_edge: c,
+                    height: mid,
+                };
+                certified_radius(&part, &d).ok()
+            })
+            .unwrap_or_else(|| panic!("n = {n}: no design certifies"));
+        let leaves: usize = ["cover_x3_above_f1", "cover_x3_below_f2"]
+            .iter()
+            .map(|k| cr.certificate[*k].as_str().unwrap().matches('L').count())
+            .sum();
+        assert!(leaves <= 64, "n = {n}: {leaves} leaves");
+        assert!(check_document(&cr.certificate).unwrap().is_valid());
+        let class = FixtureClass::new(&cr.placed, cr.eps_lo.clone()).unwrap();
+        let mut rng = SplitMix64::new(n as u64);
+        for _ in 0..20 {
+            if let Some(m) = class.sample(&Rational::ONE, &mut rng) {
+                assert!(defeat_of(&cr.placed, &m).is_none(), "n = {n}: {m:?}");
+            }
+        }
+        let (eh, member, _) = cr.eps_hi.clone().expect("ε_hi found");
+        assert!(eh > cr.eps_lo);
+        let hi_class = FixtureClass::new(&cr.placed, eh).unwrap();
+        assert!(hi_class.member(&member).is_ok());
+        assert!(defeat_of(&cr.placed, &member).is_some());
+    }
+}
+
+/// The checker decides the class itself: the same certificate at `ε_hi`
+/// (where an exact member defeats the design) is rejected, and a finer
+/// cover of the same domain is accepted (it still tiles the domain).
+#[test]
+fn checker_rejects_the_certificate_at_eps_hi_and_accepts_a_finer_cover() {
+    for (_, cr) in brackets() {
+        let (eh, _, _) = cr.eps_hi.as_ref().expect("ε_hi found");
+        let mut t = cr.certificate.clone();
+        t["epsilon"] = Value::String(eh.to_exact_string());
+        assert!(!check_document(&t).unwrap().is_valid(), "accepted at ε_hi");
+        let mut t = cr.certificate.clone();
+        for key in ["cover_x3_above_f1", "cover_x3_below_f2"] {
+            let tree = t[key].as_str().unwrap().replacen('L', "0LL", 1);
+            t[key] = Value::String(tree);
+        }
+        assert!(check_document(&t).unwrap().is_valid());
+        // A split with a missing half is malformed, not a proof.
+        let mut t = cr.certificate.clone();
+        t["cover_x3_below_f2"] = Value::String("0L".into());
+        assert!(!check_document(&t).unwrap().is_valid());
+    }
+}

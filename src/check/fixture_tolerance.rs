@@ -31,9 +31,22 @@
 //!    `y_p' = y_p ∓ ε` (taken at the enclosure ends).
 //! 5. Each cover tree (preorder: `L` leaf, `0`–`3` midpoint split of
 //!    `p, q, r, s`) tiles the widened `(v_c1, v_c2)` box by construction; at
-//!    every leaf the lower bound (fix each variable whose partial derivative
-//!    has a definite sign at its minimising end, then exact rational
-//!    interval evaluation) must be `> 0`.
+//!    every leaf one of two bounds must prove the margin positive on the
+//!    leaf box:
+//!    * the **line bound** (exact): `x₃ = p − A/k − c·k` with `k = w/u`,
+//!      `A = H − q`, `c = H − y_p'`. Where the interval signs of
+//!      `(s − H)u² + c·w³` (= sign of `∂x₃/∂p`) and `(s − H)u² + c·w²`
+//!      (= sign of `∂x₃/∂q`) are definite, `p` and `q` are fixed at the
+//!      end extremising `x₃`; the `(r, s)` box then maps onto the interval
+//!      `k ∈ [(s_lo − q)/(p − r_lo), (s_hi − q)/(p − r_hi)]` (`k` increases
+//!      in `r` and `s`), on which `φ(k) = p − A/k − c·k` is concave: its
+//!      minimum is at an end, its maximum at an end or, if `A − c·k²`
+//!      changes sign inside, `p − 2√(Ac)` (decided as `a' > p` or
+//!      `4Ac > (p − a')²`). The leaf is accepted iff `min x₃ > −a'`
+//!      (`σ = +1`) or `max x₃ < a'` (`σ = −1`) exactly;
+//!    * else the **monotone interval bound**: fix each variable whose partial
+//!      derivative of `G_σ` has a definite sign at its minimising end, then
+//!      exact rational interval evaluation must be `> 0`.
 
 use serde_json::{Value, json};
 
@@ -125,6 +138,71 @@ impl G {
     }
 }
 
+impl G {
+    /// The exact line bound (module docs, item 5); `false` when it does
+    /// not apply or does not prove the leaf.
+    fn line_proves(&self, b: &[RInterval; 4]) -> bool {
+        let (p, q, r, s) = (&b[0], &b[1], &b[2], &b[3]);
+        let u = p - r;
+        let w = s - q;
+        let above = s - &pt(&self.h);
+        let q_below = &pt(&self.h) - q;
+        if !u.strictly_positive()
+            || !w.strictly_positive()
+            || !above.strictly_positive()
+            || !q_below.strictly_positive()
+        {
+            return false;
+        }
+        let base = &above * &(&u * &u);
+        let sign_p = &base + &(&(&w * &w) * &w).scale(&self.c);
+        let sign_q = &base + &(&w * &w).scale(&self.c);
+        // End of a variable at which x₃ is smallest (σ = +1) / largest.
+        let end = |d: &RInterval, x: &RInterval| -> Option<Rational> {
+            let increasing = if d.strictly_positive() {
+                true
+            } else if d.strictly_negative() {
+                false
+            } else {
+                return None;
+            };
+            Some(if increasing == (self.sigma >= 0) {
+                x.lo.clone()
+            } else {
+                x.hi.clone()
+            })
+        };
+        let (Some(p0), Some(q0)) = (end(&sign_p, p), end(&sign_q, q)) else {
+            return false;
+        };
+        let a_coef = &self.h - &q0;
+        let k1 = &(&s.lo - &q0) / &(&p0 - &r.lo);
+        let k2 = &(&s.hi - &q0) / &(&p0 - &r.hi);
+        let x3 = |k: &Rational| &p0 - &(&(&a_coef / k) + &(&self.c * k));
+        let (x1, x2) = (x3(&k1), x3(&k2));
+        if self.sigma >= 0 {
+            let lowest = if x1 <= x2 { x1 } else { x2 };
+            return &lowest + &self.a > Rational::ZERO;
+        }
+        let grows = |k: &Rational| &a_coef - &(&self.c * &(k * k));
+        let highest_end = if grows(&k2) >= Rational::ZERO {
+            Some(x2)
+        } else if grows(&k1) <= Rational::ZERO {
+            Some(x1)
+        } else {
+            None
+        };
+        match highest_end {
+            Some(x) => &self.a - &x > Rational::ZERO,
+            None => {
+                // max x₃ = p0 − 2√(A c); need a − p0 + 2√(A c) > 0.
+                let d = &p0 - &self.a;
+                d < Rational::ZERO || &Rational::from_int(4) * &(&a_coef * &self.c) > &d * &d
+            }
+        }
+    }
+}
+
 /// Walk a preorder cover tree; returns (leaves, failures) or a parse error.
 fn walk(
     g: &G,
@@ -144,13 +222,17 @@ fn walk(
         pos += 1;
         match c {
             b'L' => {
+                if g.line_proves(&b) {
+                    leaves += 1;
+                    continue;
+                }
                 let lb = g.bound(&b);
                 if lb <= Rational::ZERO {
                     out.push(DocumentViolation {
                         location: format!("{name} leaf {leaves} (node {})", pos - 1),
                         severity: Severity::Invalid,
                         reason: format!(
-                            "lower bound {} of the margin is not positive on box p∈[{}, {}], q∈[{}, {}], r∈[{}, {}], s∈[{}, {}]",
+                            "neither the line bound nor the interval bound (lower bound {}) proves the margin positive on box p∈[{}, {}], q∈[{}, {}], r∈[{}, {}], s∈[{}, {}]",
                             lb.to_exact_string(),
                             b[0].lo, b[0].hi, b[1].lo, b[1].hi, b[2].lo, b[2].hi, b[3].lo, b[3].hi
                         ),

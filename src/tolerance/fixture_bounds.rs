@@ -17,6 +17,30 @@
 //! fixes every variable whose partial derivative has a definite sign over
 //! the box at its minimising end, then evaluates `G_σ` in exact rational
 //! interval arithmetic.
+//!
+//! **The line bound** ([`Margin::line_verdict`], exact on a box). `x₃`
+//! depends on the clamp edge only through its line: with `k = w/u > 0`
+//! and `A = H − q`, `x₃ = p − A/k − c·k`. Over a box with `u, w > 0` and
+//! `q < H < s`:
+//!
+//! * `∂x₃/∂p = (s − H)/w + c·w/u²` and `∂x₃/∂q = u(s − H)/w² + c/u`; their
+//!   signs are those of `(s − H)u² + c·w³` and `(s − H)u² + c·w²`
+//!   (multiplied by `wu² > 0`, `w²u > 0`), decided by interval evaluation.
+//!   When both are definite, `p` and `q` are fixed at the end that
+//!   extremises `x₃` (low ends for the minimum, `σ = +1`; high ends for the
+//!   maximum, `σ = −1`).
+//! * With `(p, q)` fixed, `k = (s − q)/(p − r)` increases in `r` and `s`, so
+//!   the `(r, s)` box maps onto `k ∈ [(s_lo − q)/(p − r_lo), (s_hi − q)/(p − r_hi)]`.
+//!   `φ(k) = p − A/k − c·k` is concave (`φ'' = −2A/k³ < 0`): its minimum is at
+//!   an end; its maximum is at an end unless `φ'` changes sign inside, and
+//!   then it is `p − 2√(Ac)` at `k² = A/c` (Eq. 8), compared with `a'`
+//!   without a square root (`a' − p + 2√(Ac) > 0` iff `a' > p` or
+//!   `4Ac > (p − a')²`).
+//!
+//! So the verdict on a box is exact (proved / fails somewhere in the box)
+//! whenever the two signs are definite — on the whole domain when `c > 0`,
+//! independent of the number of vertices — and the branch and bound only
+//! splits `p` or `q` where a sign is not definite.
 
 use crate::exact::{RInterval, Rational};
 
@@ -93,6 +117,89 @@ impl Margin {
     }
 }
 
+/// The exact decision of the line bound on a box.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum LineVerdict {
+    /// The margin is positive on the whole box.
+    Proved,
+    /// Some point of the box has margin `≤ 0` (no cover can prove it).
+    Fails,
+    /// The line bound does not apply: a precondition (`u, w > 0`,
+    /// `q < H < s`) is not certain on the box, or the sign of `∂x₃/∂p`
+    /// (`Some(0)`) or `∂x₃/∂q` (`Some(1)`) is not definite.
+    Undecided(Option<usize>),
+}
+
+impl Margin {
+    /// The line bound (module docs): exact verdict for the box, if the
+    /// signs of `∂x₃/∂p`, `∂x₃/∂q` are definite on it.
+    pub fn line_verdict(&self, b: &Box4) -> LineVerdict {
+        let u = &b[0] - &b[2];
+        let w = &b[3] - &b[1];
+        let sh = b[3].add_rational(&-&self.h);
+        if !(u.strictly_positive()
+            && w.strictly_positive()
+            && sh.strictly_positive()
+            && b[1].hi < self.h)
+        {
+            return LineVerdict::Undecided(None);
+        }
+        let su2 = &sh * &u.square();
+        let w2 = w.square();
+        let dp = &su2 + &(&w2 * &w).scale(&self.c);
+        let dq = &su2 + &w2.scale(&self.c);
+        let want_low = self.sigma >= 0;
+        let pick = |d: &RInterval, x: &RInterval, k: usize| -> Result<Rational, LineVerdict> {
+            let low = if d.strictly_positive() {
+                want_low
+            } else if d.strictly_negative() {
+                !want_low
+            } else {
+                return Err(LineVerdict::Undecided(Some(k)));
+            };
+            Ok(if low { x.lo.clone() } else { x.hi.clone() })
+        };
+        let p = match pick(&dp, &b[0], 0) {
+            Ok(p) => p,
+            Err(v) => return v,
+        };
+        let q = match pick(&dq, &b[1], 1) {
+            Ok(q) => q,
+            Err(v) => return v,
+        };
+        let big_a = &self.h - &q;
+        let k_lo = &(&b[3].lo - &q) / &(&p - &b[2].lo);
+        let k_hi = &(&b[3].hi - &q) / &(&p - &b[2].hi);
+        let phi = |k: &Rational| &(&p - &(&big_a / k)) - &(&self.c * k);
+        let positive = |x: Rational| {
+            if x > Rational::ZERO {
+                LineVerdict::Proved
+            } else {
+                LineVerdict::Fails
+            }
+        };
+        if want_low {
+            let (f_lo, f_hi) = (phi(&k_lo), phi(&k_hi));
+            let m = if f_lo < f_hi { f_lo } else { f_hi };
+            return positive(&m + &self.a);
+        }
+        // Maximum of the concave φ: φ'(k) = (A − c k²)/k².
+        let slope = |k: &Rational| &big_a - &(&self.c * &k.square());
+        if slope(&k_hi) >= Rational::ZERO {
+            return positive(&self.a - &phi(&k_hi));
+        }
+        if slope(&k_lo) <= Rational::ZERO {
+            return positive(&self.a - &phi(&k_lo));
+        }
+        // Interior maximum p − 2√(Ac) (here c > A/k_hi² > 0).
+        let gap = &p - &self.a;
+        if gap < Rational::ZERO {
+            return LineVerdict::Proved;
+        }
+        positive(&(&Rational::from_int(4) * &(&big_a * &self.c)) - &gap.square())
+    }
+}
+
 /// Split dimension of a box: the widest.
 pub fn widest(b: &Box4) -> usize {
     let mut best = 0;
@@ -116,18 +223,36 @@ pub fn split(b: &Box4, k: usize) -> (Box4, Box4) {
 
 /// Branch and bound: a preorder cover tree (`'L'` leaf, `'0'…'3'` split on
 /// that variable at the midpoint, lower half first) proving `G_σ > 0` on
-/// `domain`, or `None` past `max_nodes` nodes or depth 64.
+/// `domain`, or `None` past `max_nodes` nodes or depth 64, or as soon as
+/// the exact line bound finds a box on which the margin fails.
+///
+/// A leaf is a box on which the line bound proves the margin, or else the
+/// monotone interval bound [`Margin::lower_bound`] is positive. Where the
+/// line bound is undecided because the sign of `∂x₃/∂p` or `∂x₃/∂q` is not
+/// definite, that variable is split (the others cannot help it); otherwise
+/// the widest.
 pub fn prove(m: &Margin, domain: &Box4, max_nodes: usize) -> Option<String> {
     let mut out = String::new();
     fn rec(m: &Margin, b: &Box4, depth: u32, out: &mut String, max: usize) -> bool {
         if out.len() >= max || depth > 64 {
             return false;
         }
+        let undecided = match m.line_verdict(b) {
+            LineVerdict::Proved => {
+                out.push('L');
+                return true;
+            }
+            LineVerdict::Fails => return false,
+            LineVerdict::Undecided(k) => k,
+        };
         if m.lower_bound(b) > Rational::ZERO {
             out.push('L');
             return true;
         }
-        let k = widest(b);
+        let k = match undecided {
+            Some(k) => k,
+            None => widest(b),
+        };
         out.push(char::from(b'0' + k as u8));
         let (lo, hi) = split(b, k);
         rec(m, &lo, depth + 1, out, max) && rec(m, &hi, depth + 1, out, max)

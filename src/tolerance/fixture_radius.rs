@@ -10,8 +10,10 @@
 //! * [`dense_max_eps`]: the same with the extremes taken over a grid of the
 //!   four clamp-edge coordinates (an independent f64 estimate).
 //! * [`certified_radius`]: `ε_lo` is proved for every member of `Δ(P, ε_lo)`
-//!   by exact interval branch and bound on `G₊`, `G₋`
-//!   ([`super::fixture_bounds`]); the proof is a `fixture-tolerance`
+//!   by branch and bound on `G₊`, `G₋` whose leaves are decided by the exact
+//!   line bound (the margin depends on the clamp edge only through its
+//!   line; usually the whole domain is one leaf, for any n) or an interval
+//!   bound ([`super::fixture_bounds`]); the proof is a `fixture-tolerance`
 //!   certificate re-checked by `check::fixture_tolerance`. `ε_hi` comes with
 //!   an exact member of `Δ(P, ε_hi)` on which the design is invalid, verified
 //!   by the exact immobilisation test ([`super::fixture_model::immobilised`]).
@@ -356,6 +358,10 @@ pub fn prove_eps(
     }))
 }
 
+/// The relative steps `2^-k` below / above the f64 estimate at which `ε_lo`
+/// is attempted and `ε_hi` searched, closest first.
+const EPS_STEPS: [i32; 8] = [20, 14, 11, 8, 5, 3, 2, 1];
+
 fn dyadic_down(x: f64) -> Option<Rational> {
     Rational::from_f64(x).map(|r| r.floor_dyadic(24))
 }
@@ -380,8 +386,11 @@ pub fn certified_radius(
             "the design does not immobilise the nominal part with any positive tolerance (estimated ε = {reference:.3e})"
         )));
     }
+    // Each attempt is cheap: on a box where the signs of ∂x₃/∂p, ∂x₃/∂q are
+    // definite the line bound decides exactly (usually the whole domain is
+    // one leaf), and a failing box ends the attempt at once.
     let mut proved = None;
-    for k in [14, 11, 8, 5, 3, 2, 1] {
+    for k in EPS_STEPS {
         let target = reference * (1.0 - (0.5f64).powi(k));
         let Some(eps) = dyadic_down(target) else {
             continue;
@@ -415,7 +424,7 @@ pub fn certified_radius(
         (Bound::Restriction(_), _) | (_, Bound::Restriction(_))
     ) && reference >= lim_f * (1.0 - 1e-9);
     let mut eps_hi = None;
-    for k in [14, 11, 8, 5, 3, 2, 1] {
+    for k in EPS_STEPS {
         let e = reference * (1.0 + (0.5f64).powi(k));
         let Some(eh) = dyadic_up(e) else { continue };
         let cand = if bound_is_restriction {
