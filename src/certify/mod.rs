@@ -105,10 +105,40 @@ fn ev(r: &Rational) -> ExactValue {
     }
 }
 
-fn rest_ref(sf: &StepFunction<Rational>, i: usize) -> RestRef {
-    RestRef {
-        index: i,
-        dir: dir_text(&sf.rests[i]),
+/// The exact texts of a step function's rests and breaks, each made once
+/// (a plan step names two rests and four breaks; most recur).
+struct DirTexts<'a> {
+    sf: &'a StepFunction<Rational>,
+    rests: Vec<std::cell::OnceCell<String>>,
+    breaks: Vec<std::cell::OnceCell<String>>,
+}
+
+impl<'a> DirTexts<'a> {
+    fn new(sf: &'a StepFunction<Rational>) -> Self {
+        DirTexts {
+            sf,
+            rests: vec![std::cell::OnceCell::new(); sf.rests.len()],
+            breaks: vec![std::cell::OnceCell::new(); sf.breaks.len()],
+        }
+    }
+
+    fn rest(&self, i: usize) -> String {
+        self.rests[i]
+            .get_or_init(|| dir_text(&self.sf.rests[i]))
+            .clone()
+    }
+
+    fn brk(&self, j: usize) -> String {
+        self.breaks[j]
+            .get_or_init(|| dir_text(&self.sf.breaks[j]))
+            .clone()
+    }
+
+    fn rest_ref(&self, i: usize) -> RestRef {
+        RestRef {
+            index: i,
+            dir: self.rest(i),
+        }
     }
 }
 
@@ -183,6 +213,7 @@ type Execution = (Vec<CertStep>, usize, usize);
 /// at rest `start`; returns the per-step records and the final run.
 fn execute(
     sf: &StepFunction<Rational>,
+    texts: &DirTexts<'_>,
     exact: &[Rational],
     start: usize,
 ) -> Result<Execution, CertifyError> {
@@ -195,24 +226,24 @@ fn execute(
         shift: None,
         first_lands: None,
         last_lands: None,
-        state_first: rest_ref(sf, first),
-        state_last: rest_ref(sf, last),
+        state_first: texts.rest_ref(first),
+        state_last: texts.rest_ref(last),
         margin: None,
     }];
     for i in 1..exact.len() {
         let step = i + 1;
         let delta = &exact[i] - &exact[i - 1];
-        let (j1, e1, bits1) = land(sf, step, &sf.rests[first].clone(), &delta)?;
+        let (j1, e1, bits1) = land(sf, step, &sf.rests[first], &delta)?;
         let (j2, e2, bits2) = if first == last {
             (j1, e1.clone(), bits1)
         } else {
-            land(sf, step, &sf.rests[last].clone(), &delta)?
+            land(sf, step, &sf.rests[last], &delta)?
         };
         let n = sf.breaks.len();
         let landing = |j: usize, bits: u32| Landing {
             step_index: j,
-            from_break: dir_text(&sf.breaks[j]),
-            to_break: dir_text(&sf.breaks[(j + 1) % n]),
+            from_break: texts.brk(j),
+            to_break: texts.brk((j + 1) % n),
             bits,
         };
         let room = Rational::min(
@@ -237,8 +268,8 @@ fn execute(
             shift: Some(ev(&delta)),
             first_lands: Some(landing(j1, bits1)),
             last_lands: Some(landing(j2, bits2)),
-            state_first: rest_ref(sf, first),
-            state_last: rest_ref(sf, last),
+            state_first: texts.rest_ref(first),
+            state_last: texts.rest_ref(last),
             margin: Some(ev(&room.floor_dyadic(64))),
         });
     }
@@ -295,9 +326,10 @@ pub fn certify(
     let sf = &tf.steps;
     let nr = sf.rests.len();
     let k = sf.symmetry;
+    let texts = DirTexts::new(sf);
     let mut outcome: Option<Result<Execution, CertifyError>> = None;
     for start in start_order(sf) {
-        let r = execute(sf, &exact, start);
+        let r = execute(sf, &texts, &exact, start);
         match &r {
             Ok((_, f, l)) if f == l => {
                 outcome = Some(r);
@@ -354,7 +386,7 @@ pub fn certify(
         }
     }
     let outcome = CertOutcome {
-        rest: rest_ref(sf, first),
+        rest: texts.rest_ref(first),
         final_orientations: orients
             .iter()
             .map(|(lo, hi)| OrientationEnclosure {

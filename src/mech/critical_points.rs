@@ -71,13 +71,31 @@ pub struct Critical<T> {
 /// Every critical point of the radius function, in counter-clockwise order
 /// starting with vertex 0's sector (the list is cyclic; callers sort it).
 pub fn critical_points<T: Scalar>(poly: &SupportPolygon<T>) -> Vec<Critical<T>> {
+    critical_points_of_first(poly, poly.vertices.len())
+}
+
+/// The critical points of the sectors of vertices `0..count` (vertex `i`'s
+/// direction and edge `i`'s normal), in counter-clockwise order. With
+/// `count = n/k` for a polygon of exact rotational symmetry `k` this is one
+/// representative of every orbit: the other critical points are their exact
+/// rotations by multiples of `2π/k`.
+pub fn critical_points_of_first<T: Scalar>(
+    poly: &SupportPolygon<T>,
+    count: usize,
+) -> Vec<Critical<T>> {
     let v = poly.centered_vertices();
     let k = v.len();
-    let mut out = Vec::with_capacity(2 * k);
-    for i in 0..k {
-        let prev = (i + k - 1) % k;
+    let count = count.min(k);
+    let origin = poly.center_is_origin();
+    let mut out = Vec::with_capacity(2 * count);
+    // `d_prev` of vertex i is `d_here` of vertex i − 1 (the same difference).
+    let mut d_prev = if k > 0 {
+        &v[0] - &v[k - 1]
+    } else {
+        return out;
+    };
+    for i in 0..count {
         let next = (i + 1) % k;
-        let d_prev = &v[i] - &v[prev];
         let d_here = &v[next] - &v[i];
         // Vertex i: strict local maximum at the direction of v[i]?
         if T::dot_sign(&d_prev, &v[i]) == Sign::Positive
@@ -101,12 +119,20 @@ pub fn critical_points<T: Scalar>(poly: &SupportPolygon<T>) -> Vec<Critical<T>> 
             _ => None,
         };
         if let Some(kind) = kind {
+            // The normal of the uncentred edge (for a centre at the origin
+            // the centred edge is the same vector).
+            let dir = if origin {
+                Point::new(d_here.y.clone(), -d_here.x.clone())
+            } else {
+                poly.edge_normal(i)
+            };
             out.push(Critical {
-                dir: poly.edge_normal(i),
+                dir,
                 kind,
                 feature: Feature::Edge(i),
             });
         }
+        d_prev = d_here;
     }
     out
 }

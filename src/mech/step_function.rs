@@ -18,7 +18,7 @@ use thiserror::Error;
 
 use crate::geom::{Point, Scalar, canonical_mod, cmp_angle, same_direction};
 
-use super::critical_points::{Approach, CriticalKind, critical_points};
+use super::critical_points::{Approach, CriticalKind, critical_points_of_first};
 use super::support_polygon::SupportPolygon;
 
 /// A run of consecutive rest orientations `first, first+1, …, last`
@@ -151,8 +151,20 @@ impl<T: Scalar> StepFunction<T> {
         if poly.vertices.len() < 3 {
             return Err(StepFunctionError::Degenerate(poly.vertices.len()));
         }
-        let k = symmetry.unwrap_or_else(|| poly.symmetry_order());
-        let mut cr: Vec<(Point<T>, CriticalKind)> = critical_points(poly)
+        // With the symmetry verified here (exact vertex equalities), only
+        // the first `n/k` sectors are examined: the critical points of the
+        // others are their exact rotations by multiples of `2π/k`, which
+        // reduce to the same representatives (and were dropped as
+        // duplicates). A symmetry order given by the caller is not verified
+        // on these vertices (the f64 path), so then every sector is examined.
+        let (k, sectors) = match symmetry {
+            Some(k) => (k, poly.vertices.len()),
+            None => {
+                let k = poly.symmetry_order();
+                (k, poly.vertices.len() / k as usize)
+            }
+        };
+        let mut cr: Vec<(Point<T>, CriticalKind)> = critical_points_of_first(poly, sectors)
             .into_iter()
             .map(|c| (canonical_mod(&c.dir, k), c.kind))
             .collect();

@@ -19,7 +19,18 @@ impl<T: Scalar> SupportPolygon<T> {
     /// Translate so the centre is the origin: the radius function is then the
     /// support function of the translated vertices.
     pub fn centered_vertices(&self) -> Vec<Point<T>> {
+        if self.center_is_origin() {
+            // `v − 0 = v` exactly (also in f64): skip the subtractions (the
+            // difference body is centred at the origin).
+            return self.vertices.clone();
+        }
         self.vertices.iter().map(|v| v - &self.center).collect()
+    }
+
+    /// `true` when the centre is exactly the origin.
+    pub fn center_is_origin(&self) -> bool {
+        self.center.x.sign() == crate::exact::Sign::Zero
+            && self.center.y.sign() == crate::exact::Sign::Zero
     }
 
     /// Outward normal of edge `i` (from vertex `i` to `i+1`): `(dy, −dx)`.
@@ -34,12 +45,21 @@ impl<T: Scalar> SupportPolygon<T> {
     /// matrix of finite order has cos ∈ {0, ±1}), so the test is complete
     /// for exact input.
     pub fn symmetry_order(&self) -> u32 {
-        let c = self.centered_vertices();
-        let n = c.len();
+        let n = self.vertices.len();
+        let origin = self.center_is_origin();
+        // Centred vertex `i`, computed on demand: an asymmetric polygon
+        // fails at the first pair, so only a few vertices are ever centred.
+        let centred = |i: usize| -> Point<T> {
+            if origin {
+                self.vertices[i].clone()
+            } else {
+                &self.vertices[i] - &self.center
+            }
+        };
         let rotated_by = |shift: usize, f: &dyn Fn(&Point<T>) -> Point<T>| -> bool {
             (0..n).all(|i| {
-                let w = f(&c[i]);
-                let v = &c[(i + shift) % n];
+                let w = f(&centred(i));
+                let v = centred((i + shift) % n);
                 w.x == v.x && w.y == v.y
             })
         };
@@ -84,40 +104,48 @@ impl<T: Scalar> SupportPolygon<T> {
             best
         };
         let (sa, sb) = (start(p), start(&neg));
-        let edge = |q: &[Point<T>], s: usize, i: usize| -> Point<T> {
-            &q[(s + i + 1) % n] - &q[(s + i) % n]
-        };
+        // Edge vectors, each computed once. The edges of −P are the negated
+        // edges of P (`(−a) − (−b) = −(a − b)`, exact also in f64).
+        let edges_p: Vec<Point<T>> = (0..n)
+            .map(|i| &p[(sa + i + 1) % n] - &p[(sa + i) % n])
+            .collect();
+        let edges_neg: Vec<Point<T>> = (0..n)
+            .map(|i| {
+                let e = &p[(sb + i + 1) % n] - &p[(sb + i) % n];
+                Point::new(-e.x, -e.y)
+            })
+            .collect();
         let mut out: Vec<Point<T>> = Vec::with_capacity(2 * n);
         let mut cur = &p[sa] + &neg[sb];
         let (mut i, mut j) = (0usize, 0usize);
         while i < n || j < n {
-            out.push(cur.clone());
             let step = if i < n && j < n {
-                let ea = edge(p, sa, i);
-                let eb = edge(&neg, sb, j);
-                match cmp_angle(&ea, &eb) {
+                let (ea, eb) = (&edges_p[i], &edges_neg[j]);
+                match cmp_angle(ea, eb) {
                     std::cmp::Ordering::Less => {
                         i += 1;
-                        ea
+                        ea.clone()
                     }
                     std::cmp::Ordering::Greater => {
                         j += 1;
-                        eb
+                        eb.clone()
                     }
                     std::cmp::Ordering::Equal => {
                         i += 1;
                         j += 1;
-                        &ea + &eb
+                        ea + eb
                     }
                 }
             } else if i < n {
                 i += 1;
-                edge(p, sa, i - 1)
+                edges_p[i - 1].clone()
             } else {
                 j += 1;
-                edge(&neg, sb, j - 1)
+                edges_neg[j - 1].clone()
             };
-            cur = &cur + &step;
+            let next = &cur + &step;
+            out.push(cur);
+            cur = next;
         }
         // Merging by angle keeps the sum strictly convex; run the hull anyway
         // to drop any vertex made collinear by the merge.
