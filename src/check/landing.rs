@@ -29,23 +29,40 @@ fn to_dir(p: &QPoint) -> Option<Dir> {
     Dir::new(p.x.clone(), p.y.clone())
 }
 
+/// Most rotation enclosures kept by [`cached_dir_enclosure`] (per thread).
+const ENCLOSURE_MEMO_CAPACITY: usize = 4096;
+
 thread_local! {
-    /// The last rotation enclosure computed: both ends of a set are rotated
-    /// by the same `Δ` one after the other, so this halves the work.
-    static LAST_ENCLOSURE: std::cell::RefCell<Option<(Rational, u32, Dir, Dir)>> = const { std::cell::RefCell::new(None) };
+    /// Rotation enclosures computed on this thread, by `(Δ, bits)`. Both
+    /// ends of a set are rotated by the same `Δ` one after the other, and
+    /// `certify`'s closing self-check re-checks every landing it has just
+    /// made with the same `(Δ, bits)`, so each enclosure is computed once.
+    /// The value is a pure function of the key (a certified enclosure,
+    /// whatever the file says), so the memo cannot change a verdict. It is
+    /// emptied when full.
+    static ENCLOSURE_MEMO: std::cell::RefCell<std::collections::HashMap<(Rational, u32), (Dir, Dir)>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
+/// Empty this thread's memo of rotation enclosures (benches use it to time
+/// a cold check).
+pub fn clear_enclosure_memo() {
+    ENCLOSURE_MEMO.with(|c| c.borrow_mut().clear());
 }
 
 fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
-    let hit = LAST_ENCLOSURE.with(|c| {
-        c.borrow()
-            .as_ref()
-            .and_then(|(d, b, lo, hi)| (d == delta && *b == bits).then(|| (lo.clone(), hi.clone())))
-    });
-    if let Some(h) = hit {
+    let key = (delta.clone(), bits);
+    if let Some(h) = ENCLOSURE_MEMO.with(|c| c.borrow().get(&key).cloned()) {
         return h;
     }
     let (lo, hi) = dir_enclosure(delta, bits);
-    LAST_ENCLOSURE.with(|c| *c.borrow_mut() = Some((delta.clone(), bits, lo.clone(), hi.clone())));
+    ENCLOSURE_MEMO.with(|c| {
+        let mut m = c.borrow_mut();
+        if m.len() >= ENCLOSURE_MEMO_CAPACITY {
+            m.clear();
+        }
+        m.insert(key, (lo.clone(), hi.clone()));
+    });
     (lo, hi)
 }
 
@@ -383,6 +400,49 @@ mod tests {
                 proptest::prop_assert!(same_direction(&e.hi, &to_point(&d.rotate(&hi))));
             }
         }
+    }
+
+    /// The memo returns exactly what `dir_enclosure` computes, for the same
+    /// `Δ` at different precisions, for values equal but built differently,
+    /// and across the clearing when it is full.
+    #[test]
+    fn memoised_rotation_enclosures_are_the_computed_ones() {
+        clear_enclosure_memo();
+        let same = |a: &(Dir, Dir), b: &(Dir, Dir)| {
+            same_direction(&to_point(&a.0), &to_point(&b.0))
+                && same_direction(&to_point(&a.1), &to_point(&b.1))
+                && a.0.x() == b.0.x()
+                && a.0.y() == b.0.y()
+                && a.1.x() == b.1.x()
+                && a.1.y() == b.1.y()
+        };
+        let deltas: Vec<Rational> = (0..ENCLOSURE_MEMO_CAPACITY + 40)
+            .map(|i| Rational::from_frac(i as i64 * 7919 - 40_000, 4099).unwrap())
+            .collect();
+        for round in 0..2 {
+            for (i, d) in deltas.iter().enumerate() {
+                if i % 97 != 0 && round == 1 {
+                    continue;
+                }
+                for bits in [1u32, 64, 128] {
+                    let fresh = dir_enclosure(d, bits);
+                    let first = cached_dir_enclosure(d, bits);
+                    let again = cached_dir_enclosure(d, bits);
+                    assert!(
+                        same(&fresh, &first) && same(&fresh, &again),
+                        "Δ={d:?} bits={bits}"
+                    );
+                }
+            }
+        }
+        // An equal value reached another way is the same key.
+        let a = Rational::from_frac(3, 7).unwrap();
+        let b = &Rational::from_frac(6, 7).unwrap() - &Rational::from_frac(3, 7).unwrap();
+        assert!(same(
+            &cached_dir_enclosure(&a, 64),
+            &cached_dir_enclosure(&b, 64)
+        ));
+        assert!(ENCLOSURE_MEMO.with(|c| c.borrow().len()) <= ENCLOSURE_MEMO_CAPACITY);
     }
 
     #[test]

@@ -9,7 +9,7 @@ use crate::geom::{Part, QPoint, same_direction};
 use crate::io::certificate_file::{
     CERTIFICATE_FORMAT, CERTIFICATE_VERSION, Certificate, Landing, RestRef,
 };
-use crate::io::parse_part_json;
+use crate::io::part_file::parse_part_value;
 
 use super::landing::{
     Enclosed, Verdict, angle_enclosure, lands, left_room, right_room, rotate_enclosed,
@@ -93,9 +93,10 @@ pub enum UnusableCertificate {
 struct Ctx<'a, 't> {
     cs: &'a CheckedSteps,
     violations: Vec<Violation>,
-    /// Memo of [`Ctx::names`]: `(is a break, index, text)` → verdict. The
-    /// same rest and break names recur from step to step of a certificate.
-    named: std::collections::HashMap<(bool, usize, &'t str), bool>,
+    /// Memo of [`Ctx::names`] for rests (`[0]`) and breaks (`[1]`), by
+    /// index: the last text checked there and its verdict. The same rest
+    /// and break names recur from step to step of a certificate.
+    named: [Vec<Option<(&'t str, bool)>>; 2],
 }
 
 impl<'t> Ctx<'_, 't> {
@@ -103,10 +104,17 @@ impl<'t> Ctx<'_, 't> {
     /// of the breaks when `is_break`)? Parsed and compared exactly once per
     /// distinct `(is_break, index, text)`.
     fn names(&mut self, is_break: bool, index: usize, text: &'t str, want: &QPoint) -> bool {
-        *self
-            .named
-            .entry((is_break, index, text))
-            .or_insert_with(|| parse_dir(text).is_some_and(|d| same_direction(&d, want)))
+        let memo = &mut self.named[usize::from(is_break)];
+        if let Some(Some((t, verdict))) = memo.get(index)
+            && *t == text
+        {
+            return *verdict;
+        }
+        let verdict = parse_dir(text).is_some_and(|d| same_direction(&d, want));
+        if index < memo.len() {
+            memo[index] = Some((text, verdict));
+        }
+        verdict
     }
 
     fn invalid(&mut self, step: usize, reason: String) {
@@ -198,14 +206,16 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
             cert.format, cert.version, cert.kind
         )));
     }
-    let part = parse_part_json(&cert.part.to_string(), "certificate.part")
+    // The part object as already parsed with the certificate (no second
+    // text round trip; the same checks and errors as a part file).
+    let part = parse_part_value(&cert.part, "certificate.part")
         .map_err(|e| UnusableCertificate::Part(e.to_string()))?;
     let cs = transfer_for(&part, &cert.action)?;
     let k = cs.symmetry;
     let mut ctx = Ctx {
         cs: &cs,
         violations: Vec::new(),
-        named: std::collections::HashMap::new(),
+        named: [vec![None; cs.rests.len()], vec![None; cs.breaks.len()]],
     };
     if cert.symmetry != k {
         ctx.invalid(

@@ -404,30 +404,36 @@ impl From<i32> for Rational {
     }
 }
 
+/// `+`, `−`, `×` of two integers (denominators 1) on their numerators:
+/// the same value as the rational operation, without its gcds (the result
+/// of an integer operation is an integer, already reduced).
 macro_rules! binop {
     ($tr:ident, $m:ident, $op:tt) => {
         impl $tr<&Rational> for &Rational {
             type Output = Rational;
             fn $m(self, rhs: &Rational) -> Rational {
+                if self.0.denominator().is_one() && rhs.0.denominator().is_one() {
+                    return Rational(RBig::from(self.0.numerator() $op rhs.0.numerator()));
+                }
                 Rational(&self.0 $op &rhs.0)
             }
         }
         impl $tr<Rational> for Rational {
             type Output = Rational;
             fn $m(self, rhs: Rational) -> Rational {
-                Rational(self.0 $op rhs.0)
+                &self $op &rhs
             }
         }
         impl $tr<&Rational> for Rational {
             type Output = Rational;
             fn $m(self, rhs: &Rational) -> Rational {
-                Rational(self.0 $op &rhs.0)
+                &self $op rhs
             }
         }
         impl $tr<Rational> for &Rational {
             type Output = Rational;
             fn $m(self, rhs: Rational) -> Rational {
-                Rational(&self.0 $op rhs.0)
+                self $op &rhs
             }
         }
     };
@@ -474,17 +480,17 @@ impl Neg for &Rational {
 }
 impl AddAssign<&Rational> for Rational {
     fn add_assign(&mut self, rhs: &Rational) {
-        self.0 = &self.0 + &rhs.0;
+        *self = &*self + rhs;
     }
 }
 impl SubAssign<&Rational> for Rational {
     fn sub_assign(&mut self, rhs: &Rational) {
-        self.0 = &self.0 - &rhs.0;
+        *self = &*self - rhs;
     }
 }
 impl MulAssign<&Rational> for Rational {
     fn mul_assign(&mut self, rhs: &Rational) {
-        self.0 = &self.0 * &rhs.0;
+        *self = &*self * rhs;
     }
 }
 
@@ -751,6 +757,42 @@ mod tests {
         let iv = third.enclosure();
         assert!(Rational::from_f64(iv.lo).unwrap() < third);
         assert!(Rational::from_f64(iv.hi).unwrap() > third);
+    }
+
+    /// The integer fast path of `+`, `−`, `×` (both denominators 1) gives
+    /// dashu's rational results, for small, huge (near and over the
+    /// 256-bit coordinate limit), zero and negative integers, and leaves
+    /// mixed integer/fraction operands to the rational path.
+    #[test]
+    fn integer_fast_path_of_ring_operations_equals_the_rational_operations() {
+        let mut vals: Vec<RBig> = Vec::new();
+        let mut x = IBig::from(0x9E37_79B9_7F4A_7C15u64);
+        for bits in [
+            0usize, 1, 31, 63, 64, 65, 127, 128, 200, 255, 256, 300, 1000,
+        ] {
+            let big = (IBig::ONE << bits) - IBig::ONE;
+            vals.push(RBig::from(big.clone()));
+            vals.push(RBig::from(-big.clone()));
+            x = (&x * IBig::from(6_364_136_223_846_793_005u64)
+                + IBig::from(1_442_695_040_888_963_407u64))
+                % (IBig::ONE << (bits + 1));
+            vals.push(RBig::from(x.clone() - (IBig::ONE << bits)));
+        }
+        vals.push(RBig::ZERO);
+        vals.push(RBig::from_parts(IBig::from(-7), UBig::from(3u32)));
+        vals.push(RBig::from_parts(IBig::ONE << 300, UBig::from(5u32)));
+        for a in &vals {
+            for b in &vals {
+                let (ra, rb) = (Rational(a.clone()), Rational(b.clone()));
+                assert_eq!((&ra + &rb).0, a + b);
+                assert_eq!((&ra - &rb).0, a - b);
+                assert_eq!((&ra * &rb).0, a * b);
+                assert_eq!((ra.clone() * rb.clone()).0, a * b);
+                let mut m = ra.clone();
+                m -= &rb;
+                assert_eq!(m.0, a - b);
+            }
+        }
     }
 
     #[test]

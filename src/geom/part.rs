@@ -139,10 +139,7 @@ impl Part {
         let validated = validate_region_with_notes(&region).map_err(PartError::InvalidRegion)?;
         let region = validated.region;
         let hull = convex_hull(&region.outline);
-        let centroid = match area_centroid(&region) {
-            Some((_, c)) => c,
-            None => return Err(PartError::InvalidRegion(vec![RegionIssue::EmptyRegion])),
-        };
+        let (_, centroid) = validated.area_centroid;
         let (com, com_overridden) = match com_override {
             Some(c) => (c, true),
             None => (centroid, false),

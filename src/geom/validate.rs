@@ -40,6 +40,7 @@ use std::fmt;
 
 use crate::exact::{Orientation, Rational, Sign};
 
+#[cfg(test)]
 use super::mass::{area_centroid, twice_signed_area};
 use super::point::{Point, QPoint};
 use super::region::QRegion;
@@ -348,6 +349,10 @@ pub struct Validated {
     pub region: QRegion,
     /// Repairs made.
     pub notes: Vec<RegionNote>,
+    /// The region's area and centroid (the value of
+    /// [`area_centroid`](super::area_centroid), computed from the sums
+    /// validation already made).
+    pub area_centroid: (Rational, QPoint),
 }
 
 /// Where a point lies relative to a closed ring.
@@ -517,6 +522,8 @@ struct Prepared {
     usable: bool,
     /// Usable and no self-intersection or spike found.
     simple: bool,
+    /// [`Scalar::ring_sums`] of `pts`, once the per-ring checks reached them.
+    sums: Option<(Rational, QPoint)>,
 }
 
 impl Prepared {
@@ -562,6 +569,7 @@ fn prepare(ring: Ring, input: &[QPoint], notes: &mut Vec<RegionNote>) -> Prepare
         orig,
         usable: false,
         simple: false,
+        sums: None,
     }
 }
 
@@ -641,9 +649,11 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
             issues.push(RegionIssue::Collinear { ring: p.ring });
             continue;
         }
-        if twice_signed_area(&p.pts).is_zero() {
+        let sums = Rational::ring_sums(&p.pts);
+        if sums.0.is_zero() {
             issues.push(RegionIssue::ZeroArea { ring: p.ring });
         }
+        p.sums = Some(sums);
         p.usable = true;
         p.simple = true;
     }
@@ -657,24 +667,69 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
     if !issues.list.is_empty() {
         return Err(issues.list);
     }
-    let mut rings_out = prepared.into_iter().map(|p| p.pts);
-    let mut outline = rings_out.next().unwrap_or_default();
-    if twice_signed_area(&outline).sign() == Sign::Negative {
-        outline.reverse();
+    // Each ring's sums were computed once above (every ring passed the
+    // per-ring checks, or an issue was reported); they decide the
+    // orientation and give the area and centroid.
+    let sums: Vec<(Rational, QPoint)> = prepared
+        .iter_mut()
+        .map(|p| p.sums.take().unwrap_or_else(|| Rational::ring_sums(&p.pts)))
+        .collect();
+    let mut rings_out = prepared.into_iter().map(|p| p.pts).zip(&sums);
+    let mut outline = Vec::new();
+    if let Some((mut o, (a2, _))) = rings_out.next() {
+        if a2.sign() == Sign::Negative {
+            o.reverse();
+        }
+        outline = o;
     }
     let holes: Vec<Vec<QPoint>> = rings_out
-        .map(|mut h| {
-            if twice_signed_area(&h).sign() == Sign::Positive {
+        .map(|(mut h, (a2, _))| {
+            if a2.sign() == Sign::Positive {
                 h.reverse();
             }
             h
         })
         .collect();
     let region = QRegion { outline, holes };
-    match area_centroid(&region) {
-        Some((a, _)) if a.sign() == Sign::Positive => Ok(Validated { region, notes }),
+    match area_centroid_from_sums(&sums) {
+        Some((a, c)) if a.sign() == Sign::Positive => Ok(Validated {
+            region,
+            notes,
+            area_centroid: (a, c),
+        }),
         _ => Err(vec![RegionIssue::EmptyRegion]),
     }
+}
+
+/// [`area_centroid`] of a region from the [`Scalar::ring_sums`] of its
+/// rings (outline first): the outline counts positively and every hole
+/// negatively, whatever their orientation. The same exact value as
+/// `area_centroid` (exact arithmetic, the same formula).
+fn area_centroid_from_sums(sums: &[(Rational, QPoint)]) -> Option<(Rational, QPoint)> {
+    let mut a2 = Rational::ZERO;
+    let (mut mx, mut my) = (Rational::ZERO, Rational::ZERO);
+    for (i, (sa, sm)) in sums.iter().enumerate() {
+        // Outline: +|2A| and its moment oriented counter-clockwise; holes: −.
+        let hole = i > 0;
+        if hole {
+            a2 -= &sa.abs();
+        } else {
+            a2 += &sa.abs();
+        }
+        if (sa.sign() == Sign::Negative) != hole {
+            mx -= &sm.x;
+            my -= &sm.y;
+        } else {
+            mx += &sm.x;
+            my += &sm.y;
+        }
+    }
+    if a2.sign() != Sign::Positive {
+        return None;
+    }
+    let three_a2 = &a2 * &Rational::from_int(3);
+    let c = QPoint::new(&mx / &three_a2, &my / &three_a2);
+    Some((&a2 / &Rational::from_int(2), c))
 }
 
 /// An edge in the sweep, with a rigorous f64 bounding box.

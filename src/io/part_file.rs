@@ -221,13 +221,29 @@ pub fn parse_part_json_with_notes(
         column: e.column(),
         message: e.to_string(),
     })?;
-    let Value::Object(obj) = &v else {
+    parse_part_value_with_notes(&v, file)
+}
+
+/// Like [`parse_part_json`] for a part object already parsed as JSON (e.g.
+/// the `part` field of a plan or certificate): the same checks and errors,
+/// without writing the value out as text and parsing it again.
+pub fn parse_part_value(v: &Value, file_label: &str) -> Result<Part, PartFileError> {
+    parse_part_value_with_notes(v, file_label).map(|(p, _)| p)
+}
+
+/// Like [`parse_part_value`], also returning what validation repaired.
+pub fn parse_part_value_with_notes(
+    v: &Value,
+    file_label: &str,
+) -> Result<(Part, Vec<RegionNote>), PartFileError> {
+    let file = file_label;
+    let Value::Object(obj) = v else {
         return Err(field_err(
             file,
             "(top level)",
             format!(
                 "expected a JSON object with an \"outline\" field, found {}",
-                json_kind(&v)
+                json_kind(v)
             ),
         ));
     };
@@ -449,6 +465,27 @@ mod tests {
             j["derived"]["area_f64"].as_f64().map(|a| a > 0.0),
             Some(true)
         );
+    }
+
+    /// A part object parsed from a `Value` is the part parsed from its text,
+    /// and an invalid one gets the same error (every issue with its place).
+    #[test]
+    fn value_and_text_parsing_agree_on_parts_and_errors() {
+        let texts = [
+            r#"{"outline": [[0, 0], ["3/2", 0], [1, "0.75"]], "name": "t"}"#,
+            r#"{"outline": [[0, 0], [4, 0], [4, 4], [0, 4]], "holes": [[[1, 1], [2, 1], [2, 2], [1, 2]]], "center_of_mass": ["1.5", "2"]}"#,
+            r#"{"outline": [[0, 0], [4, 4], [4, 0], [0, 4]]}"#,
+            r#"{"outline": [[0, 0], [1, 1], [2, 2]]}"#,
+            r#"{"outline": "none"}"#,
+            r#"{"inner": []}"#,
+            r#"[1, 2]"#,
+        ];
+        for t in texts {
+            let v: Value = serde_json::from_str(t).unwrap();
+            let a = parse_part_json_with_notes(t, "f.json").map_err(|e| e.to_string());
+            let b = parse_part_value_with_notes(&v, "f.json").map_err(|e| e.to_string());
+            assert_eq!(a, b, "{t}");
+        }
     }
 
     #[test]

@@ -66,6 +66,11 @@ pub(super) fn normalized(v: &QPoint) -> QPoint {
     }
 }
 
+/// `a − b` on borrowed coordinates (no copies of the operands).
+pub(super) fn diff(a: &QPoint, b: &QPoint) -> QPoint {
+    QPoint::new(&a.x - &b.x, &a.y - &b.y)
+}
+
 pub(super) fn neg(v: &QPoint) -> QPoint {
     QPoint::new(-&v.x, -&v.y)
 }
@@ -86,7 +91,7 @@ pub(super) fn validate(hull: &[QPoint], centre: &QPoint) -> Result<(), RederiveE
     }
     // All turns are left turns; the polygon turns exactly once around iff
     // the edge directions descend in angle exactly once (cyclically).
-    let edges: Vec<QPoint> = (0..n).map(|i| &hull[(i + 1) % n] - &hull[i]).collect();
+    let edges: Vec<QPoint> = (0..n).map(|i| diff(&hull[(i + 1) % n], &hull[i])).collect();
     let mut descents = 0usize;
     let mut at = 0usize;
     for i in 0..n {
@@ -123,7 +128,7 @@ pub(super) fn maps_onto_itself(w: &[QPoint], f: impl Fn(&QPoint) -> QPoint) -> b
 
 /// The rotational symmetry order of `hull` about `centre`: 4, 2 or 1.
 pub(super) fn symmetry(hull: &[QPoint], centre: &QPoint) -> u32 {
-    let w: Vec<QPoint> = hull.iter().map(|h| h - centre).collect();
+    let w: Vec<QPoint> = hull.iter().map(|h| diff(h, centre)).collect();
     if maps_onto_itself(&w, |p| p.perp()) {
         4
     } else if maps_onto_itself(&w, neg) {
@@ -140,8 +145,8 @@ pub(super) fn critical_points(
     centre: &QPoint,
 ) -> Result<Vec<Crit>, RederiveError> {
     let n = hull.len();
-    let w: Vec<QPoint> = hull.iter().map(|h| h - centre).collect();
-    let d: Vec<QPoint> = (0..n).map(|i| &hull[(i + 1) % n] - &hull[i]).collect();
+    let w: Vec<QPoint> = hull.iter().map(|h| diff(h, centre)).collect();
+    let d: Vec<QPoint> = (0..n).map(|i| diff(&hull[(i + 1) % n], &hull[i])).collect();
     let mut crits = Vec::with_capacity(2 * n);
     for i in 0..n {
         let prev = &d[(i + n - 1) % n];

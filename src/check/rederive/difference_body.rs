@@ -3,9 +3,10 @@
 
 use std::cmp::Ordering;
 
+use crate::exact::Rational;
 use crate::geom::{QPoint, cmp_angle};
 
-use super::circle::neg;
+use super::circle::{diff, neg};
 
 /// The difference body `Q = P ⊕ (−P)` of the strictly convex
 /// counter-clockwise polygon `hull` (its support function is the width
@@ -22,7 +23,9 @@ pub fn difference_body(hull: &[QPoint]) -> Vec<QPoint> {
     }
     // Lowest-then-leftmost vertex of P, and highest-then-rightmost (whose
     // negation is the lowest-then-leftmost vertex of −P).
-    let key_low = |p: &QPoint| (p.y.clone(), p.x.clone());
+    fn key_low(p: &QPoint) -> (&Rational, &Rational) {
+        (&p.y, &p.x)
+    }
     let mut start = 0usize;
     let mut top = 0usize;
     for i in 1..n {
@@ -33,10 +36,10 @@ pub fn difference_body(hull: &[QPoint]) -> Vec<QPoint> {
             top = i;
         }
     }
-    let edge = |i: usize| &hull[(i + 1) % n] - &hull[i];
+    let edge = |i: usize| diff(&hull[(i + 1) % n], &hull[i]);
     let ep: Vec<QPoint> = (0..n).map(|t| edge((start + t) % n)).collect();
     let en: Vec<QPoint> = (0..n).map(|t| neg(&edge((top + t) % n))).collect();
-    let mut cur = &hull[start] - &hull[top];
+    let mut cur = diff(&hull[start], &hull[top]);
     let mut out = Vec::with_capacity(2 * n);
     let (mut i, mut j) = (0usize, 0usize);
     while i < n || j < n {
@@ -64,7 +67,7 @@ pub fn difference_body(hull: &[QPoint]) -> Vec<QPoint> {
             j += 1;
             en[j - 1].clone()
         };
-        cur = &cur + &e;
+        cur = QPoint::new(&cur.x + &e.x, &cur.y + &e.y);
     }
     out
 }

@@ -398,3 +398,49 @@ fn five_thousand_vertices_validate_quickly() {
     eprintln!("validated 10000 vertices in {took:?}");
     assert!(took.as_secs_f64() < 10.0, "{took:?}");
 }
+
+/// The area and centroid validation returns (from the ring sums it made
+/// once) are `area_centroid`'s, for either orientation of every ring, with
+/// holes, fractions and coordinates near the bit limit.
+#[test]
+fn validated_area_centroid_is_area_centroid_of_the_region() {
+    let q = |s: &str| Rational::parse(s).unwrap();
+    let pt = |x: &str, y: &str| QPoint::new(q(x), q(y));
+    let big = "57896044618658097711785492504343953926634992332820282019728792003956564819967";
+    let square = |x0: i64, y0: i64, s: i64| {
+        vec![
+            QPoint::from_ints(x0, y0),
+            QPoint::from_ints(x0 + s, y0),
+            QPoint::from_ints(x0 + s, y0 + s),
+            QPoint::from_ints(x0, y0 + s),
+        ]
+    };
+    let rev = |mut v: Vec<QPoint>| {
+        v.reverse();
+        v
+    };
+    let regions = vec![
+        QRegion::simple(square(0, 0, 4)),
+        QRegion::simple(rev(square(0, 0, 4))),
+        QRegion {
+            outline: square(0, 0, 10),
+            holes: vec![square(1, 1, 2), rev(square(5, 5, 3))],
+        },
+        QRegion {
+            outline: rev(square(-7, 3, 10)),
+            holes: vec![rev(square(-6, 4, 1))],
+        },
+        QRegion::simple(vec![
+            pt("1/3", "-2/7"),
+            pt("5/2", "1/9"),
+            pt("0.125", "17/11"),
+            pt("-4/5", "1/3"),
+        ]),
+        QRegion::simple(vec![pt("0", "0"), pt(big, "1"), pt(big, big), pt("1", big)]),
+    ];
+    for r in &regions {
+        let v = validate_region_with_notes(r).unwrap();
+        assert_eq!(Some(v.area_centroid.clone()), area_centroid(&v.region));
+        assert_eq!(Some(v.area_centroid), area_centroid(r));
+    }
+}
