@@ -23,10 +23,11 @@
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
 use serde_json::Value;
 
 use pushproof::certify::{Certified, certify};
+use pushproof::check::landing::clear_enclosure_memo;
 use pushproof::check::{check_certificate, transfer_for};
 use pushproof::exact::{exact_fallbacks, filtered_calls, reset_filter_counters};
 use pushproof::geom::{Part, QPoint, QRegion};
@@ -273,20 +274,32 @@ fn bench_case(crit: &mut Criterion, c: &Case) {
             .expect("plans")
         })
     });
+    // certify and check start cold: the checker's per-thread memo of rotation
+    // enclosures is emptied before every iteration (outside the timing), as in
+    // a fresh `pushproof certify` / `pushproof check` process; certify's own
+    // closing self-check still reuses what certify computed, as it does there.
     g.bench_function(id("certify"), |b| {
-        b.iter(|| {
-            certify(
-                black_box(&c.part),
-                c.part_json.clone(),
-                action,
-                &c.plan.angles,
-                Some(&c.plan.final_orientations),
-            )
-            .expect("certifies")
-        })
+        b.iter_batched(
+            clear_enclosure_memo,
+            |()| {
+                certify(
+                    black_box(&c.part),
+                    c.part_json.clone(),
+                    action,
+                    &c.plan.angles,
+                    Some(&c.plan.final_orientations),
+                )
+                .expect("certifies")
+            },
+            BatchSize::PerIteration,
+        )
     });
     g.bench_function(id("check"), |b| {
-        b.iter(|| check_certificate(black_box(&c.cert.certificate)).expect("usable"))
+        b.iter_batched(
+            clear_enclosure_memo,
+            |()| check_certificate(black_box(&c.cert.certificate)).expect("usable"),
+            BatchSize::PerIteration,
+        )
     });
     g.finish();
 }
