@@ -28,6 +28,7 @@ pub const KNOWN_KINDS: &[&str] = &[
     "feeding-tolerance",
     "fixture-tolerance",
     "toleranced-push-plan",
+    super::tolerance_claim_facts::KIND,
 ];
 
 /// Why a document could not be checked at all (exit code 2, unusable input).
@@ -205,6 +206,9 @@ pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
         Some("feeding-tolerance") => super::feeding_tolerance::check_feeding_tolerance(v),
         Some("fixture-tolerance") => super::fixture_tolerance::check_fixture_tolerance(v),
         Some("toleranced-push-plan") => super::toleranced::check_toleranced(v),
+        Some(super::tolerance_claim_facts::KIND) => {
+            super::tolerance_claim_facts::check_tolerance_claim_facts(v)
+        }
         _ => Err(DocumentError::UnknownKind {
             found: v["kind"].to_string(),
             known: KNOWN_KINDS.join(", "),

@@ -15,6 +15,8 @@ pub mod feeding_tolerance;
 pub mod fixture_tolerance;
 pub mod landing;
 pub mod rederive;
+pub mod tolerance_claim_facts;
+mod tolerance_claim_facts_fixture;
 pub mod toleranced;
 pub mod toleranced_witness;
 pub mod toleranced_zone;

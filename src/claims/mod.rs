@@ -45,6 +45,7 @@ mod locus_section4_examples;
 mod orienting;
 mod orienting_checks;
 pub mod registry;
+mod tolerance_fact_certs;
 pub mod tolerance_feed;
 mod tolerance_feed_checks;
 mod tolerance_fixture;

@@ -135,10 +135,14 @@ pub(crate) static CLAIMS: [Claim; 11] = [
     },
 ];
 
-/// Certificates of the feeding claims: `feeding-tolerance` certificates of
-/// the 3- and 5-edge Table 1 parts for the claims that rest on the certified
-/// radius.
-pub(crate) fn certificates(claim: &Claim, _ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+/// Certificates of the feeding claims: the exact-instance certificates of
+/// `tolerance_fact_certs`, and `feeding-tolerance` certificates of the 3-
+/// to 5-edge Table 1 parts for the claims that rest on the certified radius.
+pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+    let facts = super::tolerance_fact_certs::feed(claim, ctx);
+    if !facts.is_empty() {
+        return facts;
+    }
     let wanted = matches!(
         claim.id,
         "tol.feed.sec3-4.common-push-angle" | "tol.feed.sec3-5.max-eps" | "tol.feed.table1"

@@ -477,42 +477,51 @@ fn check_table2(ctx: &ClaimContext) -> Evidence {
 /// The design of the Fig. 19 curve: part a, bottom edge 1, clamp edge 3.
 pub const FIG19: (usize, usize) = (1, 3);
 
+/// The Fig. 19 curve and the certified radii at its best grid height (b)
+/// and one unit higher (a) (computed once).
+type Fig19 = (
+    Vec<crate::tolerance::fixture_design::CurvePoint>,
+    Vec<(Rational, Result<CertifiedRadius, String>)>,
+);
+
+fn fig19_data() -> &'static Option<Fig19> {
+    static CELL: OnceLock<Option<Fig19>> = OnceLock::new();
+    CELL.get_or_init(|| {
+        let (_, part, _) = brackets().first()?;
+        let curve = tolerance_curve(part, FIG19.0, FIG19.1, 24);
+        let best = curve.iter().max_by(|a, b| a.eps.total_cmp(&b.eps))?;
+        let hb = Rational::parse(&best.height).ok()?;
+        let radii = [hb.clone(), &hb + &Rational::ONE]
+            .into_iter()
+            .map(|h| {
+                let d = FixtureDesign {
+                    bottom_edge: FIG19.0,
+                    clamp_edge: FIG19.1,
+                    height: h.clone(),
+                };
+                (h, certified_radius(part, &d).map_err(|e| e.to_string()))
+            })
+            .collect();
+        Some((curve, radii))
+    })
+}
+
 fn check_fig19(_ctx: &ClaimContext) -> Evidence {
-    let Some((_, part, _)) = brackets().first() else {
+    let Some((curve, radii)) = fig19_data() else {
         return Evidence::NotCheckable {
-            reason: "no part".into(),
+            reason: "no part, empty curve or bad height".into(),
         };
     };
-    let curve = tolerance_curve(part, FIG19.0, FIG19.1, 24);
-    let Some(best) = curve.iter().max_by(|a, b| a.eps.total_cmp(&b.eps)) else {
-        return Evidence::NotCheckable {
-            reason: "empty curve".into(),
-        };
-    };
-    let bi = curve.iter().position(|c| c == best).unwrap_or(0);
     let mut certified = Vec::new();
-    // (b) the best grid height; (a) one millimetre higher.
-    let Ok(hb) = Rational::parse(&curve[bi].height) else {
-        return Evidence::NotCheckable {
-            reason: "bad height".into(),
-        };
-    };
-    for h in [hb.clone(), &hb + &Rational::ONE] {
-        let d = FixtureDesign {
-            bottom_edge: FIG19.0,
-            clamp_edge: FIG19.1,
-            height: h.clone(),
-        };
-        match certified_radius(part, &d) {
+    for (h, r) in radii {
+        match r {
             Ok(c) => certified.push((
                 h.to_f64(),
                 c.eps_lo.to_f64(),
-                c.eps_hi.map(|x| x.0.to_f64()),
+                c.eps_hi.as_ref().map(|x| x.0.to_f64()),
             )),
             Err(e) => {
-                return Evidence::NotCheckable {
-                    reason: e.to_string(),
-                };
+                return Evidence::NotCheckable { reason: e.clone() };
             }
         }
     }
@@ -553,8 +562,67 @@ fn check_fig19(_ctx: &ClaimContext) -> Evidence {
     }
 }
 
+/// Fig. 19: the `fixture-tolerance` certificates at both heights and the
+/// exact ε_hi member at (a) that defeats the design (a
+/// `fixture-immobilisation` fact, with the nominal box class when the
+/// fixture frame is rational).
+fn fig19_certificates(claim: &Claim) -> Vec<FamilyCertificate> {
+    let Some((_, radii)) = fig19_data() else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (tag, (h, r)) in ["b", "a"].iter().zip(radii) {
+        let Ok(cr) = r else { continue };
+        out.push(FamilyCertificate {
+            witness: format!("fig19-({tag}) H = {}", h.to_exact_string()),
+            producer: "tolerance::fixture_radius (interval branch and bound)".into(),
+            certificate: cr.certificate.clone(),
+        });
+    }
+    if let Some((h, Ok(cr))) = radii.get(1)
+        && let Some((eps_hi, member, _)) = &cr.eps_hi
+        && let Some(mut fact) = super::tolerance_fact_certs::immobilisation_fact(member, h)
+    {
+        fact["design"] = json!({"clamp_edge": cr.placed.vc1, "contact_vertex": cr.placed.vp});
+        let defeats = fact["immobilised"] != json!(true)
+            || fact["clamp_edge"] != json!(cr.placed.vc1)
+            || fact["contact_vertex"] != json!(cr.placed.vp);
+        fact["defeats_design"] = json!(defeats);
+        let nominal: Option<Vec<Point<Rational>>> = cr
+            .placed
+            .frame
+            .vertices
+            .iter()
+            .map(|p| {
+                Some(Point::new(
+                    p.x.as_rational()?.clone(),
+                    p.y.as_rational()?.clone(),
+                ))
+            })
+            .collect();
+        if let Some(w) = nominal {
+            fact["nominal"] = pts_json(&w);
+            fact["eps"] = json!(eps_hi.to_exact_string());
+        }
+        out.push(super::tolerance_fact_certs::facts_cert(
+            claim.id,
+            "fig19-(a) ε_hi member",
+            "tolerance::fixture_radius (failing member search)",
+            vec![fact],
+        ));
+    }
+    out
+}
+
 /// The `fixture-tolerance` certificates accompanying a `tol.fixture.` claim.
-pub(crate) fn certificates(claim: &Claim, _ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+    if claim.id == "tol.fixture.fig19" {
+        return fig19_certificates(claim);
+    }
+    let facts = super::tolerance_fact_certs::fixture(claim, ctx);
+    if !facts.is_empty() {
+        return facts;
+    }
     if !matches!(
         claim.id,
         "tol.fixture.max-eps" | "tol.fixture.table2" | "tol.fixture.class"

@@ -4,7 +4,7 @@
 //! checks of each equation as printed. The registry table is in
 //! `tolerance_fixture`.
 
-use serde_json::json;
+use serde_json::{Value, json};
 
 use crate::exact::{Rational, Sign};
 use crate::geom::Point;
@@ -13,6 +13,8 @@ use crate::tolerance::fixture_equations::{
     Fig17, eq5_corrected_lhs, eq5_mid, eq5_printed_lhs, eq6_x3, eq7_derivative, eq8_tan_squared,
     fit_model,
 };
+use crate::tolerance::fixture_frame::{Surd, SurdField};
+use crate::tolerance::fixture_model::{immobilised, rational_points};
 
 use super::registry::{ClaimContext, Evidence};
 use super::tolerance_fixture::q;
@@ -184,4 +186,51 @@ pub(crate) fn check_eq8(ctx: &ClaimContext) -> Evidence {
             cfgs.len()
         ),
     }
+}
+
+/// Number of Fig. 17 configurations in the Eqs. 5–8 certificates.
+pub const CERT_CONFIGS: usize = 4;
+
+/// The `fig17-equations` facts of the Eqs. 5–8 certificates: the first
+/// [`CERT_CONFIGS`] sampled configurations with every asserted quantity.
+pub(crate) fn fig17_facts(seed: u64) -> Vec<Value> {
+    let s = |x: &Rational| x.to_exact_string();
+    let f = SurdField::rationals();
+    fig17_configs(seed, CERT_CONFIGS)
+        .iter()
+        .filter_map(|(cfg, ts)| {
+            let (y, h) = cfg.relative();
+            let x1 = cfg.fixed.x.clone();
+            let samples: Vec<Value> = ts
+                .iter()
+                .map(|t| {
+                    let poly = cfg.polygon(t);
+                    let (ok, _) =
+                        immobilised(&f, &rational_points(&poly), &Surd::rational(cfg.height.clone()))
+                            .ok()?;
+                    let x3 = cfg.model_x3(t)?;
+                    let x2 = &x1 + &((&y - &h) / t);
+                    Some(json!({
+                        "t": s(t),
+                        "polygon": poly.iter().map(|p| [s(&p.x), s(&p.y)]).collect::<Vec<_>>(),
+                        "x3": s(&x3), "immobilised": ok,
+                        "eq5_printed_denominator": "0",
+                        "eq5_corrected": [eq5_corrected_lhs(&y, &h, &x1, &x2).map(|r| s(&r)), eq5_mid(&x2, &x3, &h).map(|r| s(&r))],
+                        "eq6_x3": s(&eq6_x3(&x1, &y, &h, t)?),
+                        "eq7_printed": s(&eq7_derivative(&y, &h, t)?),
+                    }))
+                })
+                .collect::<Option<_>>()?;
+            let (c0, _, c2) = fit_model(cfg, [&ts[0], &ts[1], &ts[2]])?;
+            let model = (!c2.is_zero())
+                .then(|| &c0 / &c2)
+                .filter(|r| r.sign() != Sign::Negative);
+            Some(json!({
+                "fact": "fig17-equations",
+                "fixed": [s(&cfg.fixed.x), s(&cfg.fixed.y)], "fixed_is_lower": cfg.fixed_is_lower,
+                "clamp_height": s(&cfg.height), "samples": samples,
+                "eq8": {"model": model.map(|r| s(&r)), "printed": eq8_tan_squared(&y, &h).map(|r| s(&r))},
+            }))
+        })
+        .collect()
 }

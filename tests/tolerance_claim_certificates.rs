@@ -1,0 +1,88 @@
+//! Issue 4 acceptance: every §3–§4 claim of *Shape tolerance in feeding and
+//! fixturing* has, in its committed `proofs/<id>.json` bundle, at least one
+//! certificate that `pushproof check` accepts — or a documented entry in
+//! [`KNOWN_WITHOUT_EXACT_CERTIFICATE`] saying why none is possible yet.
+
+use std::path::Path;
+
+use pushproof::check::check_document;
+use serde_json::Value;
+
+/// Claims without a re-verifiable certificate, and why.
+const KNOWN_WITHOUT_EXACT_CERTIFICATE: &[(&str, &str)] = &[(
+    "tol.feed.lemma1.case1-min",
+    "the refutation is 'the true minimum of |l(e'_i)| over the two vertex disks is above Eq. 2's printed minimum': a universal bound over the disks, proved by the feeding branch and bound (a HalfRho condition tree). No certificate kind re-checks a single half-interval threshold tree yet: `feeding-tolerance` checks a whole plan's condition set, and its tree replay (check/feeding_tolerance.rs, owned by helper fixture-speed) is private. Follow-up: a `half-interval-bound` kind sharing that replay.",
+)];
+
+/// Every §3–§4 claim of the paper that the registry holds.
+const CLAIMS: &[&str] = &[
+    "tol.feed.sec3-1.membership-test",
+    "tol.feed.sec3-2.stable-edge",
+    "tol.feed.sec3-3.m-plus-1-plan",
+    "tol.feed.sec3-4.common-push-angle",
+    "tol.feed.lemma1.case1-min",
+    "tol.feed.lemma2.case1-max",
+    "tol.feed.lemma3.case2-bounds",
+    "tol.feed.sec3-5.max-eps",
+    "tol.feed.fig10.construction",
+    "tol.feed.sec3-6.convexity-intuition",
+    "tol.feed.table1",
+    "tol.fixture.model",
+    "tol.fixture.class",
+    "tol.fixture.eq5",
+    "tol.fixture.eq6",
+    "tol.fixture.eq7",
+    "tol.fixture.eq8",
+    "tol.fixture.max-eps",
+    "tol.fixture.fig15-convexity",
+    "tol.fixture.table2",
+    "tol.fixture.fig19",
+];
+
+fn bundle(id: &str) -> Value {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("proofs/{id}.json"));
+    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    serde_json::from_str(&text).expect("bundle JSON")
+}
+
+#[test]
+fn every_tolerance_claim_has_a_certificate_check_accepts_or_a_known_reason() {
+    for id in CLAIMS {
+        let b = bundle(id);
+        let certs = b["certificates"].as_array().cloned().unwrap_or_default();
+        let accepted = certs
+            .iter()
+            .filter(|c| {
+                check_document(&c["certificate"]).is_ok_and(|r| r.is_valid())
+            })
+            .count();
+        let known = KNOWN_WITHOUT_EXACT_CERTIFICATE.iter().any(|(k, _)| k == id);
+        assert_eq!(
+            accepted,
+            certs.len(),
+            "{id}: {} of {} certificates rejected",
+            certs.len() - accepted,
+            certs.len()
+        );
+        assert!(
+            accepted >= 1 || known,
+            "{id}: no accepted certificate and no documented reason"
+        );
+        assert!(
+            !(known && accepted >= 1),
+            "{id}: has a certificate now; remove it from KNOWN_WITHOUT_EXACT_CERTIFICATE"
+        );
+    }
+}
+
+#[test]
+fn tolerance_fact_certificates_name_their_claim() {
+    for id in CLAIMS {
+        for c in bundle(id)["certificates"].as_array().into_iter().flatten() {
+            let cert = &c["certificate"];
+            if cert["kind"] == "tolerance-claim-facts" {
+                assert_eq!(cert["claim"], *id, "{id}: certificate names another claim");
+            }
+        }
+    }
+}
