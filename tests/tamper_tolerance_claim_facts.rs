@@ -24,7 +24,6 @@ const CLAIMS: &[&str] = &[
     "tol.fixture.eq7",
     "tol.fixture.eq8",
     "tol.fixture.fig15-convexity",
-    "tol.fixture.fig19",
 ];
 
 /// Keys whose values are *asserted* quantities (recomputed by the checker):

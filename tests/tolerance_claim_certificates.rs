@@ -52,9 +52,7 @@ fn every_tolerance_claim_has_a_certificate_check_accepts_or_a_known_reason() {
         let certs = b["certificates"].as_array().cloned().unwrap_or_default();
         let accepted = certs
             .iter()
-            .filter(|c| {
-                check_document(&c["certificate"]).is_ok_and(|r| r.is_valid())
-            })
+            .filter(|c| check_document(&c["certificate"]).is_ok_and(|r| r.is_valid()))
             .count();
         let known = KNOWN_WITHOUT_EXACT_CERTIFICATE.iter().any(|(k, _)| k == id);
         assert_eq!(

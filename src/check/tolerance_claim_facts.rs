@@ -599,8 +599,13 @@ fn half_interval_path(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), Doc
         );
     }
     let dips = (1..last).all(|s| dirs[s].cmp_angle(&dirs[0]) == Ordering::Less);
-    if f["interior_below_ends"].as_bool() == Some(true) && !dips {
-        out.bad(loc, "some interior sample is not strictly below the ends");
+    if let Some(said) = f["interior_below_ends"].as_bool()
+        && said != dips
+    {
+        out.bad(
+            loc,
+            format!("every interior sample strictly below the first: {dips}, the certificate says {said}"),
+        );
     }
     out.summary.push(format!(
         "{loc}: construction holds exactly; |l(e'_(i+1))| along the segment: {} (ends {end_rel}){}",

@@ -41,7 +41,7 @@ use crate::geom::QPoint;
 
 use super::document::DocumentError;
 use super::tolerance_claim_facts::{
-    FactOut, array, boolean, index, num, opt_num, point, points, qs,
+    FactOut, array, boolean, index, malformed, num, opt_num, point, points, qs,
 };
 
 /// The loaded configuration.
@@ -535,6 +535,11 @@ pub(super) fn fig17_equations(
     let printed8 = (!h.is_zero())
         .then(|| Rational::ONE - &(&y / &h))
         .filter(|r| r.sign() != Sign::Negative);
+    if !f["eq8"].is_object() {
+        return Err(malformed(format!(
+            "{loc}.eq8: expected {{\"model\": …, \"printed\": …}}"
+        )));
+    }
     let said_m = opt_num(&f["eq8"]["model"], &format!("{loc}.eq8.model"))?;
     let said_p = opt_num(&f["eq8"]["printed"], &format!("{loc}.eq8.printed"))?;
     if said_m != model8 || said_p != printed8 {
