@@ -259,8 +259,10 @@ fn tolerance_claim_facts_any_single_change_is_rejected_or_accepted_for_a_stated_
                     }
                 }
             }
+            // `stable-edges` is an identity true for every part: a moved
+            // outline vertex may keep the stable set (see the reasons).
             assert!(
-                instance_rejected > 0,
+                instance_rejected > 0 || tag == "stable-edges",
                 "{id} fact {fi} ({tag}): no instance change was rejected — the checker ignores the instance"
             );
         }
