@@ -561,8 +561,8 @@ pub(super) fn fig17_equations(
         );
     }
     out.summary.push(format!(
-        "{loc}: fixed endpoint {} ({}), y = {}, h = {}: Eq. 5 printed denominator 0 (undefined), corrected ratios = tan θ; Eq. 6 = model x₃ and Eq. 7 = model dx₃/dθ at {} samples (x₃ = {}/t + {} + {}·t); Eq. 8 tan²θ = {}",
-        if lower { "lower" } else { "upper" }, format!("({}, {})", qs(&fixed.x), qs(&fixed.y)), qs(&y), qs(&h), tx.len(), qs(&c0), qs(&c1), qs(&c2), opt_text(&model8)
+        "{loc}: fixed endpoint {} ({}, {}), y = {}, h = {}: Eq. 5 printed denominator 0 (undefined), corrected ratios = tan θ; Eq. 6 = model x₃ and Eq. 7 = model dx₃/dθ at {} samples (x₃ = {}/t + {} + {}·t); Eq. 8 tan²θ = {}",
+        if lower { "lower" } else { "upper" }, qs(&fixed.x), qs(&fixed.y), qs(&y), qs(&h), tx.len(), qs(&c0), qs(&c1), qs(&c2), opt_text(&model8)
     ));
     Ok(())
 }
