@@ -29,7 +29,11 @@ use std::time::Duration;
 /// A near-regular toleranced polygon pair with `n` vertices in total
 /// (`P_I`: n/2 vertices on the unit circle rounded to 2^-24; `P_E`: the same
 /// scaled up and rotated by half a step), with a 3-lobed radial bump so
-/// the radius functions are not all alike.
+/// the radius functions are not all alike. The origin is `0.25` off the
+/// centre so that `δ_E < r_I` near `±π/2` (Lemma 3.1: `r_I − δ_E ≈
+/// e² sin²θ / 2 − zone width`): the part has unstable intervals and
+/// Algorithm 2 really pushes (with the origin at the centre, as before, it
+/// has none and Algorithm 2 stops after the first push).
 fn part(n: usize) -> TolerancedPart {
     let k = n / 2;
     let q = |x: f64| Rational::from_f64((x * 16_777_216.0).round() / 16_777_216.0).unwrap();
@@ -42,7 +46,7 @@ fn part(n: usize) -> TolerancedPart {
             })
             .collect()
     };
-    let origin = QPoint::new(Rational::from_frac(1, 20).unwrap(), Rational::ZERO);
+    let origin = QPoint::new(Rational::from_frac(3, 10).unwrap(), Rational::ZERO);
     let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
     TolerancedPart::new(ring(1.0, 0.0), ring(out, 0.5), origin, None, "bench").expect("bench part")
 }
@@ -71,10 +75,12 @@ fn bench(c: &mut Criterion) {
         let pb = PushBoundsF64::new(ZoneF64::new(&t));
         let plan = alg2(&pb);
         eprintln!(
-            "n = {n}: |P_I| + |P_E| = {}, {} critical intervals, {} pushes",
+            "n = {n}: |P_I| + |P_E| = {}, {} critical intervals ({} unstable), {} pushes ({:?})",
             t.n(),
             pb.critical.intervals.len(),
-            plan.steps.len()
+            pb.critical.unstable().len(),
+            plan.steps.len(),
+            plan.stop
         );
         g.bench_function(format!("f64 critical+alg2 h=20 n={n}"), |b| {
             b.iter(|| black_box(alg2(&PushBoundsF64::new(ZoneF64::new(&t)))))

@@ -120,6 +120,9 @@ impl Visibility {
 /// ([`ZoneF64::first_hit`], or the linear oracle in tests).
 pub(crate) type HitFn<'a> = &'a dyn Fn(Func, f64, f64, bool) -> Option<f64>;
 
+/// Neighbouring extrema [`ZoneF64::ray_blocked`] looks at.
+const BLOCK_SCAN: usize = 8;
+
 impl ZoneF64 {
     /// The horizontal visibility at level `δ_E(θ)` from `θ`.
     pub fn visibility(&self, theta: f64) -> Visibility {
@@ -160,16 +163,20 @@ impl ZoneF64 {
 
     /// Every candidate endpoint of Lemma 3.5, in `[0, 2π)`, sorted, deduplicated.
     pub fn candidate_endpoints(&self) -> Vec<f64> {
-        self.candidate_endpoints_with(&|f, t, l, fw| self.first_hit(f, t, l, fw))
+        self.candidate_endpoints_with(&|f, t, l, fw| self.first_hit(f, t, l, fw), true)
     }
 
-    fn candidate_endpoints_with(&self, hit: HitFn<'_>) -> Vec<f64> {
+    /// The candidates; with `prune`, the horizontal hits whose ray is
+    /// provably blocked (see [`Self::ray_blocked`]) are left out.
+    fn candidate_endpoints_with(&self, hit: HitFn<'_>, prune: bool) -> Vec<f64> {
         let mut c = self.delta_equals_r_inner();
         let o = &self.outer;
         for j in 0..o.v.len() {
             c.push(o.normal[j]);
             for fw in [true, false] {
-                if let Some(t) = hit(Func::DeltaOuter, o.normal[j], o.dist[j], fw) {
+                if let Some(t) = hit(Func::DeltaOuter, o.normal[j], o.dist[j], fw)
+                    && !(prune && self.ray_blocked(Func::ROuter, j, t, fw))
+                {
                     c.push(wrap(t));
                 }
             }
@@ -177,7 +184,9 @@ impl ZoneF64 {
         let i = &self.inner;
         for k in 0..i.v.len() {
             for fw in [true, false] {
-                if let Some(t) = hit(Func::DeltaOuter, i.vangle[k], i.vnorm[k], fw) {
+                if let Some(t) = hit(Func::DeltaOuter, i.vangle[k], i.vnorm[k], fw)
+                    && !(prune && self.ray_blocked(Func::RInner, k, t, fw))
+                {
                     c.push(wrap(t));
                 }
             }
@@ -190,15 +199,72 @@ impl ZoneF64 {
         c
     }
 
-    /// The critical intervals (Lemma 3.5), f64: `O(n log n)` (every
-    /// visibility scan is a [`ZoneF64::first_hit`] tree query).
-    pub fn critical_intervals(&self) -> CriticalF64 {
-        self.critical_intervals_with(&|f, t, l, fw| self.first_hit(f, t, l, fw))
+    /// `true` when the horizontal ray of Lemma 3.5 from a local extremum to
+    /// its first `δ_E` hit `t` (lifted) provably crosses its own function
+    /// first, so `t` is no endpoint ("otherwise, θ cannot make any
+    /// endpoint"):
+    ///
+    /// * `Func::RInner`, vertex `k` (level `|v_k|`): `B_U`/`B_L` only jump at
+    ///   `t` if `r_I < |v_k|` on the open ray; a vertex `v'` with
+    ///   `|v'| > |v_k|` in direction strictly between gives
+    ///   `r_I(∠v') ≥ |v'| > |v_k|`;
+    /// * `Func::ROuter`, edge `j` (level `h_j`): the `r_E` hits only jump if
+    ///   `r_E > h_j` on the ray; an edge `j'` with `h_{j'} < h_j` and normal
+    ///   strictly between gives `r_E(θ_{j'}) = h_{j'} < h_j`.
+    ///
+    /// Only the [`BLOCK_SCAN`] neighbours are looked at, with margins, so a
+    /// `false` only means "not shown blocked" (the candidate is kept).
+    fn ray_blocked(&self, f: Func, idx: usize, t: f64, forward: bool) -> bool {
+        let (angles, levels, above) = match f {
+            Func::RInner => (&self.inner.vangle, &self.inner.vnorm, true),
+            _ => (&self.outer.normal, &self.outer.dist, false),
+        };
+        let n = angles.len();
+        let (start, level) = (angles[idx], levels[idx]);
+        let margin = 1e-9 * (1.0 + level.abs());
+        let reach = (t - start).abs() - 1e-9;
+        let mut travelled = 0.0;
+        let mut prev = start;
+        for s in 1..=BLOCK_SCAN.min(n.saturating_sub(1)) {
+            let k = if forward { (idx + s) % n } else { (idx + n - s) % n };
+            let step = if forward {
+                (angles[k] - prev).rem_euclid(TAU)
+            } else {
+                (prev - angles[k]).rem_euclid(TAU)
+            };
+            travelled += step;
+            prev = angles[k];
+            if travelled >= reach {
+                return false;
+            }
+            let blocks = if above {
+                levels[k] > level + margin
+            } else {
+                levels[k] < level - margin
+            };
+            if blocks && travelled > 1e-9 {
+                return true;
+            }
+        }
+        false
     }
 
-    /// The same classification with the visibility scans done by `hit`.
+    /// The critical intervals (Lemma 3.5), f64: `O(n log n)` (every
+    /// visibility scan is a [`ZoneF64::first_hit`] tree query; blocked
+    /// candidates are pruned before the gaps are classified).
+    pub fn critical_intervals(&self) -> CriticalF64 {
+        self.classify_gaps(&|f, t, l, fw| self.first_hit(f, t, l, fw), true)
+    }
+
+    /// The unpruned classification with the visibility scans done by `hit`
+    /// (the test oracle: every candidate of Lemma 3.5 is kept).
+    #[cfg(test)]
     pub(crate) fn critical_intervals_with(&self, hit: HitFn<'_>) -> CriticalF64 {
-        let c = self.candidate_endpoints_with(hit);
+        self.classify_gaps(hit, false)
+    }
+
+    fn classify_gaps(&self, hit: HitFn<'_>, prune: bool) -> CriticalF64 {
+        let c = self.candidate_endpoints_with(hit, prune);
         let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
         if c.is_empty() {
             let kind = self.kind_at_with(0.0, hit);

@@ -199,3 +199,75 @@ fn fast_classification_matches_the_oracle_on_large_thin_zones() {
     }
     assert!(compared >= 8);
 }
+
+/// Near-tie parts: thin zones (`P_E = (1 + ε) P_I`, ε down to 2^-20), regular
+/// polygons about their centre (many equal extremum levels) and generated
+/// parts snapped to a coarse grid (repeated coordinates).
+fn near_tie_part(seed: u64) -> Option<crate::io::toleranced_part::TolerancedPart> {
+    use crate::exact::Rational;
+    use crate::geom::QPoint;
+    let mut rng = super::SplitMix(seed);
+    match seed % 3 {
+        0 => {
+            let base = generate_toleranced(seed, &params(3 + (seed as usize % 30), 0, false))?;
+            let e = 1i64 << (6 + rng.next_u64() % 15);
+            super::thin_zone(&base.inner, &Rational::from_frac(1, e)?)
+        }
+        1 => {
+            let k = 3 + (rng.next_u64() % 24) as usize;
+            let pts: Vec<QPoint> = (0..k)
+                .map(|i| {
+                    let a = TAU * i as f64 / k as f64;
+                    let q = |x: f64| Rational::from_frac((x * 4096.0).round() as i64, 4096);
+                    QPoint::new(q(a.cos()).unwrap_or(Rational::ZERO), q(a.sin()).unwrap_or(Rational::ZERO))
+                })
+                .collect();
+            let e = 1i64 << (4 + rng.next_u64() % 12);
+            super::thin_zone(&pts, &Rational::from_frac(1, e)?)
+        }
+        _ => {
+            let mut p = params(3 + (seed as usize % 20), (seed as usize) % 5, true);
+            p.denominator = 64;
+            generate_toleranced(seed, &p)
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2500))]
+
+    /// The pruned candidate set (rays blocked by their own function dropped,
+    /// Lemma 3.5) classifies S¹ exactly like every candidate kept: same
+    /// number of intervals, same types, same endpoints (1e-9), on generated,
+    /// thin-zone and near-tie parts.
+    #[test]
+    fn pruned_candidates_classify_like_all_candidates(seed: u64, which in 0u8..2) {
+        let part = if which == 0 {
+            generate_toleranced(seed, &params(3 + (seed % 40) as usize, (seed % 8) as usize, seed % 2 == 0))
+        } else {
+            near_tie_part(seed)
+        };
+        let Some(part) = part else { return Ok(()); };
+        let z = ZoneF64::new(&part);
+        let pruned = z.critical_intervals();
+        let all = z.critical_intervals_with(&|f, t, l, fw| z.first_hit(f, t, l, fw));
+        if let Err(m) = same_classification(&pruned, &all) {
+            return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
+        }
+    }
+}
+
+#[test]
+fn pruned_candidates_classify_like_all_candidates_on_large_parts() {
+    for seed in 0..6u64 {
+        for thin in [true, false] {
+            let Some(part) = generate_toleranced(seed, &params(400, 60, thin)) else {
+                continue;
+            };
+            let z = ZoneF64::new(&part);
+            let all = z.critical_intervals_with(&|f, t, l, fw| z.first_hit(f, t, l, fw));
+            same_classification(&z.critical_intervals(), &all)
+                .unwrap_or_else(|m| panic!("seed {seed} thin {thin}: {m}"));
+        }
+    }
+}

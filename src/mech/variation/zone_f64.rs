@@ -20,7 +20,19 @@ pub const ANGLE_EPS: f64 = 1e-12;
 
 /// `x` reduced to `[0, 2π)`.
 pub fn wrap(x: f64) -> f64 {
-    let r = x.rem_euclid(TAU);
+    // Fast paths with the same result as `rem_euclid` (which calls fmod):
+    // on [0, 2π) it is `x`; on [2π, 4π) the exact remainder is `x − 2π`,
+    // exact by Sterbenz's lemma; on [−2π, 0) `rem_euclid` returns the
+    // rounded `x + 2π` (−2π itself goes to fmod: it gives −0).
+    let r = if (0.0..TAU).contains(&x) {
+        x
+    } else if (TAU..2.0 * TAU).contains(&x) {
+        x - TAU
+    } else if x > -TAU && x < 0.0 {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
+    };
     if r >= TAU { 0.0 } else { r }
 }
 
@@ -145,8 +157,17 @@ pub struct ZoneF64 {
 struct PieceTable {
     pieces: Vec<Piece>,
     starts: Vec<f64>,
+    /// Per piece: the widened lower bound of its minimum (the tree's leaves).
+    mins: Vec<f64>,
+    /// Per piece: the widened upper bound of its maximum.
+    maxs: Vec<f64>,
     tree: LevelTree,
 }
+
+/// Leaves a level search scans one by one before asking the tree: most
+/// hits of the classification are a few pieces away, where the linear scan
+/// is cheaper than a root-to-leaf descent (same predicate, same answer).
+const NEAR_SCAN: usize = 12;
 
 impl PieceTable {
     /// Radius pieces of `c` (`secant = false`) or distance pieces (`true`).
@@ -205,7 +226,46 @@ impl PieceTable {
             tree: LevelTree::new(&mins, &maxs),
             pieces,
             starts,
+            mins,
+            maxs,
         }
+    }
+
+    /// The leaf predicate of the [`LevelTree`]: piece `idx mod n` may reach
+    /// `x` from above (`below`) or from below.
+    fn may_reach(&self, idx: usize, x: f64, below: bool) -> bool {
+        let k = idx % self.pieces.len();
+        if below {
+            self.mins[k] <= x
+        } else {
+            self.maxs[k] >= x
+        }
+    }
+
+    /// The first leaf in `[a, b]` satisfying [`Self::may_reach`] (the
+    /// [`LevelTree::first`] answer): [`NEAR_SCAN`] leaves linearly, then the tree.
+    fn first_leaf(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+        let near = b.min(a.saturating_add(NEAR_SCAN - 1));
+        if let Some(j) = (a..=near).find(|&j| self.may_reach(j, x, below)) {
+            return Some(j);
+        }
+        if near >= b {
+            return None;
+        }
+        self.tree.first(near + 1, b, x, below)
+    }
+
+    /// The last leaf in `[0, b]` satisfying [`Self::may_reach`] (the
+    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first.
+    fn last_leaf(&self, b: usize, x: f64, below: bool) -> Option<usize> {
+        let near = b.saturating_sub(NEAR_SCAN - 1);
+        if let Some(j) = (near..=b).rev().find(|&j| self.may_reach(j, x, below)) {
+            return Some(j);
+        }
+        if near == 0 {
+            return None;
+        }
+        self.tree.last(0, near - 1, x, below)
     }
 
     /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`.
@@ -398,11 +458,11 @@ impl ZoneF64 {
                 let below = v > 0.0;
                 let x = if below { level + tol } else { level - tol };
                 if forward {
-                    tab.tree.first(idx + 1, top, x, below)
+                    tab.first_leaf(idx + 1, top, x, below)
                 } else if idx == 0 {
                     None
                 } else {
-                    tab.tree.last(0, idx - 1, x, below)
+                    tab.last_leaf(idx - 1, x, below)
                 }
             };
             match next {
