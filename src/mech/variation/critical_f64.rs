@@ -226,7 +226,11 @@ impl ZoneF64 {
         let mut travelled = 0.0;
         let mut prev = start;
         for s in 1..=BLOCK_SCAN.min(n.saturating_sub(1)) {
-            let k = if forward { (idx + s) % n } else { (idx + n - s) % n };
+            let k = if forward {
+                (idx + s) % n
+            } else {
+                (idx + n - s) % n
+            };
             let step = if forward {
                 (angles[k] - prev).rem_euclid(TAU)
             } else {

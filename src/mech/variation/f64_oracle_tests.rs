@@ -219,7 +219,10 @@ fn near_tie_part(seed: u64) -> Option<crate::io::toleranced_part::TolerancedPart
                 .map(|i| {
                     let a = TAU * i as f64 / k as f64;
                     let q = |x: f64| Rational::from_frac((x * 4096.0).round() as i64, 4096);
-                    QPoint::new(q(a.cos()).unwrap_or(Rational::ZERO), q(a.sin()).unwrap_or(Rational::ZERO))
+                    QPoint::new(
+                        q(a.cos()).unwrap_or(Rational::ZERO),
+                        q(a.sin()).unwrap_or(Rational::ZERO),
+                    )
                 })
                 .collect();
             let e = 1i64 << (4 + rng.next_u64() % 12);
