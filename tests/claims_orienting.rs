@@ -54,7 +54,7 @@ fn orient_lemma3_4_rl_local_minimum() {
 fn orient_lemma3_5_linear_critical_intervals() {
     expect(
         "orient.lemma3.5.linear-critical-intervals",
-        "confirmed-numerical",
+        "confirmed-exact",
     );
 }
 
@@ -75,15 +75,12 @@ fn orient_lemma4_4_nearest_r_type_is_re_minimum() {
 
 #[test]
 fn orient_lemma4_5_no_ccw_at_fixed_bound() {
-    expect(
-        "orient.lemma4.5.no-ccw-at-fixed-bound",
-        "confirmed-numerical",
-    );
+    expect("orient.lemma4.5.no-ccw-at-fixed-bound", "confirmed-exact");
 }
 
 #[test]
 fn orient_lemma4_6_upper_bound() {
-    expect("orient.lemma4.6.upper-bound", "confirmed-numerical");
+    expect("orient.lemma4.6.upper-bound", "confirmed-certified");
 }
 
 #[test]
@@ -98,7 +95,7 @@ fn orient_lemma4_7_printed_inverse() {
 
 #[test]
 fn orient_obs5_1_p_stable_in_own_image() {
-    expect("orient.obs5.1.p-stable-in-own-image", "confirmed-numerical");
+    expect("orient.obs5.1.p-stable-in-own-image", "confirmed-exact");
 }
 
 #[test]
@@ -127,4 +124,49 @@ fn orient_lemma5_5_sequence_conditions() {
 #[test]
 fn orient_fig7_endless_shrink() {
     expect("orient.fig7.endless-shrink", "confirmed-numerical");
+}
+
+/// The claims whose proof bundles carry toleranced-part certificates; each
+/// certificate is re-checked here by the trusted checker (as `pushproof
+/// check proofs/<id>.json` does).
+const CERTIFIED_BUNDLES: [&str; 5] = [
+    "orient.lemma4.6.upper-bound",
+    "orient.obs5.1.p-stable-in-own-image",
+    "orient.lemma5.2.unstable-endpoint-translates",
+    "orient.thm5.3.algorithm2-optimal",
+    "orient.lemma5.4.repeat-is-r-type",
+];
+
+#[test]
+fn orient_bundles_carry_toleranced_certificates_that_check() {
+    for id in CERTIFIED_BUNDLES {
+        let path = format!("{}/proofs/{id}.json", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let bundle: serde_json::Value = serde_json::from_str(&text).expect("bundle JSON");
+        let certs = pushproof::claims::artifacts::proof_certificates(&bundle);
+        assert!(!certs.is_empty(), "{id}: no certificate in the bundle");
+        for (witness, cert) in certs {
+            assert_eq!(cert["kind"], "toleranced-push-plan", "{id}/{witness}");
+            let report = pushproof::check::check_document(&cert).expect("checkable document");
+            assert!(report.is_valid(), "{id}/{witness}: {:?}", report.violations);
+        }
+    }
+}
+
+#[test]
+fn orient_certificate_tampered_margin_is_rejected() {
+    let path = format!(
+        "{}/proofs/orient.thm5.3.algorithm2-optimal.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).expect("bundle");
+    let bundle: serde_json::Value = serde_json::from_str(&text).expect("bundle JSON");
+    let (_, mut cert) = pushproof::claims::artifacts::proof_certificates(&bundle)
+        .into_iter()
+        .next()
+        .expect("a certificate");
+    // A margin of 0 cannot be met by any polygon witness of an open bound.
+    cert["margin"] = serde_json::json!("0");
+    let report = pushproof::check::check_document(&cert).expect("checkable document");
+    assert!(!report.is_valid(), "a zero margin was accepted");
 }

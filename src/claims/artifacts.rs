@@ -103,6 +103,7 @@ fn family_certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertifica
             super::locus_3d::certificates(claim, ctx),
         ]
         .concat(),
+        Some("orient") => super::orienting_checks::certificates(claim, ctx),
         _ => Vec::new(),
     }
 }

@@ -4,20 +4,29 @@
 //! seeded by the claim context).
 //!
 //! Exact checks use the exact classification (`ZoneExact`) and exact
-//! support values of exact random instances at rational directions; the
-//! statements about Φ_L*, Φ_U* and Algorithm 2 (whose values are
-//! transcendental) are checked numerically and say how much was sampled.
+//! support values of exact random instances at rational directions; `Φ_L*`
+//! and `Φ_U*` at rational directions are exact lifted algebraic angles
+//! (`exact_bounds`), compared exactly with exact rests, and gaps are bounded
+//! with certified enclosures. The statements about Algorithm 2's runs (f64
+//! sums of lifted angles) are checked numerically and say how much was
+//! sampled and why they are not exact; their bundles carry toleranced-part
+//! certificates (`certificates`).
 //!
 //! Split by concept: the shared helpers are here; the checks are in
 //! `critical_intervals` (§2–§3), `push_bounds` (§4) and `algorithm2`
 //! (§5).
 
 mod algorithm2;
+mod certificates;
 mod critical_intervals;
+mod exact_bounds;
 mod push_bounds;
 
 pub(crate) use algorithm2::*;
+pub(crate) use certificates::certificates;
+use certificates::certified_summary;
 pub(crate) use critical_intervals::*;
+use exact_bounds::*;
 pub(crate) use push_bounds::*;
 
 use std::f64::consts::TAU;
@@ -28,8 +37,8 @@ use crate::exact::{Dir, Rational, Sign};
 use crate::geom::QPoint;
 use crate::io::toleranced_part::TolerancedPart;
 use crate::mech::variation::{
-    CriticalKind, ExactDir, GenParams, PushBoundsF64, SplitMix, ZoneExact, ZoneF64,
-    generate_toleranced, random_instance,
+    Bound, CriticalInstances, CriticalKind, CriticalOptions, ExactDir, GenParams, PushBoundsF64,
+    SplitMix, ZoneExact, ZoneF64, exact_rest, generate_toleranced, random_instance,
 };
 use crate::plan::variation::{VariationOptions, best_translate, plan_with_bounds};
 
@@ -81,59 +90,4 @@ fn instance_json(
         "instance": inst.map(ring),
         "detail": extra,
     })
-}
-
-/// Rest direction (lifted, near `t`) of the polygon pushed at `t`: rotate
-/// downhill on its radius function (simple f64 walk over edge normals).
-fn settle(poly: &[[f64; 2]], t: f64) -> Option<f64> {
-    let n = poly.len();
-    let r = |psi: f64| {
-        poly.iter()
-            .map(|p| p[0] * psi.cos() + p[1] * psi.sin())
-            .fold(f64::MIN, f64::max)
-    };
-    let normals: Vec<f64> = (0..n)
-        .map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % n]);
-            (a[0] - b[0]).atan2(b[1] - a[1])
-        })
-        .collect();
-    // Stable directions: normals that are local minima.
-    let mut stable: Vec<f64> = normals
-        .iter()
-        .copied()
-        .filter(|&a| r(a - 1e-7) > r(a) && r(a + 1e-7) > r(a))
-        .collect();
-    if stable.is_empty() {
-        return None;
-    }
-    stable.sort_by(f64::total_cmp);
-    // Downhill direction at t.
-    let h = 1e-9;
-    let down_left = r(t - h) < r(t);
-    let down_right = r(t + h) < r(t);
-    if down_left == down_right {
-        return None; // at an equilibrium or degenerate
-    }
-    let lift = |a: f64, fw: bool| -> f64 {
-        let mut x = a + ((t - a) / TAU).floor() * TAU;
-        if fw {
-            while x <= t {
-                x += TAU;
-            }
-        } else {
-            while x > t {
-                x -= TAU;
-            }
-            while x + TAU <= t {
-                x += TAU;
-            }
-        }
-        x
-    };
-    if down_right {
-        stable.iter().map(|&a| lift(a, true)).reduce(f64::min)
-    } else {
-        stable.iter().map(|&a| lift(a, false)).reduce(f64::max)
-    }
 }

@@ -3,36 +3,52 @@
 
 use super::*;
 
-/// Observation 5.1: `Φ_L*(θ) ≤ θ ≤ Φ_U*(θ)` iff θ is p-stable (f64 at many θ).
+/// Observation 5.1 (exact): at rational θ, `Φ_L*(θ) ≤ θ ≤ Φ_U*(θ)` with
+/// the exact lifted algebraic bounds of Lemma 4.6 (`exact_bounds`) iff θ
+/// is p-stable (`δ_E(θ) ≥ r_I(θ)`, exact).
 pub(crate) fn check_obs_5_1(ctx: &ClaimContext) -> Evidence {
-    let mut n = 0usize;
-    for part in parts(ctx, 40) {
-        let b = PushBoundsF64::new(ZoneF64::new(&part));
-        for i in 0..400 {
-            let t = TAU * (i as f64 + 0.5) / 400.0;
-            let k = b.critical.locate(t);
-            let iv = b.critical.intervals[k];
-            if (t - iv.lo).abs() < 1e-6 || (iv.hi - t).abs() < 1e-6 {
+    let (mut n, mut undecided, mut n_parts, mut stable) = (0usize, 0usize, 0usize, 0usize);
+    for part in parts(ctx, 30) {
+        let Ok(eb) = ExactBounds::new(&part) else {
+            continue;
+        };
+        n_parts += 1;
+        for i in 0..64 {
+            let t = TAU * (i as f64 + 0.5) / 64.0;
+            let Some(u) = ExactDir::rational_near(t, 20) else {
                 continue;
-            }
-            let brackets = b.lower(t) <= t && t <= b.upper(t);
+            };
+            let um = mirror_dir(&u);
+            let (Ok(bu), Ok(bl)) = (eb.up.upper(&u), eb.down.upper(&um)) else {
+                undecided += 1;
+                continue;
+            };
+            let at = |d: &Dir| crate::mech::variation::Lifted {
+                turn: 0,
+                dir: ExactDir::from_dir(d),
+            };
+            let upper_ok = bu.as_ref().is_none_or(|b| at(&u) <= *b);
+            let lower_ok = bl.as_ref().is_none_or(|b| at(&um) <= *b);
+            let brackets = upper_ok && lower_ok;
+            let unstable = eb.up.zone.is_unstable_at(&u);
             n += 1;
-            if brackets == iv.kind.is_unstable() {
+            stable += usize::from(!unstable);
+            if brackets == unstable {
                 return Evidence::Refuted {
                     detail: format!(
-                        "θ = {t} ({:?}): Φ_L* = {}, Φ_U* = {}",
-                        iv.kind,
-                        b.lower(t),
-                        b.upper(t)
+                        "θ = {} ({}): Φ_L*(θ) ≤ θ is {lower_ok}, θ ≤ Φ_U*(θ) is {upper_ok} (exact)",
+                        u.to_exact_string(),
+                        if unstable { "unstable" } else { "p-stable" }
                     ),
-                    instance: instance_json(&part, None, json!({"theta": t})),
+                    instance: instance_json(&part, None, json!({"theta": u.to_exact_string()})),
                 };
             }
         }
     }
-    Evidence::ConfirmedNumerical {
-        detail: format!("{n} angles: Φ_L*(θ) ≤ θ ≤ Φ_U*(θ) exactly at the p-stable ones"),
-        samples: n,
+    Evidence::ConfirmedExact {
+        detail: format!(
+            "{n} rational angles on {n_parts} generated parts ({stable} p-stable): Φ_L*(θ) ≤ θ ≤ Φ_U*(θ) holds exactly at the p-stable ones and fails at the unstable ones; Φ_L*, Φ_U* are the exact lifted algebraic values of Lemma 4.6 and p-stability is δ_E ≥ r_I, all compared exactly; {undecided} angles not decided (on an interval end or algebraic level δ_E(θ_m)², where Lemma 4.4 fails)"
+        ),
     }
 }
 
@@ -74,7 +90,7 @@ pub(crate) fn check_lemma_5_2(ctx: &ClaimContext) -> Evidence {
     }
     Evidence::ConfirmedNumerical {
         detail: format!(
-            "{n} dense translates (4000 per length, lengths from Algorithm 2 runs on 12 parts) never beat the unstable-endpoint candidates by more than 1e-6"
+            "{n} dense translates (4000 per length, lengths from Algorithm 2 runs on 12 parts) never beat the unstable-endpoint candidates by more than 1e-6 (f64). Not exact: the statement ranges over all translates of a given length, and |Φ(Θ)| = Φ_U*(U(Θ)) − Φ_L*(L(Θ)) of a translate is a difference of algebraic angles shifted by a real length; pushproof has no exact minimisation over translates (the exact Φ of orient.lemma4.6 is at rational directions only). The bundle's toleranced-push-plan certificates certify the images of the chosen translates (soundness, tightness within margin)"
         ),
         samples: n,
     }
@@ -106,9 +122,11 @@ pub(crate) fn check_theorem_5_3(ctx: &ClaimContext) -> Evidence {
             prev = best;
         }
     }
+    let (certified, margin) = certified_summary(ctx);
     Evidence::ConfirmedNumerical {
         detail: format!(
-            "{n} interval lengths on 12 parts: the smallest image length is non-decreasing in |Θ|, so taking the smallest Θ_i at every step is optimal for every h; soundness of the plans is tested by tests/orient_variation_vs_simulator.rs (independent simulator)"
+            "{n} interval lengths on 12 parts: the smallest image length is non-decreasing in |Θ| (f64), so taking the smallest Θ_i at every step is optimal for every h. Certified part: this bundle carries {certified} toleranced-push-plan certificates (Algorithm 2, {} pushes, generated parts) that `pushproof check` re-verifies exactly — every Θ_i ⊇ Φ(Θ_(i−1) + Δ_i) for every instance (soundness) and each end of each Θ_i attained by an exact witness instance in the zone within margin ≤ {margin:.2e} rad (tightness). Optimality over all push sequences stays numerical: it needs the best-translate search of Algorithm 2 (Lemma 5.2) and the monotonicity above decided on sums of algebraic angles, which pushproof evaluates in f64 only (no exact Algorithm 2). Soundness of plans is also tested by tests/orient_variation_vs_simulator.rs (independent simulator)",
+            certificates::PUSHES
         ),
         samples: n,
     }
@@ -155,7 +173,7 @@ pub(crate) fn check_lemma_5_4(ctx: &ClaimContext) -> Evidence {
     }
     Evidence::ConfirmedNumerical {
         detail: format!(
-            "{repeats} repeated (anchor, free-end interval) pairs in Algorithm 2 runs on 60 parts: each free end is R-type (left anchor) or L-type (right anchor)"
+            "{repeats} repeated (anchor, free-end interval) pairs in Algorithm 2 runs on 60 parts: each free end is R-type (left anchor) or L-type (right anchor). Not exact: the repetition is a property of Algorithm 2's f64 run (the free ends are f64 sums of lifted angles, located in f64 critical intervals); the types themselves agree with the exact classification (orient.lemma3.5), but which interval holds a free end is not decided exactly"
         ),
         samples: repeats,
     }
@@ -214,7 +232,7 @@ pub(crate) fn check_fig7(ctx: &ClaimContext) -> Evidence {
             let lens: Vec<f64> = plan.lengths.iter().rev().take(6).copied().collect();
             return Evidence::ConfirmedNumerical {
                 detail: format!(
-                    "generated part {k}: after {} pushes Algorithm 2 still shrinks, with the same anchor {:?}, decrements shrinking by the ratio {:.4} towards |Θ| ≈ {:.9} rad (last lengths {lens:?}); the free end lies in a {:?} interval",
+                    "generated part {k}: after {} pushes Algorithm 2 still shrinks, with the same anchor {:?}, decrements shrinking by the ratio {:.4} towards |Θ| ≈ {:.9} rad (last lengths {lens:?}); the free end lies in a {:?} interval. Numerical by nature: endless shrinking is a statement about the limit of an infinite sequence of f64 Algorithm 2 steps (decrements geometric in f64); no finite exact computation decides it",
                     plan.steps.len(),
                     e.anchor,
                     e.rate,
