@@ -14,6 +14,8 @@ mod document;
 pub mod feeding_tolerance;
 pub mod fixture_tolerance;
 pub mod landing;
+pub mod locus_facts;
+mod locus_facts_eval;
 pub mod rederive;
 pub mod toleranced;
 pub mod toleranced_witness;

@@ -1,0 +1,226 @@
+//! Tamper tests of the trusted `locus-facts-2d` checker
+//! (`src/check/locus_facts.rs`) on committed claim certificates
+//! (`proofs/<id>.json`, kept in sync by `tests/artifacts_in_sync.rs`):
+//! every listed §4 (2D) claim's bundle holds at least one `locus-facts-2d`
+//! certificate that `check` accepts; changing any single exact number is
+//! rejected with a violation naming the fact (or the document is unusable),
+//! except the few edits that keep every fact true, accepted for that
+//! stated reason; dropping a fact or a polygon is rejected.
+
+use pushproof::check::check_document;
+use pushproof::exact::Rational;
+use serde_json::Value;
+
+/// The 2D §3–§4 claims whose bundles had no certificate before this kind.
+const CLAIMS: [&str; 19] = [
+    "locus.thm5.def1-fatness-2d",
+    "locus.sec4.1.pe-within-offset",
+    "locus.sec4.1.areas-centroids",
+    "locus.sec4.1.q-exceeds-pi",
+    "locus.sec4.1.com-beyond-l4",
+    "locus.sec4.2.comb-fatness",
+    "locus.sec4.2.pe-within-offset",
+    "locus.sec4.2.centroid-zero",
+    "locus.sec4.2.q-more-than-half",
+    "locus.sec4.2.q-less-than-pi",
+    "locus.sec4.2.q-centroid-beyond-l4",
+    "locus.sec4.2.com-beyond-l16",
+    "locus.lemma3.steiner-2d",
+    "locus.lemma4.chord-ratio-2d",
+    "locus.lemma4.triangles-attain",
+    "locus.lemma4.distance-2d",
+    "locus.thm5.proof-steps-2d",
+    "locus.thm5.tightness-2d",
+    "locus.sec4.necessity",
+];
+
+fn bundle(id: &str) -> Vec<Value> {
+    let path = format!("{}/proofs/{id}.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let v: Value = serde_json::from_str(&text).unwrap();
+    v["certificates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["certificate"].clone())
+        .filter(|c| c["kind"] == "locus-facts-2d")
+        .collect()
+}
+
+fn first(id: &str) -> Value {
+    bundle(id).into_iter().next().unwrap()
+}
+
+/// `Some(locations)` when checked (empty = valid), `None` when unusable.
+fn verdict(v: &Value) -> Option<Vec<String>> {
+    check_document(v)
+        .ok()
+        .map(|r| r.violations.into_iter().map(|x| x.location).collect())
+}
+
+fn leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                if k == "format" || k == "kind" || k == "says" || k == "claim" || k == "instance" {
+                    continue;
+                }
+                path.push(Value::String(k.clone()));
+                leaves(x, path, out);
+                path.pop();
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                path.push(Value::from(i));
+                leaves(x, path, out);
+                path.pop();
+            }
+        }
+        Value::String(s) if Rational::parse(s).is_ok() => out.push(path.clone()),
+        Value::Number(_) => out.push(path.clone()),
+        _ => {}
+    }
+}
+
+fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
+    path.iter().fold(v, |v, k| match k {
+        Value::String(s) => &mut v[s.as_str()],
+        Value::Number(n) => &mut v[n.as_u64().unwrap() as usize],
+        _ => unreachable!(),
+    })
+}
+
+fn changed(v: &Value, path: &[Value]) -> Value {
+    let mut w = v.clone();
+    let leaf = at(&mut w, path);
+    *leaf = match &*leaf {
+        Value::Number(n) => Value::from(n.as_u64().unwrap_or(0) + 1),
+        Value::String(s) => {
+            let r = Rational::parse(s).unwrap();
+            Value::String((r + Rational::from_frac(1, 3).unwrap()).to_exact_string())
+        }
+        x => x.clone(),
+    };
+    w
+}
+
+fn key(p: &Value) -> String {
+    match p {
+        Value::String(s) => s.clone(),
+        x => x.to_string(),
+    }
+}
+
+/// Edits that keep every fact true, and why.
+fn accepted_for_a_reason(c: &Value, path: &[Value]) -> Option<&'static str> {
+    let keys: Vec<String> = path.iter().map(key).collect();
+    let n = keys.len();
+    if keys == ["bits"] {
+        return Some("a higher precision gives enclosures inside the stated ones");
+    }
+    // [..., "values", side, 1]: the upper end of a stated enclosure, raised.
+    if n >= 3 && keys[n - 3] == "values" && keys[n - 1] == "1" {
+        return Some("a wider stated enclosure is still a true enclosure");
+    }
+    // The direction of a P*/Q⁺ split at x = 0 scaled by a positive factor
+    // along the axis: the same half-planes.
+    if n >= 2 && keys[n - 2] == "u" && keys[n - 1] == "0" {
+        let mut parent = c.clone();
+        let region = at(&mut parent, &path[..n - 2]).clone();
+        if region["x"] == "0" {
+            return Some("⟨u, p⟩ ≥ 0 is the same half-plane for u scaled by 4/3");
+        }
+    }
+    // An offset-cover cell assigned another edge that is also within ε.
+    if n >= 2 && keys[n - 2] == "edge" {
+        return Some("the cell is also within ε of the next edge (checked)");
+    }
+    // A chord index moved to a vertex with the same chord ratio.
+    if keys.last().is_some_and(|k| k == "2") && n >= 2 && keys[n - 2] == "left" {
+        return Some("the chord at the next vertex has the same (maximal) ratio by symmetry");
+    }
+    None
+}
+
+#[test]
+fn every_listed_claim_bundle_holds_an_accepted_locus_facts_certificate() {
+    for id in CLAIMS {
+        let certs = bundle(id);
+        assert!(!certs.is_empty(), "{id}: no locus-facts-2d certificate");
+        for c in certs {
+            let r = check_document(&c).unwrap();
+            assert!(r.is_valid(), "{id}: {:?}", r.violations);
+            assert_eq!(c["claim"], id);
+        }
+    }
+}
+
+#[test]
+fn changing_any_single_number_is_rejected_or_accepted_for_a_stated_reason() {
+    for id in [
+        "locus.sec4.1.q-exceeds-pi",
+        "locus.sec4.1.areas-centroids",
+        "locus.sec4.2.pe-within-offset",
+        "locus.sec4.2.q-less-than-pi",
+        "locus.lemma3.steiner-2d",
+        "locus.lemma4.chord-ratio-2d",
+        "locus.thm5.def1-fatness-2d",
+    ] {
+        let c = first(id);
+        let mut paths = Vec::new();
+        leaves(&c, &mut Vec::new(), &mut paths);
+        assert!(paths.len() > 20, "{id}: {}", paths.len());
+        for p in &paths {
+            let w = changed(&c, p);
+            let Some(v) = verdict(&w) else { continue };
+            if v.is_empty() {
+                assert!(
+                    accepted_for_a_reason(&c, p).is_some(),
+                    "{id}: accepted after changing {p:?}"
+                );
+            } else if p.first().is_some_and(|k| k == "facts") {
+                let k = p[1].as_u64().unwrap();
+                assert!(
+                    v.iter().any(|l| l.starts_with(&format!("fact {k} "))),
+                    "{id}: changing {p:?} gave {v:?}, not naming fact {k}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_refuting_fact_names_its_fact_and_the_quantity() {
+    let c = first("locus.sec4.1.q-exceeds-pi");
+    let facts = c["facts"].as_array().unwrap();
+    let k = facts
+        .iter()
+        .position(|f| f["says"].as_str().unwrap_or("").starts_with("REFUTES"))
+        .unwrap();
+    // Turn the refutation around: the printed inequality is false here.
+    let mut w = c.clone();
+    w["facts"][k]["op"] = Value::from(">");
+    let r = check_document(&w).unwrap();
+    assert!(!r.is_valid());
+    assert!(r.violations.iter().any(|x| x.location == format!("fact {k} (compare)")));
+}
+
+#[test]
+fn dropping_a_fact_or_a_polygon_is_rejected() {
+    for id in ["locus.sec4.1.q-exceeds-pi", "locus.sec4.2.pe-within-offset", "locus.lemma3.steiner-2d"] {
+        let c = first(id);
+        for k in 0..c["facts"].as_array().unwrap().len() {
+            let mut w = c.clone();
+            w["facts"].as_array_mut().unwrap().remove(k);
+            let v = verdict(&w);
+            assert!(v.is_none_or(|v| !v.is_empty()), "{id}: fact {k} dropped");
+        }
+        for name in c["polygons"].as_object().unwrap().keys() {
+            let mut w = c.clone();
+            w["polygons"].as_object_mut().unwrap().remove(name);
+            let v = verdict(&w);
+            assert!(v.is_none_or(|v| !v.is_empty()), "{id}: polygon {name} dropped");
+        }
+    }
+}
