@@ -189,7 +189,12 @@ fn check_compare(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolatio
         Ok(None) => out.push(DocumentViolation {
             location: loc.to_string(),
             severity: Severity::NotRobust,
-            reason: format!("{} {op} {} is not decided at {} bits", l.text(), r.text(), ctx.bits),
+            reason: format!(
+                "{} {op} {} is not decided at {} bits",
+                l.text(),
+                r.text(),
+                ctx.bits
+            ),
         }),
         Err(e) => out.push(invalid(loc.to_string(), e)),
     }
@@ -202,14 +207,25 @@ fn check_polygon_is(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViola
         Err(e) => return out.push(invalid(loc.into(), e)),
     };
     let ring_k = f["ring"].as_u64().unwrap_or(0) as usize;
-    let ring = if ring_k == 0 { Some(&poly.outline) } else { poly.holes.get(ring_k - 1) };
+    let ring = if ring_k == 0 {
+        Some(&poly.outline)
+    } else {
+        poly.holes.get(ring_k - 1)
+    };
     let (Some(ring), Some(want)) = (ring, f["vertices"].as_array()) else {
-        return out.push(invalid(loc.into(), format!("polygon `{name}` has no ring {ring_k}, or `vertices` is missing")));
+        return out.push(invalid(
+            loc.into(),
+            format!("polygon `{name}` has no ring {ring_k}, or `vertices` is missing"),
+        ));
     };
     if ring.len() != want.len() {
         out.push(invalid(
             format!("{loc}, polygon {name}"),
-            format!("ring {ring_k} has {} vertices, the construction {}", ring.len(), want.len()),
+            format!(
+                "ring {ring_k} has {} vertices, the construction {}",
+                ring.len(),
+                want.len()
+            ),
         ));
     }
     for (i, (v, w)) in ring.iter().zip(want).enumerate() {
@@ -240,14 +256,22 @@ fn edge_half(v: &[QPoint], i: usize) -> HalfPlane<crate::exact::Rational> {
 }
 
 fn check_contains(ctx: &mut Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>) {
-    let (i, e) = (f["inner"].as_str().unwrap_or(""), f["outer"].as_str().unwrap_or(""));
+    let (i, e) = (
+        f["inner"].as_str().unwrap_or(""),
+        f["outer"].as_str().unwrap_or(""),
+    );
     let (pi, pe) = match (ctx.poly(i), ctx.poly(e)) {
         (Ok(a), Ok(b)) => (a, b),
         (Err(x), _) | (_, Err(x)) => return out.push(invalid(loc.into(), x)),
     };
     let before = out.len();
     if let Ok(ev) = convex_ring(pe, e) {
-        for (k, v) in pi.outline.iter().chain(pi.holes.iter().flatten()).enumerate() {
+        for (k, v) in pi
+            .outline
+            .iter()
+            .chain(pi.holes.iter().flatten())
+            .enumerate()
+        {
             if let Some(j) = (0..ev.len()).find(|&j| !edge_half(ev, j).contains(v)) {
                 out.push(invalid(
                     format!("{loc}, polygon {i}, vertex {k}"),
@@ -271,7 +295,11 @@ fn check_contains(ctx: &mut Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentVio
                 if let Some(m) = interior_piece(iv, a, b) {
                     out.push(invalid(
                         format!("{loc}, polygon {e}, ring {ri}, edge {k}"),
-                        format!("passes through the interior of {i} at ({}, {})", m.x.to_exact_string(), m.y.to_exact_string()),
+                        format!(
+                            "passes through the interior of {i} at ({}, {})",
+                            m.x.to_exact_string(),
+                            m.y.to_exact_string()
+                        ),
                     ));
                 }
             }
@@ -280,9 +308,15 @@ fn check_contains(ctx: &mut Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentVio
         if let Some(inv) = a.recip() {
             let c = QPoint::new(&mx * &inv, &my * &inv);
             let in_outline = point_in_ring(&c, &pe.outline) != RingLocation::Outside;
-            let in_hole = pe.holes.iter().any(|h| point_in_ring(&c, h) == RingLocation::Inside);
+            let in_hole = pe
+                .holes
+                .iter()
+                .any(|h| point_in_ring(&c, h) == RingLocation::Inside);
             if !in_outline || in_hole {
-                out.push(invalid(format!("{loc}, polygon {i}"), format!("its centroid is outside {e}")));
+                out.push(invalid(
+                    format!("{loc}, polygon {i}"),
+                    format!("its centroid is outside {e}"),
+                ));
             }
         }
     }
@@ -339,7 +373,10 @@ fn separated(a: &[QPoint], b: &[QPoint]) -> bool {
 }
 
 fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>) {
-    let (i, e) = (f["inner"].as_str().unwrap_or(""), f["outer"].as_str().unwrap_or(""));
+    let (i, e) = (
+        f["inner"].as_str().unwrap_or(""),
+        f["outer"].as_str().unwrap_or(""),
+    );
     let (pi, pe) = match (ctx.poly(i), ctx.poly(e)) {
         (Ok(a), Ok(b)) => (a, b),
         (Err(x), _) | (_, Err(x)) => return out.push(invalid(loc.into(), x)),
@@ -348,12 +385,19 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
         Ok(v) => v,
         Err(x) => return out.push(invalid(loc.into(), x)),
     };
-    let eps2 = match f.get("eps").ok_or("missing `eps`".to_string()).and_then(|x| ctx.exact(x)) {
+    let eps2 = match f
+        .get("eps")
+        .ok_or("missing `eps`".to_string())
+        .and_then(|x| ctx.exact(x))
+    {
         Ok(x) => x.square(),
         Err(x) => return out.push(invalid(loc.into(), x)),
     };
     let Some(cells) = f["cells"].as_array().filter(|c| c.len() <= MAX_ITEMS) else {
-        return out.push(invalid(loc.into(), "`cells` must be an array of at most 20000 cells".into()));
+        return out.push(invalid(
+            loc.into(),
+            "`cells` must be an array of at most 20000 cells".into(),
+        ));
     };
     let mut rings: Vec<Vec<QPoint>> = Vec::new();
     let mut total = crate::exact::Rational::ZERO;
@@ -362,7 +406,11 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
         let pts: Result<Vec<QPoint>, String> = c["cell"]
             .as_array()
             .ok_or("`cell` must be an array of points".to_string())
-            .and_then(|a| a.iter().map(|p| crate::io::number::read_point(p, "cell").map_err(|e| e.to_string())).collect());
+            .and_then(|a| {
+                a.iter()
+                    .map(|p| crate::io::number::read_point(p, "cell").map_err(|e| e.to_string()))
+                    .collect()
+            });
         let pts = match pts {
             Ok(p) if p.len() >= 3 => p,
             Ok(_) => {
@@ -384,8 +432,17 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
                 out.push(invalid(format!("{cl}, vertex {k}"), format!("outside {e}")));
             }
         }
-        let edge = c["edge"].as_array().filter(|a| a.len() == 2).and_then(|a| Some((a[0].as_u64()? as usize, a[1].as_u64()? as usize)));
-        let ring = edge.and_then(|(r, _)| if r == 0 { Some(&pi.outline) } else { pi.holes.get(r - 1) });
+        let edge = c["edge"]
+            .as_array()
+            .filter(|a| a.len() == 2)
+            .and_then(|a| Some((a[0].as_u64()? as usize, a[1].as_u64()? as usize)));
+        let ring = edge.and_then(|(r, _)| {
+            if r == 0 {
+                Some(&pi.outline)
+            } else {
+                pi.holes.get(r - 1)
+            }
+        });
         match (edge, ring) {
             (Some((_, k)), Some(ring)) if k < ring.len() => {
                 let (a, b) = (&ring[k], &ring[(k + 1) % ring.len()]);
@@ -394,12 +451,19 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
                     if d2 > eps2 {
                         out.push(invalid(
                             format!("{cl}, vertex {vi}"),
-                            format!("squared distance {} to the named edge of {i} exceeds ε² = {}", d2.to_exact_string(), eps2.to_exact_string()),
+                            format!(
+                                "squared distance {} to the named edge of {i} exceeds ε² = {}",
+                                d2.to_exact_string(),
+                                eps2.to_exact_string()
+                            ),
                         ));
                     }
                 }
             }
-            _ => out.push(invalid(cl, format!("`edge` must name an edge [ring, i] of {i}"))),
+            _ => out.push(invalid(
+                cl,
+                format!("`edge` must name an edge [ring, i] of {i}"),
+            )),
         }
         total = &total + &mass(&vec![(true, reg)]).0;
         rings.push(pts);
@@ -407,7 +471,10 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
     for a in 0..rings.len() {
         for b in a + 1..rings.len() {
             if !separated(&rings[a], &rings[b]) {
-                out.push(invalid(format!("{loc}, cells {a} and {b}"), "the cells overlap".into()));
+                out.push(invalid(
+                    format!("{loc}, cells {a} and {b}"),
+                    "the cells overlap".into(),
+                ));
             }
         }
     }
@@ -415,45 +482,77 @@ fn check_cover(ctx: &Ctx, f: &Value, loc: &str, out: &mut Vec<DocumentViolation>
     if total != want {
         out.push(invalid(
             loc.into(),
-            format!("the cells' total area {} differs from V({e}) = {}; they do not cover it", total.to_exact_string(), want.to_exact_string()),
+            format!(
+                "the cells' total area {} differs from V({e}) = {}; they do not cover it",
+                total.to_exact_string(),
+                want.to_exact_string()
+            ),
         ));
     }
 }
 
 fn parse(v: &Value) -> Result<(Ctx, &Vec<Value>), DocumentError> {
-    let bits = v["bits"].as_u64().filter(|b| (16..=MAX_BITS as u64).contains(b)).ok_or_else(|| malformed(format!("field `bits`: an integer in 16..={MAX_BITS}")))? as u32;
-    let mut ctx = Ctx { bits, params: BTreeMap::new(), polys: BTreeMap::new(), contained: Default::default() };
-    let polys = v["polygons"].as_object().ok_or_else(|| malformed("field `polygons`: an object of named polygons"))?;
+    let bits = v["bits"]
+        .as_u64()
+        .filter(|b| (16..=MAX_BITS as u64).contains(b))
+        .ok_or_else(|| malformed(format!("field `bits`: an integer in 16..={MAX_BITS}")))?
+        as u32;
+    let mut ctx = Ctx {
+        bits,
+        params: BTreeMap::new(),
+        polys: BTreeMap::new(),
+        contained: Default::default(),
+    };
+    let polys = v["polygons"]
+        .as_object()
+        .ok_or_else(|| malformed("field `polygons`: an object of named polygons"))?;
     if polys.len() > MAX_ITEMS {
         return Err(malformed("field `polygons`: too many polygons"));
     }
     for (name, p) in polys {
-        let part = parse_part_json(&p.to_string(), &format!("polygons.{name}")).map_err(|e| malformed(e.to_string()))?;
+        let part = parse_part_json(&p.to_string(), &format!("polygons.{name}"))
+            .map_err(|e| malformed(e.to_string()))?;
         ctx.polys.insert(name.clone(), part.region);
     }
-    let params = v["parameters"].as_array().ok_or_else(|| malformed("field `parameters`: an array of [name, expression]"))?;
+    let params = v["parameters"]
+        .as_array()
+        .ok_or_else(|| malformed("field `parameters`: an array of [name, expression]"))?;
     for (k, p) in params.iter().enumerate() {
         let (Some(name), Some(e)) = (p.get(0).and_then(Value::as_str), p.get(1)) else {
-            return Err(malformed(format!("`parameters[{k}]`: expected [name, expression]")));
+            return Err(malformed(format!(
+                "`parameters[{k}]`: expected [name, expression]"
+            )));
         };
-        let val = ctx.eval(e).map_err(|x| malformed(format!("`parameters[{k}]` ({name}): {x}")))?;
+        let val = ctx
+            .eval(e)
+            .map_err(|x| malformed(format!("`parameters[{k}]` ({name}): {x}")))?;
         ctx.params.insert(name.to_string(), val);
     }
-    let facts = v["facts"].as_array().filter(|f| !f.is_empty() && f.len() <= MAX_ITEMS).ok_or_else(|| malformed("field `facts`: a non-empty array of facts"))?;
+    let facts = v["facts"]
+        .as_array()
+        .filter(|f| !f.is_empty() && f.len() <= MAX_ITEMS)
+        .ok_or_else(|| malformed("field `facts`: a non-empty array of facts"))?;
     Ok((ctx, facts))
 }
 
 /// Check a `locus-facts-2d` certificate (see the [module docs](self)).
 pub fn check_locus_facts(v: &Value) -> Result<DocumentReport, DocumentError> {
     if v["version"] != 1 {
-        return Err(malformed(format!("field `version`: expected 1, found {}", v["version"])));
+        return Err(malformed(format!(
+            "field `version`: expected 1, found {}",
+            v["version"]
+        )));
     }
     let (mut ctx, facts) = parse(v)?;
     let mut out = Vec::new();
     if v["fact_count"].as_u64() != Some(facts.len() as u64) {
         out.push(invalid(
             "fact_count".into(),
-            format!("the certificate states {} facts but holds {}; a fact was dropped or added", v["fact_count"], facts.len()),
+            format!(
+                "the certificate states {} facts but holds {}; a fact was dropped or added",
+                v["fact_count"],
+                facts.len()
+            ),
         ));
     }
     let mut kinds: BTreeMap<String, usize> = BTreeMap::new();
@@ -466,13 +565,27 @@ pub fn check_locus_facts(v: &Value) -> Result<DocumentReport, DocumentError> {
             "polygon-is" => check_polygon_is(&ctx, f, &loc, &mut out),
             "contains" => check_contains(&mut ctx, f, &loc, &mut out),
             "offset-cover" => check_cover(&ctx, f, &loc, &mut out),
-            _ => out.push(invalid(loc, format!("unknown fact kind `{kind}`; known: compare, polygon-is, contains, offset-cover"))),
+            _ => out.push(invalid(
+                loc,
+                format!(
+                    "unknown fact kind `{kind}`; known: compare, polygon-is, contains, offset-cover"
+                ),
+            )),
         }
     }
     let claim = v["claim"].as_str().unwrap_or("?");
     let instance = v["instance"].as_str().unwrap_or("?");
-    let summary = vec![format!("{claim} on {instance}: {} facts re-verified exactly ({} polygons)", facts.len(), ctx.polys.len())];
-    Ok(DocumentReport::new(KIND, out, summary, json!({"claim": claim, "instance": instance, "facts": kinds})))
+    let summary = vec![format!(
+        "{claim} on {instance}: {} facts re-verified exactly ({} polygons)",
+        facts.len(),
+        ctx.polys.len()
+    )];
+    Ok(DocumentReport::new(
+        KIND,
+        out,
+        summary,
+        json!({"claim": claim, "instance": instance, "facts": kinds}),
+    ))
 }
 
 /// Fill in `values` of every `compare` fact and `fact_count` with what this
@@ -490,8 +603,12 @@ pub fn fill_locus_facts(v: &mut Value) -> Result<(), DocumentError> {
                 check_contains(&mut ctx, &f, &format!("fact {k}"), &mut out);
             }
             Some("compare") => {
-                let l = ctx.eval(&f["left"]).map_err(|e| malformed(format!("fact {k}, left: {e}")))?;
-                let r = ctx.eval(&f["right"]).map_err(|e| malformed(format!("fact {k}, right: {e}")))?;
+                let l = ctx
+                    .eval(&f["left"])
+                    .map_err(|e| malformed(format!("fact {k}, left: {e}")))?;
+                let r = ctx
+                    .eval(&f["right"])
+                    .map_err(|e| malformed(format!("fact {k}, right: {e}")))?;
                 f["values"] = json!([val_json(&l), val_json(&r)]);
             }
             _ => {}

@@ -146,7 +146,10 @@ fn ring_sums(ring: &[QPoint]) -> (Rational, Rational, Rational) {
 /// are clockwise, so they subtract by themselves).
 pub(super) fn mass(s: &Signed) -> (Rational, Rational, Rational) {
     let (mut a, mut mx, mut my) = (Rational::ZERO, Rational::ZERO, Rational::ZERO);
-    let (half, sixth) = (Rational::pow2(-1), Rational::from_frac(1, 6).unwrap_or(Rational::ZERO));
+    let (half, sixth) = (
+        Rational::pow2(-1),
+        Rational::from_frac(1, 6).unwrap_or(Rational::ZERO),
+    );
     for (plus, r) in s {
         for ring in std::iter::once(&r.outline).chain(&r.holes) {
             let (a2, mx6, my6) = ring_sums(ring);
@@ -281,7 +284,11 @@ impl Ctx {
         }
     }
 
-    fn half(&self, o: &serde_json::Map<String, Value>, ge: bool) -> Result<HalfPlane<Rational>, String> {
+    fn half(
+        &self,
+        o: &serde_json::Map<String, Value>,
+        ge: bool,
+    ) -> Result<HalfPlane<Rational>, String> {
         let u = self.point(o.get("u").ok_or("missing `u`")?)?;
         let x = self.exact(o.get("x").ok_or("missing `x`")?)?;
         Ok(if ge {
@@ -291,8 +298,15 @@ impl Ctx {
         })
     }
 
-    fn pair<'a>(&self, o: &'a serde_json::Map<String, Value>, key: &str) -> Result<(&'a str, &'a str), String> {
-        let a = o.get(key).and_then(Value::as_array).filter(|a| a.len() == 2);
+    fn pair<'a>(
+        &self,
+        o: &'a serde_json::Map<String, Value>,
+        key: &str,
+    ) -> Result<(&'a str, &'a str), String> {
+        let a = o
+            .get(key)
+            .and_then(Value::as_array)
+            .filter(|a| a.len() == 2);
         match a.map(|a| (a[0].as_str(), a[1].as_str())) {
             Some((Some(i), Some(e))) => Ok((i, e)),
             _ => Err(format!("`{key}`: expected [inner, outer] polygon names")),
@@ -304,7 +318,9 @@ impl Ctx {
         if let Some(name) = v.as_str() {
             return Ok(vec![(true, self.poly(name)?.clone())]);
         }
-        let o = v.as_object().ok_or("a region is a polygon name or an object")?;
+        let o = v
+            .as_object()
+            .ok_or("a region is a polygon name or an object")?;
         if let Some(inner) = o.get("clip") {
             let ge = match o.get("side").and_then(Value::as_str) {
                 Some("<=") => false,
@@ -335,12 +351,18 @@ impl Ctx {
             });
         }
         if let Some(inner) = o.get("cap") {
-            let k = o.get("by").and_then(Value::as_str).ok_or("`cap`: `by` must name a convex polygon")?;
+            let k = o
+                .get("by")
+                .and_then(Value::as_str)
+                .ok_or("`cap`: `by` must name a convex polygon")?;
             let kv = convex_ring(self.poly(k)?, k)?;
             let mut out = self.region(inner)?;
             for j in 0..kv.len() {
                 let hp = edge_half(kv, j);
-                out = out.into_iter().map(|(s, r)| (s, clip_region(&r, &hp))).collect();
+                out = out
+                    .into_iter()
+                    .map(|(s, r)| (s, clip_region(&r, &hp)))
+                    .collect();
             }
             return Ok(out);
         }
@@ -367,16 +389,26 @@ impl Ctx {
     }
 
     fn arg(&self, a: &[Value], k: usize, op: &str) -> Result<Val, String> {
-        self.eval(a.get(k).ok_or_else(|| format!("`{op}`: missing argument {k}"))?)
+        self.eval(
+            a.get(k)
+                .ok_or_else(|| format!("`{op}`: missing argument {k}"))?,
+        )
     }
 
     fn op(&self, a: &[Value]) -> Result<Val, String> {
-        let op = a.first().and_then(Value::as_str).ok_or("an array expression starts with its operator")?;
+        let op = a
+            .first()
+            .and_then(Value::as_str)
+            .ok_or("an array expression starts with its operator")?;
         let rest = &a[1..];
         let bits = self.bits;
         match op {
             "+" | "*" => {
-                let mut acc = Val::Exact(if op == "+" { Rational::ZERO } else { Rational::ONE });
+                let mut acc = Val::Exact(if op == "+" {
+                    Rational::ZERO
+                } else {
+                    Rational::ONE
+                });
                 for x in rest {
                     let y = self.eval(x)?;
                     acc = if op == "+" { acc.add(&y) } else { acc.mul(&y) };
@@ -396,7 +428,9 @@ impl Ctx {
             "sqrt" => {
                 let x = self.arg(rest, 0, op)?;
                 let i = x.enc();
-                let (Some(lo), Some(hi)) = (enclosure::sqrt(&i.lo, bits), enclosure::sqrt(&i.hi, bits)) else {
+                let (Some(lo), Some(hi)) =
+                    (enclosure::sqrt(&i.lo, bits), enclosure::sqrt(&i.hi, bits))
+                else {
                     return Err("`sqrt` of a negative number".into());
                 };
                 if x.exact().is_some() && lo.lo == lo.hi {
@@ -470,7 +504,10 @@ impl Ctx {
                 let name = str_arg(rest, 0, op)?;
                 let v = convex_ring(self.poly(name)?, name)?;
                 if op == "chord" {
-                    let i = rest.get(1).and_then(Value::as_u64).ok_or("`chord`: vertex index")? as usize;
+                    let i = rest
+                        .get(1)
+                        .and_then(Value::as_u64)
+                        .ok_or("`chord`: vertex index")? as usize;
                     if i >= v.len() {
                         return Err(format!("`chord`: polygon `{name}` has no vertex {i}"));
                     }
@@ -509,7 +546,9 @@ impl Ctx {
                     let hp = edge_half(kv, j);
                     let ex = hp.excess(&p);
                     if ex.sign() != Sign::Negative {
-                        return Err(format!("`inradius2`: the point is not strictly inside `{kn}` (edge {j})"));
+                        return Err(format!(
+                            "`inradius2`: the point is not strictly inside `{kn}` (edge {j})"
+                        ));
                     }
                     let n2 = &hp.a.square() + &hp.b.square();
                     let d2 = &ex.square() * &n2.recip().unwrap_or(Rational::ZERO);
@@ -524,9 +563,17 @@ impl Ctx {
                 let p = self.poly(str_arg(rest, 0, op)?)?;
                 let ring = rest.get(1).and_then(Value::as_u64).ok_or("ring index")? as usize;
                 let i = rest.get(2).and_then(Value::as_u64).ok_or("vertex index")? as usize;
-                let r = if ring == 0 { Some(&p.outline) } else { p.holes.get(ring - 1) };
+                let r = if ring == 0 {
+                    Some(&p.outline)
+                } else {
+                    p.holes.get(ring - 1)
+                };
                 let v = r.and_then(|r| r.get(i)).ok_or("no such vertex")?;
-                Ok(Val::Exact(if op == "vx" { v.x.clone() } else { v.y.clone() }))
+                Ok(Val::Exact(if op == "vx" {
+                    v.x.clone()
+                } else {
+                    v.y.clone()
+                }))
             }
             _ => Err(format!("unknown operator `{op}`")),
         }

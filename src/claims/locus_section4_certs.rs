@@ -6,7 +6,8 @@
 //! Representative subsets (the claim checks sweep more):
 //! Lemma 3 on 3 polygons × ε ∈ {1/3, 7}; Lemma 4 and Definition 1 on the
 //! five fixed convex polygons plus random hulls; Theorem 5's steps on the
-//! six pairs of the claim with 8 of their 16 directions (every other).
+//! six pairs of the claim with 3 of their 16 directions (`j = 1, 6, 11`,
+//! spread over the circle; the claim check evaluates all 16).
 
 use serde_json::{Value, json};
 
@@ -54,12 +55,20 @@ fn lemma3() -> Vec<FactsDoc> {
         .filter(|(n, _)| ["triangle", "thin-rectangle", "rational-16-gon"].contains(&n.as_str()))
     {
         for eps in [q(1, 3), q(7, 1)] {
-            let mut d = FactsDoc::new("locus.lemma3.steiner-2d", format!("{name}, ε = {}", eps.to_exact_string()));
+            let mut d = FactsDoc::new(
+                "locus.lemma3.steiner-2d",
+                format!("{name}, ε = {}", eps.to_exact_string()),
+            );
             d.param("eps", num(&eps))
                 .poly("P", &p.region())
                 .poly("K_in", &QRegion::simple(inscribed_disk(&o, &eps, 8)))
                 .poly("K_out", &QRegion::simple(circumscribed_disk(&o, &eps, 8)));
-            let formula = json!(["+", ["area", "P"], ["*", ["perimeter", "P"], "eps"], ["*", ["pi"], ["sq", "eps"]]]);
+            let formula = json!([
+                "+",
+                ["area", "P"],
+                ["*", ["perimeter", "P"], "eps"],
+                ["*", ["pi"], ["sq", "eps"]]
+            ]);
             d.compare("K_in ⊆ B(0, ε): every vertex of the 32-gon within ε", json!(["maxdist2", "K_in", ["0", "0"]]), "<=", json!(["sq", "eps"]))
                 .compare("B(0, ε) ⊆ K_out: every edge line of the 32-gon at distance ≥ ε from 0", json!(["inradius2", "K_out", ["0", "0"]]), ">=", json!(["sq", "eps"]))
                 .compare("V(P ⊕ K_in) ≤ A + pε + πε² (exact Minkowski area by mixed area; certified perimeter and π)", json!(["minkowski-area", "P", "K_in"]), "<=", formula.clone())
@@ -148,14 +157,27 @@ fn lemma4_distance() -> Vec<FactsDoc> {
 
 /// Sampled balls of Definition 1 with `β = area_ratio`: `V(P ∩ K) ≥ β·r²·π`
 /// with `K` a rational 32-gon inside `B(c, r)`, written without π.
-pub(crate) fn ball_facts(d: &mut FactsDoc, poly: &str, centres: &[QPoint], radii: &[Rational], lhs_scale: Value, rhs_scale: Value, tag: &str) {
+pub(crate) fn ball_facts(
+    d: &mut FactsDoc,
+    poly: &str,
+    centres: &[QPoint],
+    radii: &[Rational],
+    lhs_scale: Value,
+    rhs_scale: Value,
+    tag: &str,
+) {
     for (ci, c) in centres.iter().enumerate() {
         for (ri, r) in radii.iter().enumerate() {
             let k = format!("{tag}{ci}_{ri}");
             d.poly(&k, &QRegion::simple(inscribed_disk(c, r, 8)));
             let cs = [num(&c.x), num(&c.y)];
             d.compare(
-                &format!("{k} (32-gon) ⊆ B(({}, {}), {})", c.x.to_exact_string(), c.y.to_exact_string(), r.to_exact_string()),
+                &format!(
+                    "{k} (32-gon) ⊆ B(({}, {}), {})",
+                    c.x.to_exact_string(),
+                    c.y.to_exact_string(),
+                    r.to_exact_string()
+                ),
                 json!(["maxdist2", k, cs]),
                 "<=",
                 num(&r.square()),
@@ -181,12 +203,22 @@ fn def1() -> Vec<FactsDoc> {
             "<=",
             json!(["*", ["pi"], ["diam2", "P"]]),
         );
-        let r0 = crate::exact::enclosure::sqrt(&p.diameter2(), 8).map(|e| e.lo.floor_dyadic(4)).unwrap_or(Rational::ONE);
+        let r0 = crate::exact::enclosure::sqrt(&p.diameter2(), 8)
+            .map(|e| e.lo.floor_dyadic(4))
+            .unwrap_or(Rational::ONE);
         let radii = [&r0 * &q(1, 4), &r0 * &q(1, 2)];
         let mut centres: Vec<QPoint> = p.vertices().iter().take(2).cloned().collect();
         centres.push(p.centroid().clone());
         // β = A/(πδ²): V(P ∩ K)·δ² ≥ A·r².
-        ball_facts(&mut d, "P", &centres, &radii, json!(["diam2", "P"]), json!(["area", "P"]), "K");
+        ball_facts(
+            &mut d,
+            "P",
+            &centres,
+            &radii,
+            json!(["diam2", "P"]),
+            json!(["area", "P"]),
+            "K",
+        );
         out.push(d);
     }
     out
@@ -210,39 +242,135 @@ fn thm5_base(name: &str, inner: &ConvexPolygon, outer: &QRegion, id: &'static st
 }
 
 fn thm5_steps() -> Vec<FactsDoc> {
-    let Ok(res) = thm5_results() else { return Vec::new() };
+    let Ok(res) = thm5_results() else {
+        return Vec::new();
+    };
     let mut out = Vec::new();
     for ((name, inner, outer), (_, c)) in thm5_instances().into_iter().zip(res) {
         let mut d = thm5_base(&name, &inner, &outer, "locus.thm5.proof-steps-2d");
-        d.compare("ε² = max over P_E's vertices of d(·, P_I)² (exact; P_I convex)", json!("eps2"), "=", num(&c.eps2))
-            .compare("δ² = squared diameter of P_I", json!("delta2"), "=", num(&c.delta2))
-            .compare("Lemma 4: P_I ⊆ B(c, 2δ/3)", json!(["maxdist2", "P_I", ["cx", "cy"]]), "<=", json!(["*", "4/9", "delta2"]))
-            .compare("P_E ⊆ B(c, 2δ/3 + ε)", json!(["sqrt", ["maxdist2", "P_E", ["cx", "cy"]]]), "<=", json!(["+", ["*", "2/3", "delta"], "eps"]))
-            .compare("p ≤ 4πδ/3", json!(["perimeter", "P_I"]), "<=", json!(["*", "4/3", ["pi"], "delta"]));
+        d.compare(
+            "ε² = max over P_E's vertices of d(·, P_I)² (exact; P_I convex)",
+            json!("eps2"),
+            "=",
+            num(&c.eps2),
+        )
+        .compare(
+            "δ² = squared diameter of P_I",
+            json!("delta2"),
+            "=",
+            num(&c.delta2),
+        )
+        .compare(
+            "Lemma 4: P_I ⊆ B(c, 2δ/3)",
+            json!(["maxdist2", "P_I", ["cx", "cy"]]),
+            "<=",
+            json!(["*", "4/9", "delta2"]),
+        )
+        .compare(
+            "P_E ⊆ B(c, 2δ/3 + ε)",
+            json!(["sqrt", ["maxdist2", "P_E", ["cx", "cy"]]]),
+            "<=",
+            json!(["+", ["*", "2/3", "delta"], "eps"]),
+        )
+        .compare(
+            "p ≤ 4πδ/3",
+            json!(["perimeter", "P_I"]),
+            "<=",
+            json!(["*", "4/3", ["pi"], "delta"]),
+        );
         let small = json!(["+", "8/9", ["*", "2", "t"], ["sq", "t"]]);
         if c.large_eps {
-            d.compare("case ε ≥ δ/6", json!(["*", "36", "eps2"]), ">=", json!("delta2"))
-                .compare("2δ/3 + ε ≤ 5ε", json!(["+", ["*", "2/3", "delta"], "eps"]), "<=", json!(["*", "5", "eps"]))
-                .compare("β ≤ 1/4", json!("beta"), "<=", json!("1/4"));
+            d.compare(
+                "case ε ≥ δ/6",
+                json!(["*", "36", "eps2"]),
+                ">=",
+                json!("delta2"),
+            )
+            .compare(
+                "2δ/3 + ε ≤ 5ε",
+                json!(["+", ["*", "2/3", "delta"], "eps"]),
+                "<=",
+                json!(["*", "5", "eps"]),
+            )
+            .compare("β ≤ 1/4", json!("beta"), "<=", json!("1/4"));
         } else {
-            d.compare("case ε ≤ δ/6", json!(["*", "36", "eps2"]), "<=", json!("delta2"))
-                .compare("8/9 + 2t + t² ≤ 5/4 (t = ε/δ ≤ 1/6)", small.clone(), "<=", json!("5/4"));
+            d.compare(
+                "case ε ≤ δ/6",
+                json!(["*", "36", "eps2"]),
+                "<=",
+                json!("delta2"),
+            )
+            .compare(
+                "8/9 + 2t + t² ≤ 5/4 (t = ε/δ ≤ 1/6)",
+                small.clone(),
+                "<=",
+                json!("5/4"),
+            );
         }
-        for (j, (f, m)) in c.locus.facets.iter().zip(&c.locus.m).enumerate().step_by(2) {
+        for (j, (f, m)) in c.locus.facets.iter().zip(&c.locus.m).enumerate() {
+            if ![1, 6, 11].contains(&j) {
+                continue;
+            }
             let u = [f.dir.x(), f.dir.y()];
             let norm = json!(["sqrt", ["+", ["sq", num(u[0])], ["sq", num(u[1])]]]);
-            let disp = json!(["-", num(&m.hi), ["+", ["*", num(u[0]), "cx"], ["*", num(u[1]), "cy"]]]);
+            let disp = json!([
+                "-",
+                num(&m.hi),
+                ["+", ["*", num(u[0]), "cx"], ["*", num(u[1]), "cy"]]
+            ]);
             let fx = |x: &Rational| {
-                json!(["-", ["moment", pstar(u, num(x)), [num(u[0]), num(u[1])]], ["*", num(x), ["area", pstar(u, num(x))]]])
+                json!([
+                    "-",
+                    ["moment", pstar(u, num(x)), [num(u[0]), num(u[1])]],
+                    ["*", num(x), ["area", pstar(u, num(x))]]
+                ])
             };
-            d.compare(&format!("direction {j}: F(lo) ≥ 0 (F(x) = ∫_{{P*[x]}} (⟨u,p⟩ − x), strictly decreasing)"), fx(&m.lo), ">=", json!("0"))
-                .compare(&format!("direction {j}: F(hi) ≤ 0, so m ∈ [lo, hi] and X_c(P*[m]) = m ≤ hi"), fx(&m.hi), "<=", json!("0"))
-                .compare(&format!("direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·(2δ/3 + ε)"), disp.clone(), "<=", json!(["*", norm, ["+", ["*", "2/3", "delta"], "eps"]]))
-                .compare(&format!("direction {j}: V(Q⁺[m]) ≤ V(Q⁺[lo]) ≤ pε + πε²"), json!(["area", qplus(u, num(&m.lo))]), "<=", json!(["+", ["*", ["perimeter", "P_I"], "eps"], ["*", ["pi"], "eps2"]]));
+            d.compare(
+                &format!(
+                    "direction {j}: F(lo) ≥ 0 (F(x) = ∫_{{P*[x]}} (⟨u,p⟩ − x), strictly decreasing)"
+                ),
+                fx(&m.lo),
+                ">=",
+                json!("0"),
+            )
+            .compare(
+                &format!("direction {j}: F(hi) ≤ 0, so m ∈ [lo, hi] and X_c(P*[m]) = m ≤ hi"),
+                fx(&m.hi),
+                "<=",
+                json!("0"),
+            )
+            .compare(
+                &format!("direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·(2δ/3 + ε)"),
+                disp.clone(),
+                "<=",
+                json!(["*", norm, ["+", ["*", "2/3", "delta"], "eps"]]),
+            )
+            .compare(
+                &format!("direction {j}: V(Q⁺[m]) ≤ V(Q⁺[lo]) ≤ pε + πε²"),
+                json!(["area", qplus(u, num(&m.lo))]),
+                "<=",
+                json!([
+                    "+",
+                    ["*", ["perimeter", "P_I"], "eps"],
+                    ["*", ["pi"], "eps2"]
+                ]),
+            );
             if !c.large_eps {
-                d.compare(&format!("direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·β⁻¹ε(8/9 + 2t + t²)"), disp.clone(), "<=", json!(["*", norm, ["/", "eps", "beta"], small]));
+                d.compare(
+                    &format!("direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·β⁻¹ε(8/9 + 2t + t²)"),
+                    disp.clone(),
+                    "<=",
+                    json!(["*", norm, ["/", "eps", "beta"], small]),
+                );
             }
-            d.compare(&format!("direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·(5/4)β⁻¹ε (COM ⊆ B(c, (5/4)β⁻¹ε))"), disp, "<=", json!(["*", norm, "5/4", ["/", "eps", "beta"]]));
+            d.compare(
+                &format!(
+                    "direction {j}: X_c(P*[m]) − ⟨u, c⟩ ≤ |u|·(5/4)β⁻¹ε (COM ⊆ B(c, (5/4)β⁻¹ε))"
+                ),
+                disp,
+                "<=",
+                json!(["*", norm, "5/4", ["/", "eps", "beta"]]),
+            );
         }
         out.push(d);
     }
@@ -250,7 +378,9 @@ fn thm5_steps() -> Vec<FactsDoc> {
 }
 
 fn thm5_tightness() -> Vec<FactsDoc> {
-    let Ok(res) = thm5_results() else { return Vec::new() };
+    let Ok(res) = thm5_results() else {
+        return Vec::new();
+    };
     let mut out = Vec::new();
     for ((name, inner, outer), (_, c)) in thm5_instances().into_iter().zip(res) {
         let fs = &c.locus.facets;
@@ -269,7 +399,14 @@ fn thm5_tightness() -> Vec<FactsDoc> {
             let f = &fs[k];
             json!([axis, pstar([f.dir.x(), f.dir.y()], num(&f.witness_x))])
         };
-        let dist = json!(["sqrt", ["+", ["sq", ["-", cen(a, "cx"), cen(b, "cx")]], ["sq", ["-", cen(a, "cy"), cen(b, "cy")]]]]);
+        let dist = json!([
+            "sqrt",
+            [
+                "+",
+                ["sq", ["-", cen(a, "cx"), cen(b, "cx")]],
+                ["sq", ["-", cen(a, "cy"), cen(b, "cy")]]
+            ]
+        ]);
         let ratio = json!(["/", dist, ["*", "5/2", ["/", "eps", "beta"]]]);
         let lower = c.tightness_lower.lo.floor_dyadic(20);
         d.compare(

@@ -23,7 +23,12 @@ fn x_axis() -> [Rational; 2] {
     [Rational::ONE, Rational::ZERO]
 }
 
-fn thin_box(l: Rational, eps: Rational, frac: Option<Rational>, lambda: Option<Rational>) -> Option<ThinBox> {
+fn thin_box(
+    l: Rational,
+    eps: Rational,
+    frac: Option<Rational>,
+    lambda: Option<Rational>,
+) -> Option<ThinBox> {
     let lam = match (frac, lambda) {
         (_, Some(x)) => x,
         (Some(f), None) => &ThinBox::lambda_max(&l, &eps)? * &f,
@@ -35,7 +40,11 @@ fn thin_box(l: Rational, eps: Rational, frac: Option<Rational>, lambda: Option<R
 fn confirmed_boxes() -> Vec<ThinBox> {
     let one = Rational::ONE;
     [
-        (&one + &Rational::pow2(-10), one.clone(), &one - &Rational::pow2(-20)),
+        (
+            &one + &Rational::pow2(-10),
+            one.clone(),
+            &one - &Rational::pow2(-20),
+        ),
         (q(10, 1), one.clone(), q(1, 2)),
         (q(1000, 1), one.clone(), Rational::pow2(-20)),
         (one.clone(), q(1, 10), q(7, 8)),
@@ -53,19 +62,32 @@ fn refuted_box() -> Option<ThinBox> {
 fn box_doc(id: &'static str, b: &ThinBox) -> FactsDoc {
     let mut d = FactsDoc::new(
         id,
-        format!("thin box L = {}, ε = {}, λ = {}", b.l.to_exact_string(), b.eps.to_exact_string(), b.lambda.to_exact_string()),
+        format!(
+            "thin box L = {}, ε = {}, λ = {}",
+            b.l.to_exact_string(),
+            b.eps.to_exact_string(),
+            b.lambda.to_exact_string()
+        ),
     );
     let (i, o) = b.regions();
     d.param("L", num(&b.l))
         .param("eps", num(&b.eps))
         .param("lambda", num(&b.lambda))
-        .param("lmax", json!(["/", ["*", "2", ["sq", "eps"]], ["-", "L", "eps"]]))
+        .param(
+            "lmax",
+            json!(["/", ["*", "2", ["sq", "eps"]], ["-", "L", "eps"]]),
+        )
         .poly("P_I", &i)
         .poly("P_E", &o);
     let corners = |a: Value, h: Value| {
         let na = json!(["neg", a.clone()]);
         let nh = json!(["neg", h.clone()]);
-        json!([[na.clone(), nh.clone()], [a.clone(), nh], [a, h.clone()], [na, h]])
+        json!([
+            [na.clone(), nh.clone()],
+            [a.clone(), nh],
+            [a, h.clone()],
+            [na, h]
+        ])
     };
     d.compare("L > ε", json!("L"), ">", json!("eps"))
         .compare("λ > 0", json!("lambda"), ">", json!("0"))
@@ -83,7 +105,9 @@ fn box_docs(id: &'static str) -> Vec<FactsDoc> {
     let half_l = json!(["*", "1/2", "L"]);
     let mut out = Vec::new();
     let boxes: Vec<ThinBox> = match id {
-        "locus.sec4.1.q-exceeds-pi" | "locus.sec4.1.com-beyond-l4" => refuted_box().into_iter().collect(),
+        "locus.sec4.1.q-exceeds-pi" | "locus.sec4.1.com-beyond-l4" => {
+            refuted_box().into_iter().collect()
+        }
         _ => confirmed_boxes(),
     };
     for b in boxes {
@@ -91,19 +115,44 @@ fn box_docs(id: &'static str) -> Vec<FactsDoc> {
         let mut d = box_doc(id, &b);
         match id {
             "locus.sec4.1.pe-within-offset" => {
-                d.compare("P_E ⊆ P_I ⊕ B(ε): max over P_E's vertices of d(·, P_I)² ≤ ε² (P_I convex)", json!(["offset2", "P_E", "P_I"]), "<=", json!(["sq", "eps"]))
-                    .expect(&f.eps_pair2);
+                d.compare(
+                    "P_E ⊆ P_I ⊕ B(ε): max over P_E's vertices of d(·, P_I)² ≤ ε² (P_I convex)",
+                    json!(["offset2", "P_E", "P_I"]),
+                    "<=",
+                    json!(["sq", "eps"]),
+                )
+                .expect(&f.eps_pair2);
             }
             "locus.sec4.1.areas-centroids" => {
                 d.contains("P_I", "P_E")
-                    .compare("V(P_I) = λL", json!(["area", "P_I"]), "=", json!(["*", "lambda", "L"]))
+                    .compare(
+                        "V(P_I) = λL",
+                        json!(["area", "P_I"]),
+                        "=",
+                        json!(["*", "lambda", "L"]),
+                    )
                     .expect(&f.v_inner)
                     .compare("X_c(P_I) = 0", json!(["cx", "P_I"]), "=", json!("0"))
-                    .compare("V(Q⁺[L/2]) = ε(ε + λ)/2", json!(["area", qplus(u, half_l.clone())]), "=", json!(["*", "1/2", "eps", ["+", "eps", "lambda"]]))
+                    .compare(
+                        "V(Q⁺[L/2]) = ε(ε + λ)/2",
+                        json!(["area", qplus(u, half_l.clone())]),
+                        "=",
+                        json!(["*", "1/2", "eps", ["+", "eps", "lambda"]]),
+                    )
                     .expect(&f.v_q)
-                    .compare("X_c(Q⁺[L/2]) = L/2 + ε/4", json!(["xc", qplus(u, half_l.clone()), ["1", "0"]]), "=", json!(["+", half_l.clone(), ["*", "1/4", "eps"]]))
+                    .compare(
+                        "X_c(Q⁺[L/2]) = L/2 + ε/4",
+                        json!(["xc", qplus(u, half_l.clone()), ["1", "0"]]),
+                        "=",
+                        json!(["+", half_l.clone(), ["*", "1/4", "eps"]]),
+                    )
                     .expect(&f.xc_q)
-                    .compare("X_c(Q⁺[L/2]) > L/2", json!(["xc", qplus(u, half_l.clone()), ["1", "0"]]), ">", half_l.clone());
+                    .compare(
+                        "X_c(Q⁺[L/2]) > L/2",
+                        json!(["xc", qplus(u, half_l.clone()), ["1", "0"]]),
+                        ">",
+                        half_l.clone(),
+                    );
             }
             "locus.sec4.1.q-exceeds-pi" => {
                 d.contains("P_I", "P_E")
@@ -130,7 +179,11 @@ fn comb_instances(id: &str) -> Vec<Comb> {
     } else if id == "locus.sec4.2.comb-fatness" {
         vec![(5, Rational::ONE, q(1, 2))]
     } else {
-        vec![(5, Rational::ONE, q(1, 2)), (7, q(7, 3), q(99, 100)), (9, Rational::ONE, q(1, 8))]
+        vec![
+            (5, Rational::ONE, q(1, 2)),
+            (7, q(7, 3), q(99, 100)),
+            (9, Rational::ONE, q(1, 8)),
+        ]
     };
     list.into_iter()
         .filter_map(|(n, l, rho)| {
@@ -196,7 +249,10 @@ fn cover_cells(c: &Comb) -> Vec<Value> {
             let best = (0..ring.len())
                 .map(|k| {
                     let (a, b) = (&ring[k], &ring[(k + 1) % ring.len()]);
-                    let m = corners.iter().map(|p| seg_dist2(p, a, b)).fold(Rational::ZERO, |x, y| Rational::max(&x, &y));
+                    let m = corners
+                        .iter()
+                        .map(|p| seg_dist2(p, a, b))
+                        .fold(Rational::ZERO, |x, y| Rational::max(&x, &y));
                     (k, m)
                 })
                 .min_by(|x, y| x.1.cmp(&y.1))
@@ -211,7 +267,12 @@ fn cover_cells(c: &Comb) -> Vec<Value> {
 fn comb_doc(id: &'static str, c: &Comb) -> FactsDoc {
     let mut d = FactsDoc::new(
         id,
-        format!("comb N = {}, L = {}, ε = {}", c.n, c.l.to_exact_string(), c.eps.to_exact_string()),
+        format!(
+            "comb N = {}, L = {}, ε = {}",
+            c.n,
+            c.l.to_exact_string(),
+            c.eps.to_exact_string()
+        ),
     );
     let (i, o) = c.regions();
     d.param("N", json!(c.n.to_string()))
@@ -220,7 +281,11 @@ fn comb_doc(id: &'static str, c: &Comb) -> FactsDoc {
         .param("w", json!(["/", "L", "N"]))
         .poly("P_I", &i)
         .poly("P_E", &o);
-    let verts: Vec<Value> = i.outline.iter().map(|p| json!([comb_coord(c, &p.x), comb_coord(c, &p.y)])).collect();
+    let verts: Vec<Value> = i
+        .outline
+        .iter()
+        .map(|p| json!([comb_coord(c, &p.x), comb_coord(c, &p.y)]))
+        .collect();
     let oe = json!(["*", "1/2", ["+", "L", "eps"]]);
     let no = json!(["neg", oe.clone()]);
     d.compare("N ≥ 5 strips", json!("N"), ">=", json!("5"))
@@ -244,11 +309,17 @@ fn comb_docs(id: &'static str) -> Vec<FactsDoc> {
                 d.fact(json!({"fact": "offset-cover", "says": "P_E ⊆ P_I ⊕ B(ε): grid cells covering P_E, each within ε of one edge of P_I", "inner": "P_I", "outer": "P_E", "eps": "eps", "cells": cover_cells(&c)}));
             }
             "locus.sec4.2.centroid-zero" => {
-                d.compare("X_c(P_I) = 0", json!(["cx", "P_I"]), "=", zero.clone()).expect(&f.c_inner.x);
+                d.compare("X_c(P_I) = 0", json!(["cx", "P_I"]), "=", zero.clone())
+                    .expect(&f.c_inner.x);
             }
             "locus.sec4.2.q-more-than-half" => {
                 d.contains("P_I", "P_E")
-                    .compare("V(Q⁺[0]) > V(P_I)/2", json!(["area", qplus(u, zero.clone())]), ">", json!(["*", "1/2", ["area", "P_I"]]))
+                    .compare(
+                        "V(Q⁺[0]) > V(P_I)/2",
+                        json!(["area", qplus(u, zero.clone())]),
+                        ">",
+                        json!(["*", "1/2", ["area", "P_I"]]),
+                    )
                     .expect(&f.v_q);
             }
             "locus.sec4.2.q-less-than-pi" => {
@@ -258,12 +329,22 @@ fn comb_docs(id: &'static str) -> Vec<FactsDoc> {
             }
             "locus.sec4.2.q-centroid-beyond-l4" => {
                 d.contains("P_I", "P_E")
-                    .compare("X_c(Q⁺[0]) > L/4", json!(["xc", qplus(u, zero.clone()), ["1", "0"]]), ">", json!(["*", "1/4", "L"]))
+                    .compare(
+                        "X_c(Q⁺[0]) > L/4",
+                        json!(["xc", qplus(u, zero.clone()), ["1", "0"]]),
+                        ">",
+                        json!(["*", "1/4", "L"]),
+                    )
                     .expect(&f.xc_q);
             }
             "locus.sec4.2.com-beyond-l16" => {
-                d.compare("X_c(P*[0]) > L/16", json!(["xc", pstar(u, zero.clone()), ["1", "0"]]), ">", json!(["*", "1/16", "L"]))
-                    .expect(&f.xc_pstar);
+                d.compare(
+                    "X_c(P*[0]) > L/16",
+                    json!(["xc", pstar(u, zero.clone()), ["1", "0"]]),
+                    ">",
+                    json!(["*", "1/16", "L"]),
+                )
+                .expect(&f.xc_pstar);
             }
             "locus.sec4.2.comb-fatness" => {
                 let (inner, _) = c.regions();
@@ -272,8 +353,22 @@ fn comb_docs(id: &'static str) -> Vec<FactsDoc> {
                     .compare("V(P_I)/(2L²) = (N² + 2N − 1)/(4N²) (π × the upper bound on the fatness)", json!(["/", ["area", "P_I"], ["*", "2", ["sq", "L"]]]), "=",
                         json!(["/", ["-", ["+", ["sq", "N"], ["*", "2", "N"]], "1"], ["*", "4", ["sq", "N"]]]));
                 let h = &c.l * &Rational::pow2(-1);
-                let centres: Vec<QPoint> = inner.outline.iter().take(6).cloned().chain([QPoint::new(&(&c.width() * &Rational::pow2(-1)) - &h, Rational::ZERO)]).collect();
-                let radii = [&c.width() * &Rational::pow2(-1), c.width(), h.clone(), c.l.clone()];
+                let centres: Vec<QPoint> = inner
+                    .outline
+                    .iter()
+                    .take(6)
+                    .cloned()
+                    .chain([QPoint::new(
+                        &(&c.width() * &Rational::pow2(-1)) - &h,
+                        Rational::ZERO,
+                    )])
+                    .collect();
+                let radii = [
+                    &c.width() * &Rational::pow2(-1),
+                    c.width(),
+                    h.clone(),
+                    c.l.clone(),
+                ];
                 ball_facts(&mut d, "P_I", &centres, &radii, json!("4"), json!("1"), "B");
             }
             _ => continue,
@@ -289,18 +384,34 @@ fn necessity_docs() -> Vec<FactsDoc> {
     let mut out = Vec::new();
     for l in [10i64, 100, 1000] {
         let (l, eps) = (Rational::from_int(l), Rational::ONE);
-        let Ok(bd) = thin_box_boundaries(&l, &eps) else { continue };
-        let Some(b) = thin_box(l, eps, None, Some(&bd.lambda_com * &Rational::pow2(-1))) else { continue };
+        let Ok(bd) = thin_box_boundaries(&l, &eps) else {
+            continue;
+        };
+        let Some(b) = thin_box(l, eps, None, Some(&bd.lambda_com * &Rational::pow2(-1))) else {
+            continue;
+        };
         let mut d = box_doc("locus.sec4.necessity", &b);
-        d.compare("thin convex box: X_c(P*[L/2]) > L/4 (grows with L at fixed ε)", json!(["xc", pstar(u, json!(["*", "1/2", "L"])), ["1", "0"]]), ">", json!(["*", "1/4", "L"]));
+        d.compare(
+            "thin convex box: X_c(P*[L/2]) > L/4 (grows with L at fixed ε)",
+            json!(["xc", pstar(u, json!(["*", "1/2", "L"])), ["1", "0"]]),
+            ">",
+            json!(["*", "1/4", "L"]),
+        );
         out.push(d);
     }
     for n in [5usize, 13] {
         let l = Rational::ONE;
         let eps = &l * &q(200, 99 * n as i64);
-        let Ok(c) = Comb::new(n, l, eps) else { continue };
+        let Ok(c) = Comb::new(n, l, eps) else {
+            continue;
+        };
         let mut d = comb_doc("locus.sec4.necessity", &c);
-        d.compare("fat non-convex comb: X_c(P*[0]) > L/16 (ε ~ 2L/N, so X_c/ε grows with N)", json!(["xc", pstar(u, json!("0")), ["1", "0"]]), ">", json!(["*", "1/16", "L"]));
+        d.compare(
+            "fat non-convex comb: X_c(P*[0]) > L/16 (ε ~ 2L/N, so X_c/ε grows with N)",
+            json!(["xc", pstar(u, json!("0")), ["1", "0"]]),
+            ">",
+            json!(["*", "1/16", "L"]),
+        );
         out.push(d);
     }
     out
