@@ -178,7 +178,7 @@ pub(super) fn convex_ring<'a>(r: &'a QRegion, name: &str) -> Result<&'a [QPoint]
     let n = v.len();
     for i in 0..n {
         let (a, b, c) = (&v[i], &v[(i + 1) % n], &v[(i + 2) % n]);
-        if (&(b - a)).cross(&(c - b)).sign() != Sign::Positive {
+        if (b - a).cross(&(c - b)).sign() != Sign::Positive {
             return Err(format!(
                 "polygon `{name}` is not strictly convex counter-clockwise at vertex {}",
                 (i + 1) % n

@@ -174,17 +174,16 @@ fn box_docs(id: &'static str) -> Vec<FactsDoc> {
 }
 
 fn comb_instances(id: &str) -> Vec<Comb> {
-    let list: Vec<(usize, Rational, Rational)> = if id == "locus.sec4.2.q-less-than-pi" {
-        vec![(5, Rational::ONE, q(1, 2))]
-    } else if id == "locus.sec4.2.comb-fatness" {
-        vec![(5, Rational::ONE, q(1, 2))]
-    } else {
-        vec![
-            (5, Rational::ONE, q(1, 2)),
-            (7, q(7, 3), q(99, 100)),
-            (9, Rational::ONE, q(1, 8)),
-        ]
-    };
+    let list: Vec<(usize, Rational, Rational)> =
+        if id == "locus.sec4.2.q-less-than-pi" || id == "locus.sec4.2.comb-fatness" {
+            vec![(5, Rational::ONE, q(1, 2))]
+        } else {
+            vec![
+                (5, Rational::ONE, q(1, 2)),
+                (7, q(7, 3), q(99, 100)),
+                (9, Rational::ONE, q(1, 8)),
+            ]
+        };
     list.into_iter()
         .filter_map(|(n, l, rho)| {
             let w = &l * &q(1, n as i64);
