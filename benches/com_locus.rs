@@ -43,32 +43,19 @@ fn benches(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("f64", n), &n, |b, _| {
             b.iter(|| com_locus_f64(black_box(&fi), black_box(&fo), 64).unwrap())
         });
-        if n <= 1_000 {
-            g.sampling_mode(SamplingMode::Flat);
-            g.bench_with_input(BenchmarkId::new("exact", n), &n, |b, _| {
-                b.iter(|| com_locus(black_box(&qi), black_box(&qo), 64).unwrap())
-            });
+        // The exact path: flat sampling (one iteration per sample), and at
+        // n = 10 000 criterion's minimum of ten samples with a one-iteration
+        // warm-up, so the whole bench stays near its two-minute budget.
+        g.sampling_mode(SamplingMode::Flat);
+        if n == 10_000 {
+            g.warm_up_time(Duration::from_millis(1))
+                .measurement_time(Duration::from_secs(1));
         }
+        g.bench_with_input(BenchmarkId::new("exact", n), &n, |b, _| {
+            b.iter(|| com_locus(black_box(&qi), black_box(&qo), 64).unwrap())
+        });
     }
     g.finish();
-    // The exact path at n = 10 000: three timed runs, median, only with
-    // `LOCUS_BENCH_EXACT_10K=1` (a criterion sample of ten would exceed the
-    // bench's time budget).
-    if std::env::var_os("LOCUS_BENCH_EXACT_10K").is_none() {
-        return;
-    }
-    let (qi, qo) = pair(10_000);
-    let mut times = Vec::new();
-    for _ in 0..3 {
-        let t = std::time::Instant::now();
-        black_box(com_locus(&qi, &qo, 64).unwrap());
-        times.push(t.elapsed().as_secs_f64());
-    }
-    times.sort_by(f64::total_cmp);
-    eprintln!(
-        "com_locus_64/exact/10000: median of 3 runs {:.3} s (runs {times:.3?})",
-        times[1]
-    );
 }
 
 criterion_group!(com_locus_bench, benches);

@@ -25,6 +25,7 @@ pub const KNOWN_KINDS: &[&str] = &[
     "perfect-part-plan",
     super::com_locus::KIND,
     super::com_locus_3d::KIND,
+    super::convex_polytope_3d::KIND,
     "feeding-tolerance",
     "fixture-tolerance",
     "toleranced-push-plan",
@@ -202,6 +203,9 @@ pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
         Some("perfect-part-plan") => perfect_part(v),
         Some(super::com_locus::KIND) => super::com_locus::check_com_locus(v),
         Some(super::com_locus_3d::KIND) => super::com_locus_3d::check_com_locus_3d(v),
+        Some(super::convex_polytope_3d::KIND) => {
+            super::convex_polytope_3d::check_convex_polytope_3d(v)
+        }
         Some("feeding-tolerance") => super::feeding_tolerance::check_feeding_tolerance(v),
         Some("fixture-tolerance") => super::fixture_tolerance::check_fixture_tolerance(v),
         Some("toleranced-push-plan") => super::toleranced::check_toleranced(v),

@@ -16,8 +16,8 @@ use crate::geom3::parallel_body::parallel_body_volume;
 use crate::geom3::steiner::{steiner_coefficients, steiner_volume};
 use crate::geom3::{ConvexPolytope, QPoint3};
 use crate::locus3d::{
-    Lemma1Proof3, TolerancePair3, certify_locus_3d, com_locus_3d, largest_displacement3_with,
-    standard_directions,
+    Lemma1Proof3, TolerancePair3, certify_convex_polytope, certify_locus_3d, com_locus_3d,
+    largest_displacement3_with, standard_directions,
 };
 
 use super::artifacts::FamilyCertificate;
@@ -540,8 +540,13 @@ fn check_lemma4_distance_3d(_ctx: &ClaimContext) -> Evidence {
 /// are the per-direction proof hints), §3.2 and Theorem 5 on the first
 /// seeded pairs (the certified outer polytope bounds `diam COM` from above,
 /// the witness centroids from below). Lemma 3 and Lemma 4 are statements
-/// about one polytope, not about `COM`, and carry no certificate.
+/// about one polytope: their `convex-polytope-3d` certificates (re-checked by
+/// `check::convex_polytope_3d`) are in [`convex_certificates`].
 pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
+    let convex = convex_certificates(claim);
+    if !convex.is_empty() {
+        return convex;
+    }
     let mut todo: Vec<(String, TolerancePair3, usize)> = Vec::new();
     match claim.id {
         "locus.lemma1.fixed-point-3d" | "locus.thm2.largest-displacement-3d" => {
@@ -572,6 +577,32 @@ pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCerti
             Some(FamilyCertificate {
                 witness: format!("{name} (k = {k})"),
                 producer: "locus3d::com_locus_3d (exact, 64-bit enclosures), re-checked by check::com_locus_3d".into(),
+                certificate: cert,
+            })
+        })
+        .collect()
+}
+
+/// The `convex-polytope-3d` certificates of Lemma 3 and Lemma 4 (`d = 3`):
+/// one per representative polytope — the five fixed shapes (cube, simplex,
+/// square pyramid = the cone attaining the chord bound 3/4, octahedron, the
+/// long box 8×1×1) and the first seeded random hull of the claim's own
+/// survey (same seed as its check); Lemma 3 at ε ∈ {1/10, 1/2, 2}.
+fn convex_certificates(claim: &Claim) -> Vec<FamilyCertificate> {
+    let seed = match claim.id {
+        "locus.lemma3.steiner-3d" => 7,
+        "locus.lemma4.chord-ratio-3d" => 11,
+        "locus.lemma4.centroid-distance-3d" => 13,
+        _ => return Vec::new(),
+    };
+    let eps = [q(1, 10), q(1, 2), q(2, 1)];
+    polytopes(seed, 1)
+        .into_iter()
+        .filter_map(|(name, p)| {
+            let (cert, _) = certify_convex_polytope(&p, &name, claim.id, &eps, BITS).ok()?;
+            Some(FamilyCertificate {
+                witness: name,
+                producer: "geom3 (steiner, parallel_body, chord; exact, 80-bit enclosures) via locus3d::convex_body_certificate, re-checked by check::convex_polytope_3d".into(),
                 certificate: cert,
             })
         })

@@ -13,6 +13,9 @@
 //!   witness centroids, volumes and the Hausdorff gap ([`com_locus_3d`]);
 //! * [`certificate`]: the `com-locus-3d-approximation` certificate, re-checked
 //!   by the trusted [`crate::check::com_locus_3d`] before it is returned;
+//! * [`convex_body_certificate`]: the `convex-polytope-3d` certificate of
+//!   one polytope's §4.3 facts (Lemma 3, Lemma 4), re-checked by the trusted
+//!   [`crate::check::convex_polytope_3d`];
 //! * [`fast`]: the f64 path.
 //!
 //! **Exactness.** No decision of the exact path reads an f64 (the orientation
@@ -21,6 +24,7 @@
 
 pub mod approximation;
 pub mod certificate;
+pub mod convex_body_certificate;
 pub mod directions;
 pub mod displacement;
 mod error;
@@ -30,6 +34,9 @@ pub mod pair;
 
 pub use approximation::{ComLocus3, DEFAULT_BITS_3D, Facet3, com_locus_3d, com_locus_3d_with};
 pub use certificate::{LOCUS_3D_CERTIFICATE_KIND, certify_locus_3d, locus_3d_certificate};
+pub use convex_body_certificate::{
+    CONVEX_POLYTOPE_3D_KIND, certify_convex_polytope, convex_polytope_certificate,
+};
 pub use directions::{
     STANDARD_COUNTS, check_positively_spanning3, standard_count_at_most, standard_directions,
 };

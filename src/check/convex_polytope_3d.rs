@@ -1,0 +1,1045 @@
+//! Trusted checker of `convex-polytope-3d` certificates: facts about one
+//! exact convex polytope `P ⊂ ℝ³` that Panahi & van der Stappen §4.3 state
+//! for every convex body — Lemma 3 (the Steiner formula, `d = 3`), the chord
+//! ratio of the proof of Lemma 4 (`≤ 3/4` through the centroid) and Lemma 4
+//! itself (no point farther than `3δ/4` from the centroid). Written with the
+//! checker's own code: it imports only `exact` and `io`, never `geom3` or
+//! `locus3d` (the producer is `locus3d::convex_body_certificate`).
+//!
+//! # Document
+//!
+//! `claim` (one of [`CLAIM_SECTIONS`]; it names the section that must be
+//! present), `bits` (precision of the stated enclosures, `32 ≤ bits ≤ 512`),
+//! `polytope` = `{name, vertices: [[x, y, z]…], faces: [{vertices: [i…],
+//! normal: [a, b, c], offset}…], volume, centroid: [x, y, z]}` and the
+//! sections `steiner`, `chord`, `distance` (any of them may be present; each
+//! present one is checked in full). Every number is exact; an enclosure is
+//! `[lo, hi]`.
+//!
+//! # What is verified, and why it suffices
+//!
+//! * **The polytope** (local, no hull search): each face is a strictly convex
+//!   polygon on its plane `⟨n, p⟩ = h`, counter-clockwise seen from outside
+//!   (for every edge `a b` of the face and every other face vertex `s`,
+//!   `⟨n, (b − a) × (s − a)⟩ > 0`); every vertex of `P` satisfies `⟨n, p⟩ ≤ h`
+//!   (each face plane supports `conv V`); every directed edge occurs once and
+//!   its reverse once (a closed oriented surface); two faces sharing an edge
+//!   are not coplanar; every vertex lies on a face; the faces are connected
+//!   and `V − E + F = 2`. Then the faces are on `∂ conv V`, and a connected
+//!   closed surface with Euler characteristic 2 mapped face-by-face into the
+//!   sphere `∂ conv V` is all of it, once: the faces are exactly the boundary
+//!   of `P = conv V`.
+//! * **Volume and centroid**: signed tetrahedra over the face fans from
+//!   vertex 0, `6V = Σ det(a − o, b − o, c − o)`, exact; equal to the stated.
+//! * **Steiner (Lemma 3)**: `S = Σ_F |N_F|/2`, `M = ½ Σ_e ℓ_e θ_e` (`θ_e` the
+//!   angle between the outward normals), `w = M/(2π)`, and per stated `ε > 0`
+//!   the formula `V + Sε + Mε² + (4π/3)ε³` and the independent decomposition
+//!   of `P ⊕ B(ε)` (face prisms, edge wedges `ℓ_e(π − α_e)ε²/2` with the
+//!   interior dihedral angle `α_e` from in-face perpendiculars, vertex sectors
+//!   `Ω_v ε³/3` with `Ω_v = 2π − Σ β` by Girard) are recomputed as certified
+//!   enclosures at `bits + 24` bits (at least [`MIN_STEINER_EPS`] distinct
+//!   `ε`: both sides are cubics in `ε` with the same constant term); every stated enclosure must contain the
+//!   recomputed one and be at most `2^(16 − bits)·(1 + |value|)` wide. The
+//!   claim holds: the two recomputed enclosures overlap, and exactly, the
+//!   vertex terms sum to `4π` because `Σ_v Σ β = π Σ_F (k_F − 2) = 2π(E − F)`
+//!   and `V − E + F = 2` (checked above); `π − α_e = θ_e` edge by edge.
+//! * **Chord (Lemma 4 proof)**: the stated direction `d`'s exits `ρ(±d)` from
+//!   the recomputed centroid `c` (`c + ρ d ∈ ∂P`) and their ratio
+//!   `ρ(d)/(ρ(d) + ρ(−d))` equal the stated ones; the stated ratio is the
+//!   maximum over every candidate extreme ray (`±(v − c)` and `±N₁ × N₂` for
+//!   the planes through `c` and two edges; the ratio is quasi-linear on each
+//!   cell of fixed exit faces, so its maximum is on such a ray), `O(E²F)`;
+//!   the claim: maximum `≤ 3/4`, and `attains_bound` says whether `= 3/4`;
+//!   the chord length `(ρ(d) + ρ(−d))·|d|` is a stated enclosure.
+//! * **Distance (Lemma 4)**: `δ² = max |v_i − v_j|²` (the stated pair attains
+//!   it), the farthest point from `c` is a vertex (`|· − c|²` is convex) and
+//!   the stated one attains `max |v − c|²`; `ratio2 = max/δ²` exactly, the
+//!   claim `ratio2 ≤ 9/16`, and `|v − c|/δ = √ratio2` as a stated enclosure.
+//!
+//! Every violation is reported with its location (`polytope.faces[3]`,
+//! `steiner.cases[1].formula`, `chord.max_ratio`…). No decision reads an f64.
+
+use std::collections::{HashMap, VecDeque};
+
+use serde_json::{Value, json};
+
+use crate::exact::{RInterval, Rational, Sign, enclosure};
+use crate::io::number::{exact_json, read_number};
+
+use super::convex_polytope_3d_steiner::{SteinerRecomputed, recompute_steiner};
+use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
+
+/// The certificate kind this module checks.
+pub const KIND: &str = "convex-polytope-3d";
+
+/// The claims a certificate of this kind may carry, with the section each
+/// requires.
+pub const CLAIM_SECTIONS: &[(&str, &str)] = &[
+    ("locus.lemma3.steiner-3d", "steiner"),
+    ("locus.lemma4.chord-ratio-3d", "chord"),
+    ("locus.lemma4.centroid-distance-3d", "distance"),
+];
+
+/// Largest number of vertices (the chord check is `O(E²F)`).
+pub const MAX_VERTICES_CONVEX_3D: usize = 128;
+
+/// Largest number of `ε` cases of the Steiner section.
+pub const MAX_STEINER_CASES: usize = 64;
+
+/// Fewest distinct `ε` of the Steiner section.
+pub const MIN_STEINER_EPS: usize = 3;
+
+/// Smallest and largest stated precision.
+pub const BITS_RANGE: (u64, u64) = (32, 512);
+
+/// Guard bits of the checker's own enclosures above the stated `bits`.
+pub const GUARD_BITS: u32 = 24;
+
+/// Lemma 4 proof: the chord ratio bound `d/(d + 1)` for `d = 3`.
+fn chord_bound() -> Rational {
+    Rational::from_frac(3, 4).unwrap_or(Rational::ONE)
+}
+
+/// Lemma 4: `(d/(d + 1))²` for `d = 3`.
+fn distance_bound2() -> Rational {
+    Rational::from_frac(9, 16).unwrap_or(Rational::ONE)
+}
+
+/// A point of ℝ³.
+pub(super) type P3 = [Rational; 3];
+
+pub(super) fn sub(a: &P3, b: &P3) -> P3 {
+    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
+}
+
+pub(super) fn dot(a: &P3, b: &P3) -> Rational {
+    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
+}
+
+pub(super) fn cross(a: &P3, b: &P3) -> P3 {
+    [
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+fn scale(a: &P3, k: &Rational) -> P3 {
+    [&a[0] * k, &a[1] * k, &a[2] * k]
+}
+
+fn neg(a: &P3) -> P3 {
+    [-a[0].clone(), -a[1].clone(), -a[2].clone()]
+}
+
+fn is_zero(a: &P3) -> bool {
+    a.iter().all(Rational::is_zero)
+}
+
+/// One face as stated.
+pub(super) struct StatedFace {
+    pub(super) cycle: Vec<usize>,
+    pub(super) normal: P3,
+    pub(super) offset: Rational,
+}
+
+/// The polytope as stated (validated by [`structure_violations`]).
+pub(super) struct Body {
+    pub(super) vertices: Vec<P3>,
+    pub(super) faces: Vec<StatedFace>,
+    /// Undirected edges `(a, b, f, g)`: `a → b` in face `f`, `b → a` in `g`.
+    pub(super) edges: Vec<(usize, usize, usize, usize)>,
+}
+
+fn malformed(reason: impl Into<String>) -> DocumentError {
+    DocumentError::Malformed {
+        kind: KIND.into(),
+        reason: reason.into(),
+    }
+}
+
+fn num(v: &Value, path: &str) -> Result<Rational, DocumentError> {
+    read_number(v, path).map_err(|e| malformed(e.to_string()))
+}
+
+fn point(v: &Value, path: &str) -> Result<P3, DocumentError> {
+    match v.as_array().map(Vec::as_slice) {
+        Some([x, y, z]) => Ok([
+            num(x, &format!("{path}[0]"))?,
+            num(y, &format!("{path}[1]"))?,
+            num(z, &format!("{path}[2]"))?,
+        ]),
+        _ => Err(malformed(format!(
+            "field `{path}`: expected a point [x, y, z]"
+        ))),
+    }
+}
+
+fn interval(v: &Value, path: &str) -> Result<RInterval, DocumentError> {
+    match v.as_array().map(Vec::as_slice) {
+        Some([lo, hi]) => {
+            let (lo, hi) = (
+                num(lo, &format!("{path}[0]"))?,
+                num(hi, &format!("{path}[1]"))?,
+            );
+            RInterval::new(lo, hi)
+                .ok_or_else(|| malformed(format!("field `{path}`: expected lo ≤ hi")))
+        }
+        _ => Err(malformed(format!(
+            "field `{path}`: expected an enclosure [lo, hi]"
+        ))),
+    }
+}
+
+fn index(v: &Value, path: &str) -> Result<usize, DocumentError> {
+    v.as_u64()
+        .and_then(|i| usize::try_from(i).ok())
+        .ok_or_else(|| malformed(format!("field `{path}`: expected a vertex index")))
+}
+
+fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, DocumentError> {
+    v.as_array()
+        .ok_or_else(|| malformed(format!("field `{path}`: expected an array")))
+}
+
+fn violation(location: impl Into<String>, reason: impl Into<String>) -> DocumentViolation {
+    DocumentViolation {
+        location: location.into(),
+        severity: Severity::Invalid,
+        reason: reason.into(),
+    }
+}
+
+fn not_robust(location: impl Into<String>, reason: impl Into<String>) -> DocumentViolation {
+    DocumentViolation {
+        location: location.into(),
+        severity: Severity::NotRobust,
+        reason: reason.into(),
+    }
+}
+
+fn pt(p: &P3) -> String {
+    format!(
+        "({}, {}, {})",
+        p[0].to_exact_string(),
+        p[1].to_exact_string(),
+        p[2].to_exact_string()
+    )
+}
+
+fn parse_body(v: &Value) -> Result<Body, DocumentError> {
+    let vs = array(&v["vertices"], "polytope.vertices")?;
+    if vs.len() > MAX_VERTICES_CONVEX_3D {
+        return Err(malformed(format!(
+            "field `polytope.vertices`: {} vertices exceed the limit {MAX_VERTICES_CONVEX_3D}",
+            vs.len()
+        )));
+    }
+    let vertices = vs
+        .iter()
+        .enumerate()
+        .map(|(i, p)| point(p, &format!("polytope.vertices[{i}]")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let fs = array(&v["faces"], "polytope.faces")?;
+    if fs.len() > 2 * MAX_VERTICES_CONVEX_3D {
+        return Err(malformed("field `polytope.faces`: too many faces"));
+    }
+    let mut faces = Vec::with_capacity(fs.len());
+    for (i, f) in fs.iter().enumerate() {
+        let p = format!("polytope.faces[{i}]");
+        let cyc = array(&f["vertices"], &format!("{p}.vertices"))?;
+        faces.push(StatedFace {
+            cycle: cyc
+                .iter()
+                .enumerate()
+                .map(|(k, x)| index(x, &format!("{p}.vertices[{k}]")))
+                .collect::<Result<_, _>>()?,
+            normal: point(&f["normal"], &format!("{p}.normal"))?,
+            offset: num(&f["offset"], &format!("{p}.offset"))?,
+        });
+    }
+    Ok(Body {
+        vertices,
+        faces,
+        edges: Vec::new(),
+    })
+}
+
+/// Every violation of "the stated faces are exactly the boundary of the
+/// convex polytope `conv V`" (see the [module docs](self)); fills
+/// `body.edges` when the surface is closed.
+fn structure_violations(body: &mut Body) -> Vec<DocumentViolation> {
+    let mut out = Vec::new();
+    let nv = body.vertices.len();
+    if nv < 4 {
+        out.push(violation(
+            "polytope.vertices",
+            format!("{nv} vertices: a polytope with volume has at least 4"),
+        ));
+        return out;
+    }
+    let vx = &body.vertices;
+    let mut on_face = vec![false; nv];
+    let mut directed: HashMap<(usize, usize), usize> = HashMap::new();
+    for (fi, f) in body.faces.iter().enumerate() {
+        let loc = format!("polytope.faces[{fi}]");
+        let k = f.cycle.len();
+        if k < 3 {
+            out.push(violation(
+                &loc,
+                format!("{k} vertices: a face has at least 3"),
+            ));
+            continue;
+        }
+        if let Some(&bad) = f.cycle.iter().find(|&&i| i >= nv) {
+            out.push(violation(
+                format!("{loc}.vertices"),
+                format!("vertex index {bad} out of range (the polytope has {nv} vertices)"),
+            ));
+            continue;
+        }
+        let mut seen = f.cycle.clone();
+        seen.sort_unstable();
+        if seen.windows(2).any(|w| w[0] == w[1]) {
+            out.push(violation(
+                format!("{loc}.vertices"),
+                "a vertex repeats in the face's cycle",
+            ));
+            continue;
+        }
+        if is_zero(&f.normal) {
+            out.push(violation(format!("{loc}.normal"), "the zero vector"));
+            continue;
+        }
+        for &i in &f.cycle {
+            on_face[i] = true;
+            if dot(&f.normal, &vx[i]) != f.offset {
+                out.push(violation(
+                    format!("{loc}.offset"),
+                    format!(
+                        "vertex {i} {} is not on the plane ⟨n, p⟩ = {} (⟨n, v⟩ = {})",
+                        pt(&vx[i]),
+                        f.offset.to_exact_string(),
+                        dot(&f.normal, &vx[i]).to_exact_string()
+                    ),
+                ));
+                break;
+            }
+        }
+        'convex: for t in 0..k {
+            let (a, b) = (f.cycle[t], f.cycle[(t + 1) % k]);
+            let e = sub(&vx[b], &vx[a]);
+            for s in 0..k {
+                if s == t || s == (t + 1) % k {
+                    continue;
+                }
+                let o = dot(&f.normal, &cross(&e, &sub(&vx[f.cycle[s]], &vx[a])));
+                if o.sign() != Sign::Positive {
+                    out.push(violation(
+                        format!("{loc}.vertices"),
+                        format!(
+                            "not a strictly convex counter-clockwise polygon seen from outside: vertex {} is not strictly left of the edge {a} → {b}",
+                            f.cycle[s]
+                        ),
+                    ));
+                    break 'convex;
+                }
+            }
+        }
+        if let Some(w) = (0..nv).find(|&w| dot(&f.normal, &vx[w]) > f.offset) {
+            out.push(violation(
+                &loc,
+                format!(
+                    "vertex {w} {} lies outside the face's plane: it does not support the polytope",
+                    pt(&vx[w])
+                ),
+            ));
+        }
+        for t in 0..k {
+            let e = (f.cycle[t], f.cycle[(t + 1) % k]);
+            if directed.insert(e, fi).is_some() {
+                out.push(violation(
+                    format!("{loc}.vertices"),
+                    format!("the directed edge {} → {} occurs in two faces", e.0, e.1),
+                ));
+            }
+        }
+    }
+    if let Some(i) = on_face.iter().position(|x| !x) {
+        out.push(violation(
+            format!("polytope.vertices[{i}]"),
+            "the vertex lies on no face: list only the polytope's extreme points",
+        ));
+    }
+    let mut edges = Vec::new();
+    for (&(a, b), &f) in &directed {
+        match directed.get(&(b, a)) {
+            None => out.push(violation(
+                format!("polytope.faces[{f}].vertices"),
+                format!(
+                    "the edge {a} → {b} has no reverse edge {b} → {a}: the surface is not closed"
+                ),
+            )),
+            Some(&g) if a < b => {
+                if is_zero(&cross(&body.faces[f].normal, &body.faces[g].normal)) {
+                    out.push(violation(
+                        format!("polytope.faces[{f}]"),
+                        format!(
+                            "faces {f} and {g} share the edge {a}–{b} and are coplanar: merge them"
+                        ),
+                    ));
+                }
+                edges.push((a, b, f, g));
+            }
+            Some(_) => {}
+        }
+    }
+    edges.sort_unstable();
+    if !out.is_empty() {
+        return out;
+    }
+    // Connected, and Euler characteristic 2.
+    let nf = body.faces.len();
+    let mut adj = vec![Vec::new(); nf];
+    for &(_, _, f, g) in &edges {
+        adj[f].push(g);
+        adj[g].push(f);
+    }
+    let mut seen = vec![false; nf];
+    let mut queue = VecDeque::from([0usize]);
+    seen[0] = true;
+    while let Some(f) = queue.pop_front() {
+        for &g in &adj[f] {
+            if !seen[g] {
+                seen[g] = true;
+                queue.push_back(g);
+            }
+        }
+    }
+    if let Some(f) = seen.iter().position(|x| !x) {
+        out.push(violation(
+            format!("polytope.faces[{f}]"),
+            "the face is not connected to face 0 across edges",
+        ));
+    }
+    let chi = nv as i64 - edges.len() as i64 + nf as i64;
+    if chi != 2 {
+        out.push(violation(
+            "polytope.faces",
+            format!(
+                "V − E + F = {nv} − {} + {nf} = {chi} ≠ 2: not the boundary of a convex polytope",
+                edges.len()
+            ),
+        ));
+    }
+    body.edges = edges;
+    out
+}
+
+/// `(6V, 24 ∫ p)` by signed tetrahedra from vertex 0 (exact).
+fn mass(body: &Body) -> (Rational, P3) {
+    let o = &body.vertices[0];
+    let mut v6 = Rational::ZERO;
+    let mut m = [Rational::ZERO, Rational::ZERO, Rational::ZERO];
+    for f in &body.faces {
+        let a = sub(&body.vertices[f.cycle[0]], o);
+        for w in f.cycle[1..].windows(2) {
+            let (b, c) = (sub(&body.vertices[w[0]], o), sub(&body.vertices[w[1]], o));
+            let det = dot(&a, &cross(&b, &c));
+            for k in 0..3 {
+                m[k] += &(&(&(&a[k] + &b[k]) + &c[k]) * &det);
+            }
+            v6 += &det;
+        }
+    }
+    (v6, m)
+}
+
+/// `ρ(d)` with `p + ρ d` on the boundary (`p` interior, `d ≠ 0`).
+fn ray_exit(body: &Body, p: &P3, d: &P3) -> Option<Rational> {
+    let mut best: Option<Rational> = None;
+    for f in &body.faces {
+        let nd = dot(&f.normal, d);
+        if nd.sign() != Sign::Positive {
+            continue;
+        }
+        let t = (&f.offset - &dot(&f.normal, p)) / &nd;
+        if best.as_ref().is_none_or(|b| &t < b) {
+            best = Some(t);
+        }
+    }
+    best
+}
+
+fn ratio_at(body: &Body, c: &P3, d: &P3) -> Option<(Rational, Rational, Rational)> {
+    let a = ray_exit(body, c, d)?;
+    let b = ray_exit(body, c, &neg(d))?;
+    let r = &a / &(&a + &b);
+    Some((r, a, b))
+}
+
+/// The exact maximal chord ratio through `c` and a direction attaining it.
+fn max_chord_ratio(body: &Body, c: &P3) -> (Rational, P3) {
+    let vx = &body.vertices;
+    let mut cands: Vec<P3> = vx.iter().map(|v| sub(v, c)).collect();
+    let planes: Vec<P3> = body
+        .edges
+        .iter()
+        .map(|&(a, b, _, _)| cross(&sub(&vx[a], c), &sub(&vx[b], c)))
+        .collect();
+    for (i, n1) in planes.iter().enumerate() {
+        for n2 in &planes[i + 1..] {
+            let d = cross(n1, n2);
+            if !is_zero(&d) {
+                cands.push(d);
+            }
+        }
+    }
+    let mut best = (
+        Rational::ZERO,
+        [Rational::ONE, Rational::ZERO, Rational::ZERO],
+    );
+    for d in cands {
+        for dd in [neg(&d), d] {
+            if let Some((r, _, _)) = ratio_at(body, c, &dd)
+                && r > best.0
+            {
+                best = (r, dd);
+            }
+        }
+    }
+    best
+}
+
+/// Violations of "`stated` is a true, tight enclosure": it must contain the
+/// checker's own enclosure `own` and be at most `2^(16 − bits)·(1 + |·|)`
+/// wide.
+pub(super) fn enclosure_violations(
+    loc: &str,
+    stated: &RInterval,
+    own: &RInterval,
+    bits: u32,
+) -> Vec<DocumentViolation> {
+    let mut out = Vec::new();
+    let show = |r: &RInterval| format!("[{}, {}]", r.lo.to_exact_string(), r.hi.to_exact_string());
+    if !stated.contains_interval(own) {
+        if stated.intersect(own).is_none() {
+            out.push(violation(
+                loc,
+                format!(
+                    "the stated enclosure {} excludes the recomputed {}",
+                    show(stated),
+                    show(own)
+                ),
+            ));
+        } else {
+            out.push(not_robust(
+                loc,
+                format!(
+                    "the stated enclosure {} does not contain the recomputed {} (at {} bits)",
+                    show(stated),
+                    show(own),
+                    bits + GUARD_BITS
+                ),
+            ));
+        }
+    }
+    let tol = Rational::pow2(16 - bits as i32) * (Rational::ONE + stated.mag());
+    if stated.width() > tol {
+        out.push(violation(
+            loc,
+            format!(
+                "the stated enclosure {} is wider than 2^(16 − bits)·(1 + |·|) = {:.3e}",
+                show(stated),
+                tol.to_f64()
+            ),
+        ));
+    }
+    out
+}
+
+/// The parsed certificate: precision, body, stated mass.
+struct Parsed {
+    claim: String,
+    bits: u32,
+    name: String,
+    body: Body,
+    volume: Rational,
+    centroid: P3,
+}
+
+fn parse(v: &Value) -> Result<Parsed, DocumentError> {
+    let claim = v["claim"]
+        .as_str()
+        .ok_or_else(|| malformed("field `claim`: expected a claim id"))?
+        .to_string();
+    if !CLAIM_SECTIONS.iter().any(|(c, _)| *c == claim) {
+        return Err(malformed(format!(
+            "field `claim`: {claim} is not one of {}",
+            CLAIM_SECTIONS
+                .iter()
+                .map(|(c, _)| *c)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
+    }
+    let bits = v["bits"]
+        .as_u64()
+        .filter(|b| (BITS_RANGE.0..=BITS_RANGE.1).contains(b))
+        .ok_or_else(|| {
+            malformed(format!(
+                "field `bits`: expected an integer in [{}, {}]",
+                BITS_RANGE.0, BITS_RANGE.1
+            ))
+        })? as u32;
+    let p = &v["polytope"];
+    Ok(Parsed {
+        claim,
+        bits,
+        name: p["name"].as_str().unwrap_or("").to_string(),
+        body: parse_body(p)?,
+        volume: num(&p["volume"], "polytope.volume")?,
+        centroid: point(&p["centroid"], "polytope.centroid")?,
+    })
+}
+
+fn check_chord(
+    s: &Value,
+    body: &Body,
+    c: &P3,
+    bits: u32,
+    out: &mut Vec<DocumentViolation>,
+    summary: &mut Vec<String>,
+) -> Result<Value, DocumentError> {
+    let stated_max = num(&s["max_ratio"], "chord.max_ratio")?;
+    let d = point(&s["direction"], "chord.direction")?;
+    let rho_p = num(&s["rho_plus"], "chord.rho_plus")?;
+    let rho_m = num(&s["rho_minus"], "chord.rho_minus")?;
+    let length = interval(&s["length"], "chord.length")?;
+    let attains = s["attains_bound"]
+        .as_bool()
+        .ok_or_else(|| malformed("field `chord.attains_bound`: expected true or false"))?;
+    if is_zero(&d) {
+        out.push(violation("chord.direction", "the zero vector"));
+        return Ok(Value::Null);
+    }
+    let Some((r, a, b)) = ratio_at(body, c, &d) else {
+        out.push(violation(
+            "chord.direction",
+            "the ray from the centroid does not leave the polytope (centroid not interior)",
+        ));
+        return Ok(Value::Null);
+    };
+    if a != rho_p {
+        out.push(violation(
+            "chord.rho_plus",
+            format!(
+                "ρ(d) = {}, not {}",
+                a.to_exact_string(),
+                rho_p.to_exact_string()
+            ),
+        ));
+    }
+    if b != rho_m {
+        out.push(violation(
+            "chord.rho_minus",
+            format!(
+                "ρ(−d) = {}, not {}",
+                b.to_exact_string(),
+                rho_m.to_exact_string()
+            ),
+        ));
+    }
+    if r != stated_max {
+        out.push(violation(
+            "chord.max_ratio",
+            format!(
+                "the chord along the stated direction has ratio {}, not {}",
+                r.to_exact_string(),
+                stated_max.to_exact_string()
+            ),
+        ));
+    }
+    let (best, dir) = max_chord_ratio(body, c);
+    if best > r {
+        out.push(violation(
+            "chord.max_ratio",
+            format!(
+                "not the maximum: the direction {} has chord ratio {} > {}",
+                pt(&dir),
+                best.to_exact_string(),
+                r.to_exact_string()
+            ),
+        ));
+    }
+    let bound = chord_bound();
+    if best > bound {
+        out.push(violation(
+            "chord.max_ratio",
+            format!(
+                "Lemma 4 (proof) fails: the centroid divides the chord along {} in ratio {} > 3/4",
+                pt(&dir),
+                best.to_exact_string()
+            ),
+        ));
+    }
+    if attains != (best == bound) {
+        out.push(violation(
+            "chord.attains_bound",
+            format!(
+                "stated {attains}, but the maximal ratio {} {} 3/4",
+                best.to_exact_string(),
+                if best == bound { "=" } else { "≠" }
+            ),
+        ));
+    }
+    let own_len = enclosure::sqrt(&dot(&d, &d), bits + GUARD_BITS)
+        .map(|n| n.scale(&(&a + &b)))
+        .unwrap_or_else(|| RInterval::point(Rational::ZERO));
+    out.extend(enclosure_violations(
+        "chord.length",
+        &length,
+        &own_len,
+        bits,
+    ));
+    summary.push(format!(
+        "maximal chord ratio through the centroid {} ({}) ≤ 3/4{}",
+        best.to_exact_string(),
+        best.to_f64(),
+        if best == bound { ", attained" } else { "" }
+    ));
+    Ok(
+        json!({"max_ratio": exact_json(&best), "direction": [exact_json(&dir[0]), exact_json(&dir[1]), exact_json(&dir[2])]}),
+    )
+}
+
+fn check_distance(
+    s: &Value,
+    body: &Body,
+    c: &P3,
+    bits: u32,
+    out: &mut Vec<DocumentViolation>,
+    summary: &mut Vec<String>,
+) -> Result<Value, DocumentError> {
+    let d2 = num(&s["diameter2"], "distance.diameter2")?;
+    let pair = array(&s["diameter_pair"], "distance.diameter_pair")?;
+    let (i, j) = match pair.as_slice() {
+        [i, j] => (
+            index(i, "distance.diameter_pair[0]")?,
+            index(j, "distance.diameter_pair[1]")?,
+        ),
+        _ => return Err(malformed("field `distance.diameter_pair`: expected [i, j]")),
+    };
+    let k = index(&s["farthest_vertex"], "distance.farthest_vertex")?;
+    let far2 = num(&s["max_dist2"], "distance.max_dist2")?;
+    let ratio2 = num(&s["ratio2"], "distance.ratio2")?;
+    let ratio = interval(&s["ratio"], "distance.ratio")?;
+    let vx = &body.vertices;
+    let n = vx.len();
+    for (loc, x) in [
+        ("distance.diameter_pair[0]", i),
+        ("distance.diameter_pair[1]", j),
+        ("distance.farthest_vertex", k),
+    ] {
+        if x >= n {
+            out.push(violation(loc, format!("vertex index {x} out of range")));
+            return Ok(Value::Null);
+        }
+    }
+    let dist2 = |a: &P3, b: &P3| {
+        let e = sub(a, b);
+        dot(&e, &e)
+    };
+    let pij = dist2(&vx[i], &vx[j]);
+    if pij != d2 {
+        out.push(violation(
+            "distance.diameter_pair",
+            format!(
+                "|v_{i} − v_{j}|² = {}, not the stated δ² = {}",
+                pij.to_exact_string(),
+                d2.to_exact_string()
+            ),
+        ));
+    }
+    let mut delta2 = Rational::ZERO;
+    for (a, p) in vx.iter().enumerate() {
+        for q in &vx[a + 1..] {
+            delta2 = Rational::max(&delta2, &dist2(p, q));
+        }
+    }
+    if delta2 != d2 {
+        out.push(violation(
+            "distance.diameter2",
+            format!(
+                "the diameter² is {}, not {}",
+                delta2.to_exact_string(),
+                d2.to_exact_string()
+            ),
+        ));
+    }
+    let pk = dist2(&vx[k], c);
+    if pk != far2 {
+        out.push(violation(
+            "distance.farthest_vertex",
+            format!(
+                "|v_{k} − c|² = {}, not the stated {}",
+                pk.to_exact_string(),
+                far2.to_exact_string()
+            ),
+        ));
+    }
+    let own_far2 = vx
+        .iter()
+        .map(|v| dist2(v, c))
+        .max()
+        .unwrap_or(Rational::ZERO);
+    if own_far2 != far2 {
+        out.push(violation(
+            "distance.max_dist2",
+            format!(
+                "max |v − c|² is {}, not {}",
+                own_far2.to_exact_string(),
+                far2.to_exact_string()
+            ),
+        ));
+    }
+    let Some(inv) = delta2.recip() else {
+        out.push(violation("distance.diameter2", "zero diameter"));
+        return Ok(Value::Null);
+    };
+    let own_ratio2 = &own_far2 * &inv;
+    if own_ratio2 != ratio2 {
+        out.push(violation(
+            "distance.ratio2",
+            format!(
+                "max |v − c|²/δ² = {}, not {}",
+                own_ratio2.to_exact_string(),
+                ratio2.to_exact_string()
+            ),
+        ));
+    }
+    if own_ratio2 > distance_bound2() {
+        out.push(violation(
+            "distance.ratio2",
+            format!(
+                "Lemma 4 fails: a vertex is at distance² {} > (3δ/4)² from the centroid",
+                own_far2.to_exact_string()
+            ),
+        ));
+    }
+    let own = enclosure::sqrt(&own_ratio2, bits + GUARD_BITS)
+        .unwrap_or_else(|| RInterval::point(Rational::ZERO));
+    out.extend(enclosure_violations("distance.ratio", &ratio, &own, bits));
+    summary.push(format!(
+        "farthest point from the centroid at |v − c|/δ = √({}) ≈ {:.6} ≤ 3/4",
+        own_ratio2.to_exact_string(),
+        own.mid().to_f64()
+    ));
+    Ok(
+        json!({"diameter2": exact_json(&delta2), "max_dist2": exact_json(&own_far2), "ratio2": exact_json(&own_ratio2)}),
+    )
+}
+
+fn check_steiner(
+    s: &Value,
+    body: &Body,
+    volume: &Rational,
+    bits: u32,
+    out: &mut Vec<DocumentViolation>,
+    summary: &mut Vec<String>,
+) -> Result<Value, DocumentError> {
+    let surface = interval(&s["surface"], "steiner.surface")?;
+    let mc = interval(&s["mean_curvature"], "steiner.mean_curvature")?;
+    let mw = interval(&s["mean_width"], "steiner.mean_width")?;
+    let cases = array(&s["cases"], "steiner.cases")?;
+    if cases.is_empty() || cases.len() > MAX_STEINER_CASES {
+        return Err(malformed(format!(
+            "field `steiner.cases`: expected 1 to {MAX_STEINER_CASES} cases"
+        )));
+    }
+    let mut parsed = Vec::with_capacity(cases.len());
+    for (i, c) in cases.iter().enumerate() {
+        let p = format!("steiner.cases[{i}]");
+        parsed.push((
+            num(&c["eps"], &format!("{p}.eps"))?,
+            interval(&c["formula"], &format!("{p}.formula"))?,
+            interval(&c["decomposition"], &format!("{p}.decomposition"))?,
+        ));
+    }
+    let eps: Vec<Rational> = parsed.iter().map(|(e, _, _)| e.clone()).collect();
+    let mut distinct = eps.clone();
+    distinct.sort();
+    distinct.dedup();
+    if distinct.len() < MIN_STEINER_EPS {
+        out.push(violation(
+            "steiner.cases",
+            format!(
+                "{} distinct ε: give at least {MIN_STEINER_EPS} (both sides are cubics in ε with the same constant term V; three values of ε determine the other three coefficients)",
+                distinct.len()
+            ),
+        ));
+    }
+    if let Some(i) = eps.iter().position(|e| e.sign() != Sign::Positive) {
+        out.push(violation(
+            format!("steiner.cases[{i}].eps"),
+            "ε must be positive",
+        ));
+        return Ok(Value::Null);
+    }
+    let own: SteinerRecomputed = match recompute_steiner(body, volume, &eps, bits + GUARD_BITS) {
+        Ok(x) => x,
+        Err(e) => {
+            out.push(not_robust("steiner", e));
+            return Ok(Value::Null);
+        }
+    };
+    out.extend(enclosure_violations(
+        "steiner.surface",
+        &surface,
+        &own.surface,
+        bits,
+    ));
+    out.extend(enclosure_violations(
+        "steiner.mean_curvature",
+        &mc,
+        &own.mean_curvature,
+        bits,
+    ));
+    out.extend(enclosure_violations(
+        "steiner.mean_width",
+        &mw,
+        &own.mean_width,
+        bits,
+    ));
+    let four_pi = enclosure::pi(bits + GUARD_BITS).scale(&Rational::from_int(4));
+    if own.total_solid_angle.intersect(&four_pi).is_none() {
+        out.push(violation(
+            "steiner",
+            "the vertex solid angles do not sum to 4π",
+        ));
+    }
+    for (i, ((e, f, d), (of, od))) in parsed.iter().zip(&own.cases).enumerate() {
+        let p = format!("steiner.cases[{i}]");
+        out.extend(enclosure_violations(&format!("{p}.formula"), f, of, bits));
+        out.extend(enclosure_violations(
+            &format!("{p}.decomposition"),
+            d,
+            od,
+            bits,
+        ));
+        if of.intersect(od).is_none() {
+            out.push(violation(
+                &p,
+                format!(
+                    "Lemma 3 fails at ε = {}: the formula [{:.15}, {:.15}] and the decomposition [{:.15}, {:.15}] of V(P ⊕ B(ε)) are disjoint",
+                    e.to_exact_string(),
+                    of.lo.to_f64(),
+                    of.hi.to_f64(),
+                    od.lo.to_f64(),
+                    od.hi.to_f64()
+                ),
+            ));
+        }
+    }
+    summary.push(format!(
+        "Steiner (Lemma 3): S ≈ {:.9}, M = 2πw ≈ {:.9}, w ≈ {:.9}; formula and decomposition of V(P ⊕ B(ε)) agree for ε ∈ {{{}}}; Σ Ω_v = 4π exactly (V − E + F = 2)",
+        own.surface.mid().to_f64(),
+        own.mean_curvature.mid().to_f64(),
+        own.mean_width.mid().to_f64(),
+        eps.iter()
+            .map(Rational::to_exact_string)
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    Ok(json!({
+        "surface": [exact_json(&own.surface.lo), exact_json(&own.surface.hi)],
+        "mean_curvature": [exact_json(&own.mean_curvature.lo), exact_json(&own.mean_curvature.hi)],
+    }))
+}
+
+/// Check a `convex-polytope-3d` certificate (see the [module docs](self)).
+pub fn check_convex_polytope_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
+    if v["version"] != 1 {
+        return Err(malformed(format!(
+            "field `version`: expected 1, found {}",
+            v["version"]
+        )));
+    }
+    let mut p = parse(v)?;
+    let mut out = structure_violations(&mut p.body);
+    let mut summary = Vec::new();
+    if !out.is_empty() {
+        return Ok(DocumentReport::new(KIND, out, summary, Value::Null));
+    }
+    let (v6, m24) = mass(&p.body);
+    if v6.sign() != Sign::Positive {
+        out.push(violation(
+            "polytope",
+            "the faces enclose no positive volume",
+        ));
+        return Ok(DocumentReport::new(KIND, out, summary, Value::Null));
+    }
+    let volume = &v6 / &Rational::from_int(6);
+    let inv = (&v6 * &Rational::from_int(4))
+        .recip()
+        .unwrap_or(Rational::ZERO);
+    let c = {
+        let o = &p.body.vertices[0];
+        let r = scale(&m24, &inv);
+        [&o[0] + &r[0], &o[1] + &r[1], &o[2] + &r[2]]
+    };
+    if volume != p.volume {
+        out.push(violation(
+            "polytope.volume",
+            format!(
+                "the volume is {}, not {}",
+                volume.to_exact_string(),
+                p.volume.to_exact_string()
+            ),
+        ));
+    }
+    if c != p.centroid {
+        out.push(violation(
+            "polytope.centroid",
+            format!("the centroid is {}, not {}", pt(&c), pt(&p.centroid)),
+        ));
+    }
+    summary.push(format!(
+        "polytope {}: {} vertices, {} edges, {} faces; volume {} , centroid {}",
+        p.name,
+        p.body.vertices.len(),
+        p.body.edges.len(),
+        p.body.faces.len(),
+        volume.to_exact_string(),
+        pt(&c)
+    ));
+    let required = CLAIM_SECTIONS
+        .iter()
+        .find(|(id, _)| *id == p.claim)
+        .map(|(_, s)| *s)
+        .unwrap_or("");
+    let mut details = json!({
+        "claim": p.claim,
+        "volume": exact_json(&volume),
+        "centroid": [exact_json(&c[0]), exact_json(&c[1]), exact_json(&c[2])],
+    });
+    for (_, section) in CLAIM_SECTIONS {
+        let s = &v[*section];
+        if s.is_null() {
+            if *section == required {
+                out.push(violation(
+                    *section,
+                    format!("the claim {} needs the `{section}` section", p.claim),
+                ));
+            }
+            continue;
+        }
+        let d = match *section {
+            "steiner" => check_steiner(s, &p.body, &volume, p.bits, &mut out, &mut summary)?,
+            "chord" => check_chord(s, &p.body, &c, p.bits, &mut out, &mut summary)?,
+            _ => check_distance(s, &p.body, &c, p.bits, &mut out, &mut summary)?,
+        };
+        details[*section] = d;
+    }
+    Ok(DocumentReport::new(KIND, out, summary, details))
+}
