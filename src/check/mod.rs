@@ -11,6 +11,7 @@ pub mod com_locus;
 pub mod com_locus_3d;
 mod com_locus_3d_solid;
 pub mod convex_polytope_3d;
+mod convex_polytope_3d_lemma4;
 mod convex_polytope_3d_steiner;
 mod document;
 pub mod feeding_tolerance;
