@@ -78,11 +78,18 @@ pub(crate) fn triangle_hull(pts: &[QPoint3], what: &str) -> Result<TriangleHull,
             vis_edges.extend([(x, y), (y, z), (z, x)]);
             alive[t] = false;
         }
-        for &(x, y) in &vis_edges {
-            if !vis_edges.contains(&(y, x)) {
-                tris.push([x, y, p]);
-                alive.push(true);
-            }
+        // The horizon in a fixed order (not the hash set's), so the
+        // triangle and face order — and every certificate listing faces —
+        // is the same on every run.
+        let mut horizon: Vec<(usize, usize)> = vis_edges
+            .iter()
+            .filter(|&&(x, y)| !vis_edges.contains(&(y, x)))
+            .copied()
+            .collect();
+        horizon.sort_unstable();
+        for (x, y) in horizon {
+            tris.push([x, y, p]);
+            alive.push(true);
         }
     }
     let triangles = tris
