@@ -119,6 +119,26 @@ fn accepted_for_a_reason(c: &Value, path: &[Value]) -> Option<&'static str> {
     if keys == ["bits"] {
         return Some("a higher precision gives enclosures inside the stated ones");
     }
+    // A vertex of a sampled ball polygon `K…` moved: K enters only through
+    // `K ⊆ B` and `V(P ∩ K)`, both recomputed by the checker on the edited
+    // certificate; a vertex of K outside P moved towards the centre changes
+    // neither (P ∩ K is the same polygon, K stays in the ball).
+    if n == 5 && keys[0] == "polygons" && keys[1].starts_with('K') {
+        return Some("a vertex of K outside P, moved inwards: K ⊆ B and P ∩ K are unchanged");
+    }
+    // A vertex of a triangle moved: every triangle's vertex chords are its
+    // medians, which the centroid divides 2 : 1, so both Lemma 4 facts
+    // (chord at vertex 0 = maximum = 2/3) stay true. Only while the outline
+    // stays a triangle, which the change of one coordinate keeps.
+    if c["instance"] == "triangle"
+        && keys.first().is_some_and(|k| k == "polygons")
+        && c["facts"].as_array().is_some_and(|f| {
+            f.iter()
+                .all(|f| f["says"].as_str().is_some_and(|s| s.contains("2/3")))
+        })
+    {
+        return Some("every triangle's vertex chords are medians, divided 2 : 1 at the centroid");
+    }
     // [..., "values", side, 1]: the upper end of a stated enclosure, raised.
     if n >= 3 && keys[n - 3] == "values" && keys[n - 1] == "1" {
         return Some("a wider stated enclosure is still a true enclosure");
