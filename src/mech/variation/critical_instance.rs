@@ -140,14 +140,16 @@ pub fn exact_rest(poly: &[QPoint], u: &Dir) -> Option<Dir> {
     if n < 3 {
         return None;
     }
-    let dot = |p: &QPoint| u.x() * &p.x + u.y() * &p.y;
+    // Each support value once (these polygons are long spirals and the
+    // products are exact rationals).
+    let dots: Vec<Rational> = poly.iter().map(|p| u.x() * &p.x + u.y() * &p.y).collect();
     let mut i = 0;
     for k in 1..n {
-        if dot(&poly[k]) > dot(&poly[i]) {
+        if dots[k] > dots[i] {
             i = k;
         }
     }
-    if (0..n).any(|k| k != i && dot(&poly[k]) == dot(&poly[i])) {
+    if (0..n).any(|k| k != i && dots[k] == dots[i]) {
         return None;
     }
     let normal = |e: usize| -> Option<Dir> {
