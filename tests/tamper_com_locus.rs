@@ -10,6 +10,10 @@ use pushproof::geom::{QPoint, QRegion};
 use pushproof::locus::{com_locus, locus_certificate};
 use serde_json::Value;
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{Leaves, at, number_paths, verdict};
+
 fn square(cx: i64, cy: i64, h: i64) -> Vec<QPoint> {
     vec![
         QPoint::from_ints(cx - h, cy - h),
@@ -39,47 +43,6 @@ fn certificate(k: usize) -> Value {
     locus_certificate(&i, &o, &l)
 }
 
-/// `Some(locations)` when the document is checked (empty = valid), `None`
-/// when it is unusable (malformed).
-fn verdict(v: &Value) -> Option<Vec<String>> {
-    check_document(v)
-        .ok()
-        .map(|r| r.violations.into_iter().map(|x| x.location).collect())
-}
-
-/// Paths to every exact-number string leaf.
-fn leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if k == "format" || k == "kind" || k.ends_with("_f64") {
-                    continue;
-                }
-                path.push(Value::String(k.clone()));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Value::from(i));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::String(s) if Rational::parse(s).is_ok() => out.push(path.clone()),
-        _ => {}
-    }
-}
-
-fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
-    path.iter().fold(v, |v, k| match k {
-        Value::String(s) => &mut v[s.as_str()],
-        Value::Number(n) => &mut v[n.as_u64().unwrap() as usize],
-        _ => unreachable!(),
-    })
-}
-
 fn shifted(v: &Value, path: &[Value], by: &Rational) -> Value {
     let mut w = v.clone();
     let leaf = at(&mut w, path);
@@ -100,8 +63,14 @@ fn the_exact_locus_certificate_is_accepted() {
 #[test]
 fn changing_any_single_exact_number_is_rejected() {
     let c = certificate(6);
-    let mut paths = Vec::new();
-    leaves(&c, &mut Vec::new(), &mut paths);
+    let paths = number_paths(
+        &c,
+        &Leaves {
+            skip: &["format", "kind"],
+            skip_f64_fields: true,
+            json_numbers: false,
+        },
+    );
     assert!(paths.len() > 100, "{}", paths.len());
     let third = Rational::from_frac(1, 3).unwrap();
     for p in &paths {

@@ -10,6 +10,10 @@ use pushproof::geom3::QPoint3;
 use pushproof::locus3d::{TolerancePair3, com_locus_3d, locus_3d_certificate};
 use serde_json::Value;
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{Leaves, at, number_paths, verdict};
+
 fn pts(v: &[[i64; 3]]) -> Vec<QPoint3> {
     v.iter()
         .map(|p| QPoint3::from_ints(p[0], p[1], p[2]))
@@ -47,45 +51,6 @@ fn certificate(k: usize) -> Value {
     locus_3d_certificate(&p, &l).unwrap()
 }
 
-/// `Some(locations)` when checked (empty = valid), `None` when malformed.
-fn verdict(v: &Value) -> Option<Vec<String>> {
-    check_document(v)
-        .ok()
-        .map(|r| r.violations.into_iter().map(|x| x.location).collect())
-}
-
-fn leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if k == "format" || k == "kind" {
-                    continue;
-                }
-                path.push(Value::String(k.clone()));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Value::from(i));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::String(s) if Rational::parse(s).is_ok() => out.push(path.clone()),
-        _ => {}
-    }
-}
-
-fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
-    path.iter().fold(v, |v, k| match k {
-        Value::String(s) => &mut v[s.as_str()],
-        Value::Number(n) => &mut v[n.as_u64().unwrap() as usize],
-        _ => unreachable!(),
-    })
-}
-
 fn shifted(v: &Value, path: &[Value], by: &Rational) -> Value {
     let mut w = v.clone();
     let leaf = at(&mut w, path);
@@ -111,8 +76,14 @@ fn the_exact_3d_locus_certificate_is_accepted() {
 #[test]
 fn changing_any_single_exact_number_is_rejected() {
     let c = certificate(6);
-    let mut paths = Vec::new();
-    leaves(&c, &mut Vec::new(), &mut paths);
+    let paths = number_paths(
+        &c,
+        &Leaves {
+            skip: &["format", "kind"],
+            skip_f64_fields: false,
+            json_numbers: false,
+        },
+    );
     assert!(paths.len() > 80, "{}", paths.len());
     for by in [
         Rational::from_frac(1, 3).unwrap(),

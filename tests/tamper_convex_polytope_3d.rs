@@ -14,6 +14,10 @@ use pushproof::geom3::{ConvexPolytope, QPoint3};
 use pushproof::locus3d::convex_polytope_certificate;
 use serde_json::Value;
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{Leaves, at, number_paths, verdict};
+
 const LEMMA3: &str = "locus.lemma3.steiner-3d";
 const CHORD: &str = "locus.lemma4.chord-ratio-3d";
 const DISTANCE: &str = "locus.lemma4.centroid-distance-3d";
@@ -75,41 +79,8 @@ fn all_certs() -> Vec<(String, Value)> {
     out
 }
 
-/// `Some(locations)` when checked (empty = valid), `None` when malformed.
-fn verdict(v: &Value) -> Option<Vec<String>> {
-    check_document(v)
-        .ok()
-        .map(|r| r.violations.into_iter().map(|x| x.location).collect())
-}
-
 fn rejected(v: &Value) -> bool {
     verdict(v).is_none_or(|l| !l.is_empty())
-}
-
-/// Paths to every number: exact strings and JSON integers.
-fn leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if k == "format" || k == "kind" || k == "version" {
-                    continue;
-                }
-                path.push(Value::String(k.clone()));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Value::from(i));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::String(s) if Rational::parse(s).is_ok() => out.push(path.clone()),
-        Value::Number(_) => out.push(path.clone()),
-        _ => {}
-    }
 }
 
 /// Paths to every object field and array element (for dropping).
@@ -133,14 +104,6 @@ fn nodes(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
         }
         _ => {}
     }
-}
-
-fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
-    path.iter().fold(v, |v, k| match k {
-        Value::String(s) => &mut v[s.as_str()],
-        Value::Number(n) => &mut v[n.as_u64().unwrap() as usize],
-        _ => unreachable!(),
-    })
 }
 
 fn text(path: &[Value]) -> String {
@@ -272,8 +235,14 @@ fn the_pyramid_attains_the_chord_bound_and_the_cube_does_not() {
 #[test]
 fn changing_any_single_number_is_rejected_or_accepted_for_a_stated_reason() {
     for (name, c) in all_certs() {
-        let mut paths = Vec::new();
-        leaves(&c, &mut Vec::new(), &mut paths);
+        let paths = number_paths(
+            &c,
+            &Leaves {
+                skip: &["format", "kind", "version"],
+                skip_f64_fields: false,
+                json_numbers: true,
+            },
+        );
         assert!(paths.len() > 20, "{name}: too few numbers");
         for path in &paths {
             let mut probe = c.clone();

@@ -11,6 +11,10 @@ use pushproof::check::check_document;
 use pushproof::exact::Rational;
 use serde_json::Value;
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{Leaves, at, number_paths, verdict};
+
 /// The 2D §3–§4 claims whose bundles had no certificate before this kind.
 const CLAIMS: [&str; 19] = [
     "locus.thm5.def1-fatness-2d",
@@ -49,46 +53,6 @@ fn bundle(id: &str) -> Vec<Value> {
 
 fn first(id: &str) -> Value {
     bundle(id).into_iter().next().unwrap()
-}
-
-/// `Some(locations)` when checked (empty = valid), `None` when unusable.
-fn verdict(v: &Value) -> Option<Vec<String>> {
-    check_document(v)
-        .ok()
-        .map(|r| r.violations.into_iter().map(|x| x.location).collect())
-}
-
-fn leaves(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if k == "format" || k == "kind" || k == "says" || k == "claim" || k == "instance" {
-                    continue;
-                }
-                path.push(Value::String(k.clone()));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Value::from(i));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::String(s) if Rational::parse(s).is_ok() => out.push(path.clone()),
-        Value::Number(_) => out.push(path.clone()),
-        _ => {}
-    }
-}
-
-fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
-    path.iter().fold(v, |v, k| match k {
-        Value::String(s) => &mut v[s.as_str()],
-        Value::Number(n) => &mut v[n.as_u64().unwrap() as usize],
-        _ => unreachable!(),
-    })
 }
 
 fn changed(v: &Value, path: &[Value]) -> Value {
@@ -199,8 +163,14 @@ fn changing_any_single_number_is_rejected_or_accepted_for_a_stated_reason() {
         "locus.thm5.def1-fatness-2d",
     ] {
         let c = first(id);
-        let mut paths = Vec::new();
-        leaves(&c, &mut Vec::new(), &mut paths);
+        let paths = number_paths(
+            &c,
+            &Leaves {
+                skip: &["format", "kind", "says", "claim", "instance"],
+                skip_f64_fields: false,
+                json_numbers: true,
+            },
+        );
         assert!(paths.len() > 10, "{id}: {}", paths.len());
         for p in &paths {
             let w = changed(&c, p);
