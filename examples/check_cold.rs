@@ -24,64 +24,9 @@ use pushproof::io::part_to_json;
 use pushproof::mech::Action;
 use pushproof::plan::{PlanOptions, Planner, plan};
 
-/// SplitMix64, as in the bench.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn cross(o: (i64, i64), a: (i64, i64), b: (i64, i64)) -> i128 {
-    let (ax, ay) = ((a.0 - o.0) as i128, (a.1 - o.1) as i128);
-    let (bx, by) = ((b.0 - o.0) as i128, (b.1 - o.1) as i128);
-    ax * by - ay * bx
-}
-
-fn integer_hull(mut pts: Vec<(i64, i64)>) -> Vec<(i64, i64)> {
-    pts.sort_unstable();
-    pts.dedup();
-    let mut lower: Vec<(i64, i64)> = Vec::new();
-    for &p in &pts {
-        while lower.len() >= 2 && cross(lower[lower.len() - 2], lower[lower.len() - 1], p) <= 0 {
-            lower.pop();
-        }
-        lower.push(p);
-    }
-    let mut upper: Vec<(i64, i64)> = Vec::new();
-    for &p in pts.iter().rev() {
-        while upper.len() >= 2 && cross(upper[upper.len() - 2], upper[upper.len() - 1], p) <= 0 {
-            upper.pop();
-        }
-        upper.push(p);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
-}
-
-fn random_convex(n: usize, seed: u64) -> Vec<(i64, i64)> {
-    let mut rng = SplitMix(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ n as u64);
-    let pts = (0..n)
-        .map(|_| {
-            let t = rng.next_f64() * std::f64::consts::TAU;
-            (
-                (1e6 * t.cos()).round() as i64,
-                (1e6 * t.sin()).round() as i64,
-            )
-        })
-        .collect();
-    integer_hull(pts)
-}
+#[path = "../benches/support/random_convex_part.rs"]
+mod random_convex_part;
+use random_convex_part::random_convex;
 
 /// One certify with an empty enclosure memo (its closing self-check included).
 #[inline(never)]
