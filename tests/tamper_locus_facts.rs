@@ -76,6 +76,55 @@ fn key(p: &Value) -> String {
     }
 }
 
+fn point(v: &Value) -> (Rational, Rational) {
+    let c = |i: usize| Rational::parse(v[i].as_str().unwrap()).unwrap();
+    (c(0), c(1))
+}
+
+fn cross(o: &(Rational, Rational), a: &(Rational, Rational), b: &(Rational, Rational)) -> Rational {
+    (&a.0 - &o.0) * (&b.1 - &o.1) - (&a.1 - &o.1) * (&b.0 - &o.0)
+}
+
+/// For an edit of vertex `path[3]` of a polygon `K…` (path `polygons/K…/
+/// outline/i/coord`): whether the hull of the vertex before and after the
+/// edit and its two neighbours misses the convex polygon `P`.
+fn far_from_p(c: &Value, path: &[Value]) -> bool {
+    let Some(p) = c["polygons"]["P"]["outline"].as_array() else {
+        return false;
+    };
+    let k = c["polygons"][path[1].as_str().unwrap()]["outline"]
+        .as_array()
+        .unwrap();
+    let i = path[3].as_u64().unwrap() as usize;
+    let m = k.len();
+    let edited = changed(c, path);
+    let moved = &edited["polygons"][path[1].as_str().unwrap()]["outline"][i];
+    let pts = [
+        point(&k[(i + m - 1) % m]),
+        point(&k[i]),
+        point(moved),
+        point(&k[(i + 1) % m]),
+    ];
+    let p: Vec<_> = p.iter().map(point).collect();
+    // Two convex sets are disjoint iff a line along an edge of one leaves
+    // that set on one closed side and the other strictly on the other side;
+    // try every line through two points of either set.
+    let separates = |x: &[(Rational, Rational)], y: &[(Rational, Rational)]| {
+        x.iter().enumerate().any(|(i, a)| {
+            x.iter().skip(i + 1).any(|b| {
+                a != b && {
+                    let side = |q: &(Rational, Rational)| cross(a, b, q);
+                    (x.iter().all(|q| side(q) >= Rational::ZERO)
+                        && y.iter().all(|q| side(q) < Rational::ZERO))
+                        || (x.iter().all(|q| side(q) <= Rational::ZERO)
+                            && y.iter().all(|q| side(q) > Rational::ZERO))
+                }
+            })
+        })
+    };
+    separates(&p, &pts) || separates(&pts, &p)
+}
+
 /// Edits that keep every fact true, and why.
 fn accepted_for_a_reason(c: &Value, path: &[Value]) -> Option<&'static str> {
     let keys: Vec<String> = path.iter().map(key).collect();
@@ -83,12 +132,13 @@ fn accepted_for_a_reason(c: &Value, path: &[Value]) -> Option<&'static str> {
     if keys == ["bits"] {
         return Some("a higher precision gives enclosures inside the stated ones");
     }
-    // A vertex of a sampled ball polygon `K…` moved: K enters only through
-    // `K ⊆ B` and `V(P ∩ K)`, both recomputed by the checker on the edited
-    // certificate; a vertex of K outside P moved towards the centre changes
-    // neither (P ∩ K is the same polygon, K stays in the ball).
-    if n == 5 && keys[0] == "polygons" && keys[1].starts_with('K') {
-        return Some("a vertex of K outside P, moved inwards: K ⊆ B and P ∩ K are unchanged");
+    // A vertex of a sampled ball polygon `K…` moved far from P: K enters
+    // only through `K ⊆ B` (recomputed by the checker on the edited
+    // certificate) and `V(P ∩ K)`. K changes only inside the hull of the
+    // vertex before and after the edit and its two neighbours; if that hull
+    // misses the convex P, P ∩ K is the same polygon.
+    if n == 5 && keys[0] == "polygons" && keys[1].starts_with('K') && far_from_p(c, path) {
+        return Some("a vertex of K moved where its neighbourhood misses P: P ∩ K is unchanged");
     }
     // A vertex of a triangle moved: every triangle's vertex chords are its
     // medians, which the centroid divides 2 : 1, so both Lemma 4 facts
