@@ -194,6 +194,21 @@ pub fn from_plan_report(r: &CheckReport) -> DocumentReport {
     }
 }
 
+/// Run the checker on a certificate a producer has just written (the
+/// producers' closing self-check): its report if valid, else a message
+/// naming the certificate (`what`) and the first violation, for the
+/// producer's own `Internal` error.
+pub fn self_check(cert: &Value, what: &str) -> Result<DocumentReport, String> {
+    let report = check_document(cert).map_err(|e| format!("the {what} is unusable: {e}"))?;
+    if let Some(v) = report.violations.first() {
+        return Err(format!(
+            "the trusted checker rejected the {what} ({}: {})",
+            v.location, v.reason
+        ));
+    }
+    Ok(report)
+}
+
 /// Check a certificate of any known kind.
 pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
     if v["format"] != CERTIFICATE_FORMAT {

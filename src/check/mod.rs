@@ -29,7 +29,7 @@ mod verify;
 
 pub use document::{
     DocumentError, DocumentReport, DocumentViolation, KNOWN_KINDS, Severity, check_document,
-    from_plan_report,
+    from_plan_report, self_check,
 };
 pub use verify::{
     CheckReport, MAX_ANGLE, MAX_BITS, MAX_ENCLOSURE_WIDTH_LOG2, REPORT_BITS, UnusableCertificate,

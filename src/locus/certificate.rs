@@ -10,7 +10,7 @@
 
 use serde_json::{Value, json};
 
-use crate::check::{DocumentReport, check_document};
+use crate::check::{DocumentReport, self_check};
 use crate::geom::QRegion;
 use crate::io::certificate_file::CERTIFICATE_FORMAT;
 use crate::io::number::{approx_json, exact_json, point_json, ring_json};
@@ -68,18 +68,7 @@ pub fn certify_locus(
     locus: &ComLocus,
 ) -> Result<(Value, DocumentReport), LocusError> {
     let cert = locus_certificate(inner, outer, locus);
-    let report = check_document(&cert).map_err(|e| LocusError::Internal {
-        what: format!("the locus certificate is unusable: {e}"),
-    })?;
-    if !report.is_valid() {
-        let first = report
-            .violations
-            .first()
-            .map(|v| format!("{}: {}", v.location, v.reason))
-            .unwrap_or_default();
-        return Err(LocusError::Internal {
-            what: format!("the trusted checker rejected the locus certificate ({first})"),
-        });
-    }
+    let report =
+        self_check(&cert, "locus certificate").map_err(|what| LocusError::Internal { what })?;
     Ok((cert, report))
 }

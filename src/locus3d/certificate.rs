@@ -13,7 +13,7 @@
 use serde_json::{Value, json};
 
 use crate::check::com_locus_3d::{KIND, sign_name};
-use crate::check::{DocumentReport, check_document};
+use crate::check::{DocumentReport, self_check};
 use crate::exact::Rational;
 use crate::geom3::QPoint3;
 use crate::io::certificate_file::CERTIFICATE_FORMAT;
@@ -75,18 +75,7 @@ pub fn certify_locus_3d(
     locus: &ComLocus3,
 ) -> Result<(Value, DocumentReport), Locus3dError> {
     let cert = locus_3d_certificate(pair, locus)?;
-    let report = check_document(&cert).map_err(|e| Locus3dError::Internal {
-        what: format!("the 3D locus certificate is unusable: {e}"),
-    })?;
-    if !report.is_valid() {
-        let first = report
-            .violations
-            .first()
-            .map(|v| format!("{}: {}", v.location, v.reason))
-            .unwrap_or_default();
-        return Err(Locus3dError::Internal {
-            what: format!("the trusted checker rejected the 3D locus certificate ({first})"),
-        });
-    }
+    let report = self_check(&cert, "3D locus certificate")
+        .map_err(|what| Locus3dError::Internal { what })?;
     Ok((cert, report))
 }

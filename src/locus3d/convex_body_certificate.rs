@@ -19,7 +19,7 @@
 use serde_json::{Value, json};
 
 use crate::check::convex_polytope_3d::{CLAIM_SECTIONS, KIND};
-use crate::check::{DocumentReport, check_document};
+use crate::check::{DocumentReport, self_check};
 use crate::exact::{RInterval, Rational, enclosure};
 use crate::geom3::chord::{max_chord_ratio, ray_exit};
 use crate::geom3::parallel_body::parallel_body_volume;
@@ -190,18 +190,7 @@ pub fn certify_convex_polytope(
     bits: u32,
 ) -> Result<(Value, DocumentReport), Locus3dError> {
     let cert = convex_polytope_certificate(p, name, claim, eps, bits)?;
-    let report = check_document(&cert).map_err(|e| Locus3dError::Internal {
-        what: format!("the convex-polytope certificate is unusable: {e}"),
-    })?;
-    if !report.is_valid() {
-        let first = report
-            .violations
-            .first()
-            .map(|v| format!("{}: {}", v.location, v.reason))
-            .unwrap_or_default();
-        return Err(Locus3dError::Internal {
-            what: format!("the trusted checker rejected the convex-polytope certificate ({first})"),
-        });
-    }
+    let report = self_check(&cert, "convex-polytope certificate")
+        .map_err(|what| Locus3dError::Internal { what })?;
     Ok((cert, report))
 }
