@@ -700,6 +700,15 @@ fn extreme_corners(x: &RInterval, y: &RInterval) -> Option<(Dir, Dir)> {
 /// handled separately: `lo = (1, −ε)`, `hi = (1, ε)` with `ε = 2^-(bits+1)`.
 pub fn dir_enclosure(theta: &Rational, bits: u32) -> (Dir, Dir) {
     let bits = bits.min(MAX_BITS);
+    if let Some(v) = dir_fixed::dir_enclosure_fixed(theta, bits) {
+        return v;
+    }
+    dir_enclosure_rational(theta, bits)
+}
+
+/// [`dir_enclosure`] through rational intervals (every attempt; the
+/// reference for [`dir_fixed::dir_enclosure_fixed`]).
+fn dir_enclosure_rational(theta: &Rational, bits: u32) -> (Dir, Dir) {
     if theta.is_zero() {
         let e = ulp(bits + 1);
         let lo = Dir::new(Rational::ONE, -&e);
@@ -731,6 +740,8 @@ pub fn dir_enclosure(theta: &Rational, bits: u32) -> (Dir, Dir) {
 }
 
 pub use super::enclosure_f64::{angle_interval, sin_cos_interval};
+
+mod dir_fixed;
 
 #[cfg(test)]
 mod tests;

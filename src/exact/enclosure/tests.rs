@@ -323,3 +323,61 @@ fn angle_interval_boxes_and_rinterval_helpers() {
     let (lo, hi) = t.to_f64_pair();
     assert!(r(lo) < q("1/3") && q("1/3") < r(hi));
 }
+
+/// The fixed-point `dir_enclosure` is the rational path, bit for bit.
+fn fixed_matches_rational(theta: &Rational, bits: u32) -> bool {
+    let same = |a: &Dir, b: &Dir| a.x() == b.x() && a.y() == b.y();
+    let bits = bits.min(MAX_BITS);
+    match dir_fixed::dir_enclosure_fixed(theta, bits) {
+        Some((lo, hi)) => {
+            let (rlo, rhi) = dir_enclosure_rational(theta, bits);
+            same(&lo, &rlo) && same(&hi, &rhi)
+        }
+        None => true,
+    }
+}
+
+#[test]
+fn fixed_dir_enclosure_is_the_rational_one_at_ties_and_breakpoints() {
+    let mut taken = 0;
+    let mut thetas: Vec<Rational> = Vec::new();
+    // Near multiples of π/2 (tiny reduced argument), exact π/2 f64, axes.
+    for k in -9i64..=9 {
+        let x = k as f64 * std::f64::consts::FRAC_PI_2;
+        for d in [-2i64, -1, 0, 1, 2] {
+            thetas.push(r(x) + Rational::from_dyadic(d, -60));
+        }
+        thetas.push(r(x));
+    }
+    for s in [
+        "1", "-1", "1e-300", "-1e-30", "3/7", "-22/7", "355/113", "0.5", "999999999", "-999999999.5",
+        "1e9", "123456789.25", "2",
+    ] {
+        thetas.push(q(s));
+    }
+    for t in &thetas {
+        for bits in [1u32, 2, 10, 40, 64, 128, 256, 512, 1024] {
+            assert!(fixed_matches_rational(t, bits), "θ = {t}, bits = {bits}");
+            if !t.is_zero() && dir_fixed::dir_enclosure_fixed(t, bits).is_some() {
+                taken += 1;
+            }
+        }
+    }
+    assert!(taken > thetas.len() * 7, "fixed path taken {taken} times");
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    #[test]
+    fn fixed_dir_enclosure_is_the_rational_one(
+        a in -40.0f64..40.0, b in -40.0f64..40.0, num in -1_000_000i64..1_000_000, den in 1i64..100_000,
+        pick in 0u8..3, bits in proptest::sample::select(vec![1u32, 7, 33, 64, 65, 128, 200, 256, 512]),
+    ) {
+        let theta = match pick {
+            0 => r(a) - r(b),
+            1 => Rational::from_frac(num, den).unwrap(),
+            _ => r(a * 1e7),
+        };
+        proptest::prop_assert!(fixed_matches_rational(&theta, bits), "θ = {theta}, bits = {bits}");
+    }
+}
