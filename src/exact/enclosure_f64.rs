@@ -170,8 +170,18 @@ pub fn angle_interval(x: Interval, y: Interval) -> Option<Interval> {
     let c = fast()?;
     // The box is convex, misses the origin and the branch cut: the extreme
     // angles are attained at corners.
+    // A degenerate side (a point) repeats corners: each distinct corner is
+    // evaluated once (the hull of a value with itself is that value).
+    let same_x = x.lo.to_bits() == x.hi.to_bits(); // arch: f64-ok (identical bits only skip a repeated corner: same result)
+    let same_y = y.lo.to_bits() == y.hi.to_bits(); // arch: f64-ok (identical bits only skip a repeated corner: same result)
     let mut acc: Option<Interval> = None;
-    for (a, b) in [(x.lo, y.lo), (x.lo, y.hi), (x.hi, y.lo), (x.hi, y.hi)] {
+    for (i, (a, b)) in [(x.lo, y.lo), (x.lo, y.hi), (x.hi, y.lo), (x.hi, y.hi)]
+        .into_iter()
+        .enumerate()
+    {
+        if (same_y && i % 2 == 1) || (same_x && i >= 2) {
+            continue;
+        }
         let v = corner_angle(a, b, c)?;
         acc = Some(match acc {
             Some(h) => h.hull(&v),

@@ -67,7 +67,11 @@ fn floor_scaled(theta: &Rational, big_w: u32) -> IBig {
 fn clamped(v: &IBig, e: &IBig, one: &IBig) -> Fixed {
     let (lo, hi) = (v - e, v + e);
     let minus_one = -one;
-    let clo = if lo >= minus_one { lo.clone() } else { minus_one };
+    let clo = if lo >= minus_one {
+        lo.clone()
+    } else {
+        minus_one
+    };
     let chi = if &hi <= one { hi.clone() } else { one.clone() };
     if clo <= chi {
         Fixed { lo: clo, hi: chi }

@@ -449,6 +449,13 @@ pub fn angle_of_dir(d: &Dir, bits: u32) -> RInterval {
 /// `2N` units; the Lagrange remainder of the rest is at most
 /// `|m|^N/N! ≤ t_N + 2` units. `sin` is odd: its sum takes the sign of `R`.
 fn sin_cos_fixed_sums(r: &IBig, big_w: u32) -> (IBig, IBig, IBig) {
+    fixed_sums::sin_cos_fixed_sums_limbs(r, big_w)
+        .unwrap_or_else(|| sin_cos_fixed_sums_big(r, big_w))
+}
+
+/// [`sin_cos_fixed_sums`] on big integers (any width; the reference for
+/// [`fixed_sums::sin_cos_fixed_sums_limbs`]).
+fn sin_cos_fixed_sums_big(r: &IBig, big_w: u32) -> (IBig, IBig, IBig) {
     let neg = *r < IBig::ZERO;
     let mag: UBig = if neg {
         (-r).try_into().unwrap_or_default()
@@ -742,6 +749,7 @@ fn dir_enclosure_rational(theta: &Rational, bits: u32) -> (Dir, Dir) {
 pub use super::enclosure_f64::{angle_interval, sin_cos_interval};
 
 mod dir_fixed;
+mod fixed_sums;
 
 #[cfg(test)]
 mod tests;

@@ -350,8 +350,19 @@ fn fixed_dir_enclosure_is_the_rational_one_at_ties_and_breakpoints() {
         thetas.push(r(x));
     }
     for s in [
-        "1", "-1", "1e-300", "-1e-30", "3/7", "-22/7", "355/113", "0.5", "999999999", "-999999999.5",
-        "1e9", "123456789.25", "2",
+        "1",
+        "-1",
+        "1e-300",
+        "-1e-30",
+        "3/7",
+        "-22/7",
+        "355/113",
+        "0.5",
+        "999999999",
+        "-999999999.5",
+        "1e9",
+        "123456789.25",
+        "2",
     ] {
         thetas.push(q(s));
     }
@@ -379,5 +390,46 @@ proptest::proptest! {
             _ => r(a * 1e7),
         };
         proptest::prop_assert!(fixed_matches_rational(&theta, bits), "θ = {theta}, bits = {bits}");
+    }
+}
+
+#[test]
+fn limb_sums_are_the_big_integer_sums_at_the_edges() {
+    for w in [1u32, 2, 63, 64, 65, 127, 128, 147, 200, 575, 700] {
+        let one = IBig::ONE << w as usize;
+        for r in [
+            IBig::ZERO,
+            IBig::ONE,
+            -IBig::ONE,
+            one.clone(),
+            -one.clone(),
+            &one - IBig::ONE,
+            &one >> 1usize,
+            -(&one / IBig::from(3)),
+            &one * IBig::from(7) / IBig::from(10),
+        ] {
+            if let Some(v) = fixed_sums::sin_cos_fixed_sums_limbs(&r, w) {
+                assert_eq!(v, sin_cos_fixed_sums_big(&r, w), "r = {r}, W = {w}");
+            } else {
+                assert!(w >= 700, "limbs refused W = {w}");
+            }
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    #[test]
+    fn limb_sums_are_the_big_integer_sums(
+        hi in proptest::prelude::any::<u64>(), lo in proptest::prelude::any::<u64>(),
+        w in 1u32..400, neg in proptest::prelude::any::<bool>(),
+    ) {
+        // |R| ≤ 2^W: the generated 128 bits, shifted into range.
+        let raw = (IBig::from(hi) << 64usize) + IBig::from(lo);
+        let r = if w >= 128 { raw << (w as usize - 128) } else { raw >> (128 - w as usize) };
+        let r = if neg { -r } else { r };
+        let v = fixed_sums::sin_cos_fixed_sums_limbs(&r, w);
+        proptest::prop_assert!(v.is_some());
+        proptest::prop_assert_eq!(v.unwrap(), sin_cos_fixed_sums_big(&r, w));
     }
 }
