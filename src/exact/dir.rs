@@ -195,8 +195,17 @@ impl Dir {
     /// A canonical representative: the vector divided by its largest absolute
     /// component, so equal directions print equally.
     pub fn normalized(&self) -> Dir {
-        let m = Rational::max(&self.x.abs(), &self.y.abs());
-        Dir::new(&self.x / &m, &self.y / &m).expect("nonzero")
+        let (ax, ay) = (self.x.abs(), self.y.abs());
+        // The larger component divided by its own magnitude is its sign:
+        // that one needs no division (the same value, the same rational).
+        let unit =
+            |v: &Rational| Rational::from_int(if v.sign() == Sign::Negative { -1 } else { 1 });
+        let (x, y) = if ax >= ay {
+            (unit(&self.x), &self.y / &ax)
+        } else {
+            (&self.x / &ay, unit(&self.y))
+        };
+        Dir::new(x, y).expect("nonzero")
     }
 
     /// Approximate angle in `[0, 2π)` (for humans and plots only).
@@ -305,6 +314,22 @@ mod tests {
                 .rotate(&d(3, 4).div(&d(5, -2)))
                 .same(&d(3, 4).rotate(&d(3, 4)).div(&d(5, -2)))
         );
+    }
+
+    proptest::proptest! {
+        /// `normalized` is the vector divided by its larger magnitude,
+        /// coordinate for coordinate, including ties `|x| = |y|` and axes.
+        #[test]
+        fn normalized_is_division_by_the_larger_magnitude(
+            a in -30i64..30, b in 1i64..20, c in -30i64..30, e in 1i64..20,
+        ) {
+            let (x, y) = (Rational::from_frac(a, b).unwrap(), Rational::from_frac(c, e).unwrap());
+            if let Some(v) = Dir::new(x.clone(), y.clone()) {
+                let m = Rational::max(&x.abs(), &y.abs());
+                let n = v.normalized();
+                proptest::prop_assert!(n.x() == &(&x / &m) && n.y() == &(&y / &m));
+            }
+        }
     }
 
     #[test]

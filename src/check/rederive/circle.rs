@@ -58,11 +58,16 @@ pub(super) struct Circle {
 
 /// `v` divided by the larger absolute value of its components.
 pub(super) fn normalized(v: &QPoint) -> QPoint {
-    let m = Rational::max(&v.x.abs(), &v.y.abs());
-    if m.is_zero() {
+    let (ax, ay) = (v.x.abs(), v.y.abs());
+    // The larger component divided by its own magnitude is its sign (no
+    // division: the same value, the same rational).
+    let unit = |c: &Rational| Rational::from_int(if c.sign() == Sign::Negative { -1 } else { 1 });
+    if ax.is_zero() && ay.is_zero() {
         v.clone()
+    } else if ax >= ay {
+        QPoint::new(unit(&v.x), &v.y / &ax)
     } else {
-        QPoint::new(&v.x / &m, &v.y / &m)
+        QPoint::new(&v.x / &ay, unit(&v.y))
     }
 }
 

@@ -84,8 +84,22 @@ fn mul_shift(t: &Limbs, m: &Limbs, nl: usize, w: usize) -> Limbs {
     out
 }
 
-/// `⌊t / n⌋` in place.
+/// `⌊t / n⌋` in place. For `n < 2^32` (every term count in practice) the
+/// long division runs on 32-bit half limbs, so each step is a `u64`
+/// division (the remainder is below `n`, so `rem·2^32 + half < 2^64`).
 fn div_small(t: &mut Limbs, nl: usize, n: u64) {
+    if n < 1 << 32 {
+        let mut rem = 0u64;
+        for i in (0..nl).rev() {
+            let hi = (rem << 32) | (t[i] >> 32);
+            let (qh, rh) = (hi / n, hi % n);
+            let lo = (rh << 32) | (t[i] & 0xffff_ffff);
+            let (ql, rl) = (lo / n, lo % n);
+            t[i] = (qh << 32) | ql;
+            rem = rl;
+        }
+        return;
+    }
     let mut rem = 0u128;
     for i in (0..nl).rev() {
         let cur = (rem << 64) | u128::from(t[i]);
