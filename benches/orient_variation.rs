@@ -12,6 +12,11 @@
 //!
 //! Sizes above `ORIENT_BENCH_EXACT_MAX_N` (default 4096) are skipped for
 //! the exact and certified groups (set it lower to time an old build).
+//!
+//! `ORIENT_BENCH_ONCE=<group>:<n>` (group `certified` or `exact`) runs that
+//! pipeline exactly once and exits, without criterion: for instruction
+//! counts (`perf stat -e instructions:u`, `valgrind --tool=callgrind`),
+//! which are stable on a loaded machine where wall-clock medians are not.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pushproof::certify::toleranced::certify_toleranced_plan;
@@ -61,7 +66,41 @@ fn alg2(pb: &PushBoundsF64) -> VariationPlan {
     )
 }
 
+fn certified_once(t: &TolerancedPart) -> bool {
+    let p = alg2(&PushBoundsF64::new(ZoneF64::new(t)));
+    let doc = json!({
+        "part": t.to_json(),
+        "action": "push",
+        "angles": p.angles(),
+        "final_interval": p.final_interval,
+    });
+    certify_toleranced_plan(&doc, "bench")
+        .ok()
+        .and_then(|c| check_document(&c).ok().map(|r| r.is_valid()))
+        .unwrap_or(false)
+}
+
+fn exact_once(t: &TolerancedPart) -> usize {
+    let e = ZoneExact::new(t)
+        .critical_intervals()
+        .map(|c| c.intervals.len())
+        .unwrap_or(0);
+    e + alg2(&PushBoundsF64::new(ZoneF64::new(t))).steps.len()
+}
+
 fn bench(c: &mut Criterion) {
+    if let Ok(spec) = std::env::var("ORIENT_BENCH_ONCE") {
+        let (group, n) = spec.split_once(':').unwrap_or((spec.as_str(), "256"));
+        let t = part(n.parse().unwrap_or(256));
+        match group {
+            "exact" => eprintln!("exact n = {n}: {}", black_box(exact_once(&t))),
+            _ => eprintln!(
+                "certified n = {n}: valid = {}",
+                black_box(certified_once(&t))
+            ),
+        }
+        return;
+    }
     let exact_max: usize = std::env::var("ORIENT_BENCH_EXACT_MAX_N")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -89,25 +128,10 @@ fn bench(c: &mut Criterion) {
             continue;
         }
         g.bench_function(format!("exact critical+alg2 h=20 n={n}"), |b| {
-            b.iter(|| {
-                let e = ZoneExact::new(&t)
-                    .critical_intervals()
-                    .map(|c| c.intervals.len());
-                black_box((e, alg2(&PushBoundsF64::new(ZoneF64::new(&t)))))
-            })
+            b.iter(|| black_box(exact_once(&t)))
         });
         g.bench_function(format!("certified plan+certify+check h=20 n={n}"), |b| {
-            b.iter(|| {
-                let p = alg2(&PushBoundsF64::new(ZoneF64::new(&t)));
-                let doc = json!({
-                    "part": t.to_json(),
-                    "action": "push",
-                    "angles": p.angles(),
-                    "final_interval": p.final_interval,
-                });
-                let cert = certify_toleranced_plan(&doc, "bench");
-                black_box(cert.map(|c| check_document(&c).map(|r| r.is_valid())))
-            })
+            b.iter(|| black_box(certified_once(&t)))
         });
     }
     g.finish();

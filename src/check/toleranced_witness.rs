@@ -11,7 +11,7 @@ use serde_json::Value;
 use crate::exact::Sign;
 use crate::geom::{QPoint, cross_sign};
 
-use super::toleranced_zone::{WITNESS_COORD_BITS, Zone, ZoneError, locate, read_polygon};
+use super::toleranced_zone::{WITNESS_COORD_BITS, Zone, ZoneError, locate, read_polygon, support};
 
 /// Where a pushed polygon settles.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,26 +60,16 @@ fn normal(w: &[QPoint], i: usize) -> QPoint {
 /// contact direction `start`.
 pub fn push_polygon(w: &[QPoint], start: &QPoint) -> PushResult {
     let n = w.len();
-    let mut best = w[0].dot(start);
-    let mut at = vec![0usize];
-    for (i, v) in w.iter().enumerate().skip(1) {
-        let d = v.dot(start);
-        match d.cmp(&best) {
-            Ordering::Greater => {
-                best = d;
-                at = vec![i];
-            }
-            Ordering::Equal => at.push(i),
-            Ordering::Less => {}
-        }
-    }
+    let (_, at) = support(w, start);
     if at.len() > 1 {
         return PushResult::Degenerate(
             "the start direction is an edge normal of the witness (it starts on an equilibrium)"
                 .into(),
         );
     }
-    let k = at[0];
+    let Some(&k) = at.first() else {
+        return PushResult::Degenerate("the witness has no vertices".into());
+    };
     match cross_sign(start, &w[k]) {
         Sign::Zero => PushResult::Degenerate(format!(
             "the start direction points at witness vertex {k} (an unstable equilibrium)"

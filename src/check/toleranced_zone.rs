@@ -14,7 +14,7 @@ use std::cmp::Ordering;
 
 use serde_json::Value;
 
-use crate::exact::{Rational, Sign};
+use crate::exact::{Interval, Rational, Sign, filtered_sign};
 use crate::geom::{MAX_COORD_BITS, MAX_VERTICES, QPoint, cmp_angle, cross_sign};
 use crate::io::number::read_point;
 
@@ -199,14 +199,64 @@ pub fn read_polygon(
 
 /// Position of `p` against a counter-clockwise convex ring: `Greater` strictly
 /// inside, `Equal` on the boundary, `Less` outside; with the first edge index
-/// that has `p` on or outside its line.
+/// that has `p` on or outside its line (for `Equal` at a point inside an edge
+/// wedge of the fan below: the edge holding `p`, the earlier one at a vertex).
+///
+/// `O(log n)` exact orientation tests for the common answers: a binary
+/// search over the fan of diagonals from `ring[0]` finds the wedge
+/// `ring[0] ring[i] ring[i+1]` holding `p` and one test against edge `i`
+/// decides. Points outside, points on the support lines of the two edges at
+/// `ring[0]`, and rings of fewer than 6 vertices take the edge-by-edge scan
+/// [`locate_linear`] (the definition), which also names the first violated
+/// edge.
 pub fn locate(ring: &[QPoint], p: &QPoint) -> (Ordering, Option<usize>) {
+    let n = ring.len();
+    if n < 6 {
+        return locate_linear(ring, p);
+    }
+    let side = |i: usize| orient(&ring[0], &ring[i], p);
+    let first = side(1);
+    let last = side(n - 1);
+    if first != Sign::Positive || last != Sign::Negative {
+        return locate_linear(ring, p);
+    }
+    let (mut lo, mut hi) = (1usize, n - 1);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if side(mid) == Sign::Negative {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    match orient(&ring[lo], &ring[hi], p) {
+        Sign::Positive => (Ordering::Greater, None),
+        Sign::Zero if p == &ring[lo] => (Ordering::Equal, Some(lo - 1)),
+        Sign::Zero => (Ordering::Equal, Some(lo)),
+        Sign::Negative => locate_linear(ring, p),
+    }
+}
+
+/// Sign of `cross(b − a, c − a)`, filtered: an interval enclosure from the
+/// coordinates' f64 enclosures decides unless it contains zero (it is an
+/// enclosure, so a decided sign is exact), then the exact products decide.
+fn orient(a: &QPoint, b: &QPoint, c: &QPoint) -> Sign {
+    let (ax, ay) = (a.x.enclosure(), a.y.enclosure());
+    let (ux, uy) = (b.x.enclosure() - ax, b.y.enclosure() - ay);
+    let (vx, vy) = (c.x.enclosure() - ax, c.y.enclosure() - ay);
+    filtered_sign(ux * vy - uy * vx, || {
+        (&b.x - &a.x) * (&c.y - &a.y) - (&b.y - &a.y) * (&c.x - &a.x)
+    })
+}
+
+/// [`locate`] by the definition: `p` against every edge's line in order.
+pub fn locate_linear(ring: &[QPoint], p: &QPoint) -> (Ordering, Option<usize>) {
     let n = ring.len();
     let mut on = None;
     for i in 0..n {
         let a = &ring[i];
         let b = &ring[(i + 1) % n];
-        match cross_sign(&(b - a), &(p - a)) {
+        match orient(a, b, p) {
             Sign::Negative => return (Ordering::Less, Some(i)),
             Sign::Zero => on = on.or(Some(i)),
             Sign::Positive => {}
@@ -274,22 +324,45 @@ pub fn parse_zone(part: &Value) -> Result<Zone, ZoneError> {
     })
 }
 
-/// `max_v v·u` and the vertices attaining it.
+/// `max_v v·u` and the vertices attaining it (in index order), exactly.
+///
+/// Filtered: interval enclosures of every `v·u` (from the coordinates' f64
+/// enclosures) discard the vertices whose upper end lies below the largest
+/// lower end — none of them can attain or tie the exact maximum — and exact
+/// products are taken for the rest only (usually one or two).
 pub fn support(ring: &[QPoint], u: &QPoint) -> (Rational, Vec<usize>) {
-    let mut best = ring[0].dot(u);
-    let mut at = vec![0];
-    for (i, v) in ring.iter().enumerate().skip(1) {
+    let (ux, uy) = (u.x.enclosure(), u.y.enclosure());
+    let enc: Vec<Interval> = ring
+        .iter()
+        .map(|v| v.x.enclosure() * ux + v.y.enclosure() * uy)
+        .collect();
+    // The candidate filter's floor: the largest enclosure lower end.
+    let floor = enc.iter().map(|e| e.lo).fold(f64::NEG_INFINITY, f64::max); // arch: f64-ok (filter only)
+    let mut best: Option<Rational> = None;
+    let mut at = Vec::new();
+    for (i, v) in ring.iter().enumerate() {
+        // An enclosure entirely below another's lower end cannot attain the
+        // exact maximum; exact products decide among the rest.
+        if enc[i].hi < floor {
+            // arch: f64-ok (enclosure filter; exact products decide)
+            continue;
+        }
         let d = v.dot(u);
-        match d.cmp(&best) {
-            Ordering::Greater => {
-                best = d;
+        match best.as_ref().map(|b| d.cmp(b)) {
+            None | Some(Ordering::Greater) => {
+                best = Some(d);
                 at = vec![i];
             }
-            Ordering::Equal => at.push(i),
-            Ordering::Less => {}
+            Some(Ordering::Equal) => at.push(i),
+            Some(Ordering::Less) => {}
         }
     }
-    (best, at)
+    match best {
+        Some(b) => (b, at),
+        // Unreachable for a nonempty ring (the vertex with the largest lower
+        // end is always kept); an empty ring has no support.
+        None => (Rational::ZERO, at),
+    }
 }
 
 /// The edge of a counter-clockwise ring around the origin crossed by the ray
@@ -566,5 +639,50 @@ mod tests {
         }))
         .unwrap_err();
         assert!(e.to_string().contains("origin"));
+    }
+
+    #[test]
+    fn fan_locate_agrees_with_the_edge_scan_on_strictly_convex_rings() {
+        // Regular-ish 40-gon (exact rational points on a parabola-closed
+        // ring) and queries on every vertex, edge and fan diagonal.
+        for n in [6usize, 7, 13, 40] {
+            let mut pts = Vec::new();
+            for i in 0..n as i64 {
+                // Strictly convex: points on y = x² (lower chain) and y = 2K - x² (upper).
+                pts.push(QPoint::from_ints(i, i * i));
+            }
+            let k = (n as i64 - 1) * (n as i64 - 1);
+            for i in (1..n as i64 - 1).rev() {
+                pts.push(QPoint::from_ints(i, 2 * k - i * i));
+            }
+            for rot in 0..pts.len() {
+                let mut r = pts.clone();
+                r.rotate_left(rot);
+                let m = r.len();
+                let mut qs = Vec::new();
+                for i in 0..m {
+                    let (a, b) = (&r[i], &r[(i + 1) % m]);
+                    qs.push(a.clone());
+                    qs.push(a + b);
+                    for (num, den) in [(1, 2), (3, 2), (-1, 2), (1, 1000)] {
+                        let t = Rational::from_frac(num, den).unwrap();
+                        qs.push(a + &(b - a).scale(&t));
+                        qs.push(&r[0] + &(a - &r[0]).scale(&t));
+                    }
+                }
+                for x in -2..=(n as i64 + 1) {
+                    for y in [-1, 0, 1, k, 2 * k - 1, 2 * k + 1] {
+                        qs.push(QPoint::from_ints(x, y));
+                    }
+                }
+                for p in &qs {
+                    assert_eq!(
+                        locate(&r, p),
+                        locate_linear(&r, p),
+                        "n {n} rot {rot} p {p:?}"
+                    );
+                }
+            }
+        }
     }
 }

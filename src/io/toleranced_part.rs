@@ -31,7 +31,7 @@ use std::path::Path;
 
 use serde_json::{Map, Value};
 
-use crate::exact::Rational;
+use crate::exact::{Rational, Sign, filtered_sign};
 use crate::geom::{MAX_COORD_BITS, MAX_VERTICES, QPoint};
 
 use super::number::{NumberError, json_kind, point_json, read_point, ring_json};
@@ -205,6 +205,16 @@ fn cross3(a: &QPoint, b: &QPoint, c: &QPoint) -> Rational {
     &ux * &vy - &uy * &vx
 }
 
+/// Sign of [`cross3`]`(a, b, c)`, filtered: an interval enclosure from the
+/// coordinates' f64 enclosures decides unless it contains zero, then the
+/// exact products do.
+fn orient(a: &QPoint, b: &QPoint, c: &QPoint) -> Sign {
+    let (ax, ay) = (a.x.enclosure(), a.y.enclosure());
+    let (ux, uy) = (b.x.enclosure() - ax, b.y.enclosure() - ay);
+    let (vx, vy) = (c.x.enclosure() - ax, c.y.enclosure() - ay);
+    filtered_sign(ux * vy - uy * vx, || cross3(a, b, c))
+}
+
 fn twice_area(r: &[QPoint]) -> Rational {
     let mut s = Rational::ZERO;
     for i in 0..r.len() {
@@ -272,43 +282,61 @@ fn normalize(
             which.field()
         ));
     }
-    // Remove collinear vertices (repeat until stable), check convexity.
-    loop {
-        let n = pts.len();
-        if n < 3 {
-            return Err(bad("fewer than 3 non-collinear vertices".into()));
+    // Remove collinear vertices, then check convexity. A removal changes
+    // only the turns at the two neighbours, so they are re-examined (a
+    // worklist over a linked ring: O(n) turns in all, where restarting the
+    // scan after each removal took O(n²)).
+    let n0 = pts.len();
+    let mut prev: Vec<usize> = (0..n0).map(|i| (i + n0 - 1) % n0).collect();
+    let mut next: Vec<usize> = (0..n0).map(|i| (i + 1) % n0).collect();
+    let mut alive = vec![true; n0];
+    let mut left = n0;
+    let mut work: Vec<usize> = (0..n0).rev().collect();
+    let mut removed: Vec<usize> = Vec::new();
+    while let Some(i) = work.pop() {
+        if !alive[i] {
+            continue;
         }
-        let mut removed = None;
-        for i in 0..n {
-            let c = cross3(&pts[(i + n - 1) % n], &pts[i], &pts[(i + 1) % n]);
-            if c < Rational::ZERO {
-                let p = &pts[i];
-                return Err(TolerancedPartError::NotConvex {
-                    file: file.to_string(),
-                    which,
-                    vertex: idx[i],
-                    x: p.x.to_f64(),
-                    y: p.y.to_f64(),
-                });
-            }
-            if c.is_zero() {
-                removed = Some(i);
-                break;
-            }
+        if left < 3 {
+            break;
         }
-        match removed {
-            Some(i) => {
-                notes.push(format!(
-                    "{}[{}]: collinear with its neighbours, removed",
-                    which.field(),
-                    idx[i]
-                ));
-                pts.remove(i);
-                idx.remove(i);
-            }
-            None => break,
+        let (a, b) = (prev[i], next[i]);
+        if cross3(&pts[a], &pts[i], &pts[b]).is_zero() {
+            alive[i] = false;
+            left -= 1;
+            next[a] = b;
+            prev[b] = a;
+            removed.push(i);
+            work.push(b);
+            work.push(a);
         }
     }
+    if left < 3 {
+        return Err(bad("fewer than 3 non-collinear vertices".into()));
+    }
+    removed.sort_unstable_by_key(|&i| idx[i]);
+    for &i in &removed {
+        notes.push(format!(
+            "{}[{}]: collinear with its neighbours, removed",
+            which.field(),
+            idx[i]
+        ));
+    }
+    for i in (0..n0).filter(|&i| alive[i]) {
+        if cross3(&pts[prev[i]], &pts[i], &pts[next[i]]) < Rational::ZERO {
+            let p = &pts[i];
+            return Err(TolerancedPartError::NotConvex {
+                file: file.to_string(),
+                which,
+                vertex: idx[i],
+                x: p.x.to_f64(),
+                y: p.y.to_f64(),
+            });
+        }
+    }
+    let keep: Vec<usize> = (0..n0).filter(|&i| alive[i]).collect();
+    let idx: Vec<usize> = keep.iter().map(|&i| idx[i]).collect();
+    let pts: Vec<QPoint> = keep.into_iter().map(|i| pts[i].clone()).collect();
     // A convex polygon's boundary winds once: the turning must total 2π.
     // With all left turns and positive area, check simplicity by the angular
     // order of edges (a star-shaped self-overlap would wind twice).
@@ -346,17 +374,60 @@ pub enum ConvexLocation {
     Outside,
 }
 
-/// Exact location of `p` relative to the convex ccw polygon `poly`.
+/// Exact location of `p` relative to the convex ccw polygon `poly`, in
+/// `O(log n)` exact orientation tests: a binary search over the fan of
+/// diagonals from vertex 0 finds the wedge `v_0 v_i v_{i+1}` that holds `p`,
+/// then one test against the edge `v_i v_{i+1}` decides. Points on the
+/// support lines of the two edges at vertex 0 (where the fan's wedges are
+/// closed or, for a collinear vertex 0, degenerate) and polygons with fewer
+/// than 6 vertices take the linear scan [`locate_in_convex_linear`], so
+/// boundary points are classified exactly as the edge-by-edge definition
+/// does. `poly` must be convex (collinear vertices allowed) and
+/// counter-clockwise; for any other ring the answer is unspecified.
 pub fn locate_in_convex(p: &QPoint, poly: &[QPoint]) -> ConvexLocation {
+    let n = poly.len();
+    if n < 6 {
+        return locate_in_convex_linear(p, poly);
+    }
+    // cross(v_i - v_0, p - v_0): >= 0 iff p is on or left of the diagonal.
+    let side = |i: usize| orient(&poly[0], &poly[i], p);
+    let first = side(1);
+    let last = side(n - 1);
+    if first == Sign::Negative || last == Sign::Positive {
+        // Strictly right of edge v_0 v_1, or strictly right of edge v_{n-1} v_0.
+        return ConvexLocation::Outside;
+    }
+    if first == Sign::Zero || last == Sign::Zero {
+        return locate_in_convex_linear(p, poly);
+    }
+    // side(lo) = Positive-or-zero, side(hi) = Negative.
+    let (mut lo, mut hi) = (1usize, n - 1);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if side(mid) == Sign::Negative {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    match orient(&poly[lo], &poly[hi], p) {
+        Sign::Negative => ConvexLocation::Outside,
+        Sign::Zero => ConvexLocation::Boundary,
+        Sign::Positive => ConvexLocation::Inside,
+    }
+}
+
+/// [`locate_in_convex`] by the definition: `p` against every edge's line,
+/// `O(n)` exact orientation tests. The reference for the fast path's tests
+/// and its fallback on the support lines at vertex 0.
+pub fn locate_in_convex_linear(p: &QPoint, poly: &[QPoint]) -> ConvexLocation {
     let n = poly.len();
     let mut on = false;
     for i in 0..n {
-        let c = cross3(&poly[i], &poly[(i + 1) % n], p);
-        if c < Rational::ZERO {
-            return ConvexLocation::Outside;
-        }
-        if c.is_zero() {
-            on = true;
+        match orient(&poly[i], &poly[(i + 1) % n], p) {
+            Sign::Negative => return ConvexLocation::Outside,
+            Sign::Zero => on = true,
+            Sign::Positive => {}
         }
     }
     if on {
@@ -663,5 +734,106 @@ mod tests {
         assert!(!p.notes.is_empty());
         assert!(parse(serde_json::json!({"inner": sq(1)})).is_err());
         assert!(parse(serde_json::json!({"inner": sq(1), "outer": [[0, "x"]]})).is_err());
+    }
+
+    #[test]
+    fn long_collinear_runs_are_removed_in_one_pass() {
+        // A square with 200 vertices on every side: the worklist removes the
+        // 796 collinear ones and names each once.
+        let k = 200i64;
+        let mut ring = Vec::new();
+        for i in 0..k {
+            ring.push(serde_json::json!([-k + 2 * i, -k]));
+        }
+        for i in 0..k {
+            ring.push(serde_json::json!([k, -k + 2 * i]));
+        }
+        for i in 0..k {
+            ring.push(serde_json::json!([k - 2 * i, k]));
+        }
+        for i in 0..k {
+            ring.push(serde_json::json!([-k, k - 2 * i]));
+        }
+        let p = parse(serde_json::json!({"inner": sq(1), "outer": ring})).unwrap();
+        assert_eq!(p.outer.len(), 4);
+        assert_eq!(p.notes.len(), 4 * (k as usize - 1));
+        assert!(p.notes[0].starts_with("outer[1]:"), "{}", p.notes[0]);
+    }
+}
+
+/// The fan search of [`locate_in_convex`] against the edge-by-edge
+/// definition [`locate_in_convex_linear`], on generated convex polygons
+/// (strictly convex, and with collinear vertices inserted — also at vertex
+/// 0) and query points on every vertex, edge, extended edge line and fan
+/// diagonal, plus scattered points.
+#[cfg(test)]
+mod locate_props {
+    use super::*;
+    use crate::geom::convex_hull;
+    use proptest::prelude::*;
+
+    fn q(n: i64, d: i64) -> Rational {
+        Rational::from_frac(n, d).unwrap()
+    }
+
+    fn lerp(a: &QPoint, b: &QPoint, t: &Rational) -> QPoint {
+        QPoint::new(&a.x + &(&(&b.x - &a.x) * t), &a.y + &(&(&b.y - &a.y) * t))
+    }
+
+    fn ring(pts: &[(i64, i64)], rot: usize, collinear: bool) -> Vec<QPoint> {
+        let pts: Vec<QPoint> = pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect();
+        let h = convex_hull(&pts);
+        let mut r = Vec::new();
+        for i in 0..h.len() {
+            r.push(h[i].clone());
+            if collinear && i % 2 == 0 {
+                r.push(lerp(&h[i], &h[(i + 1) % h.len()], &q(1, 3)));
+            }
+        }
+        if !r.is_empty() {
+            let k = rot % r.len();
+            r.rotate_left(k);
+        }
+        r
+    }
+
+    fn queries(r: &[QPoint], extra: &[(i64, i64)]) -> Vec<QPoint> {
+        let n = r.len();
+        let mut out: Vec<QPoint> = extra
+            .iter()
+            .map(|&(x, y)| QPoint::from_ints(x, y))
+            .collect();
+        for i in 0..n {
+            let (a, b) = (&r[i], &r[(i + 1) % n]);
+            out.push(a.clone());
+            for t in [q(1, 2), q(-1, 2), q(3, 2), q(1, 7)] {
+                out.push(lerp(a, b, &t));
+            }
+            for t in [q(1, 2), q(1, 1), q(3, 2), q(999, 1000), q(1001, 1000)] {
+                out.push(lerp(&r[0], a, &t));
+            }
+        }
+        out
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(600))]
+        #[test]
+        fn fan_locate_agrees_with_the_edge_scan(
+            pts in proptest::collection::vec((-30i64..30, -30i64..30), 3..40),
+            extra in proptest::collection::vec((-35i64..35, -35i64..35), 0..16),
+            rot in 0usize..80,
+            collinear in any::<bool>(),
+        ) {
+            let r = ring(&pts, rot, collinear);
+            prop_assume!(r.len() >= 3);
+            for p in queries(&r, &extra) {
+                prop_assert_eq!(
+                    locate_in_convex(&p, &r),
+                    locate_in_convex_linear(&p, &r),
+                    "p = {:?}", p
+                );
+            }
+        }
     }
 }
