@@ -37,7 +37,7 @@ use crate::io::toleranced_part::{TolerancedPart, toleranced_part_from_json};
 pub use crate::mech::variation::exact_rest;
 use crate::mech::variation::{
     Bound, CriticalInstance, CriticalInstances, CriticalKind, CriticalOptions, ExactDir,
-    PushBoundsF64, ZoneF64, wrap,
+    PushBoundsF64, RestPolygon, ZoneF64, wrap,
 };
 
 /// Why a toleranced plan cannot be certified.
@@ -83,9 +83,13 @@ fn rdir(t: f64) -> Option<Dir> {
     ExactDir::rational_near(t, 48)
 }
 
-/// Candidate instances: `P_I`, `P_E`, and `P_I` plus one or two consecutive vertices of `P_E`.
-fn candidates(part: &TolerancedPart) -> Vec<Vec<QPoint>> {
-    let mut out = vec![part.inner.clone(), part.outer.clone()];
+/// Candidate instances: `P_I`, `P_E`, and `P_I` plus one or two consecutive
+/// vertices of `P_E` (prepared for many exact rests).
+fn candidates(part: &TolerancedPart) -> Vec<RestPolygon> {
+    let mut out = vec![
+        RestPolygon::new(part.inner.clone()),
+        RestPolygon::new(part.outer.clone()),
+    ];
     let m = part.outer.len();
     for k in 0..m {
         for extra in [vec![k], vec![k, (k + 1) % m]] {
@@ -93,7 +97,7 @@ fn candidates(part: &TolerancedPart) -> Vec<Vec<QPoint>> {
             pts.extend(extra.iter().map(|&j| part.outer[j].clone()));
             let h = convex_hull(&pts);
             if h.len() >= 3 {
-                out.push(h);
+                out.push(RestPolygon::new(h));
             }
         }
     }
@@ -224,7 +228,7 @@ fn build_certificate(plan: &Value, file: &str) -> Result<Value, TolerancedCertif
             for k in 0..48 {
                 let t = TAU * (k as f64 + 0.37) / 48.0;
                 let Some(s) = rdir(t) else { continue };
-                let Some(r) = exact_rest(poly, &s) else {
+                let Some(r) = poly.rest(&s) else {
                     continue;
                 };
                 let ra = lift_near(r.angle_f64(), target);
@@ -237,7 +241,7 @@ fn build_certificate(plan: &Value, file: &str) -> Result<Value, TolerancedCertif
                 if inside && best.as_ref().is_none_or(|b| dist < b.dist) {
                     best = Some(Pick {
                         dist,
-                        poly: poly.clone(),
+                        poly: poly.polygon().to_vec(),
                         start: s,
                         rest: r,
                     });
@@ -368,7 +372,7 @@ fn build_certificate(plan: &Value, file: &str) -> Result<Value, TolerancedCertif
                 consider(&mut best, c, target, upper);
             }
             for poly in &cands {
-                let Some(r) = exact_rest(poly, &s) else {
+                let Some(r) = poly.rest(&s) else {
                     continue;
                 };
                 let ra = lift_near(r.angle_f64(), target);
@@ -377,7 +381,7 @@ fn build_certificate(plan: &Value, file: &str) -> Result<Value, TolerancedCertif
                 if inside && best.as_ref().is_none_or(|b| dist < b.dist) {
                     best = Some(Pick {
                         dist,
-                        poly: poly.clone(),
+                        poly: poly.polygon().to_vec(),
                         start: s.clone(),
                         rest: r,
                     });

@@ -368,23 +368,71 @@ pub fn support(ring: &[QPoint], u: &QPoint) -> (Rational, Vec<usize>) {
 /// The edge of a counter-clockwise ring around the origin crossed by the ray
 /// in direction `u`: `(k, n, c)` with edge `ring[k] → ring[k+1]`, outward
 /// normal `n` and line `n·q = c` (`c > 0`).
+///
+/// The edge is the one whose cone `[ring[k], ring[k+1])` (from the origin)
+/// holds `u`, unique because the origin is strictly inside. The vertex
+/// directions turn counter-clockwise with the index, so a binary search on
+/// the counter-clockwise angle from `ring[0]` finds it in `O(log n)` exact
+/// (filtered) orientation tests; the edge-by-edge scan decides when the
+/// search's answer fails the cone test (a ring not around the origin).
 pub fn ray_edge(ring: &[QPoint], u: &QPoint) -> (usize, QPoint, Rational) {
     let n = ring.len();
-    let mut k = 0;
-    for i in 0..n {
-        let a = &ring[i];
-        let b = &ring[(i + 1) % n];
-        if cross_sign(a, u) != Sign::Negative && cross_sign(u, b) == Sign::Positive {
-            k = i;
-            break;
-        }
-    }
+    let in_cone = |i: usize| {
+        cross_sign(&ring[i], u) != Sign::Negative
+            && cross_sign(u, &ring[(i + 1) % n]) == Sign::Positive
+    };
+    let k = match ray_edge_search(ring, u) {
+        Some(k) if in_cone(k) => k,
+        _ => (0..n).find(|&i| in_cone(i)).unwrap_or(0),
+    };
     let a = &ring[k];
     let b = &ring[(k + 1) % n];
     let e = b - a;
     let nrm = QPoint::new(e.y.clone(), -e.x.clone());
     let c = nrm.dot(a);
     (k, nrm, c)
+}
+
+/// `[0, π)` (`false`) or `[π, 2π)` (`true`): the half of the counter-clockwise
+/// angle from `base` to `x`.
+fn second_half(base: &QPoint, x: &QPoint) -> bool {
+    match cross_sign(base, x) {
+        Sign::Positive => false,
+        Sign::Negative => true,
+        Sign::Zero => x.dot(base) < Rational::ZERO,
+    }
+}
+
+/// `true` when the counter-clockwise angle from `base` to `x` is at most the
+/// one from `base` to `y` (both in `[0, 2π)`).
+fn angle_from_le(base: &QPoint, x: &QPoint, y: &QPoint) -> bool {
+    match (second_half(base, x), second_half(base, y)) {
+        (false, true) => true,
+        (true, false) => false,
+        _ => cross_sign(x, y) != Sign::Negative,
+    }
+}
+
+/// The binary search of [`ray_edge`]: the last `k` whose vertex direction is
+/// at most `u`'s counter-clockwise angle from `ring[0]` (`None` for rings
+/// under 4 vertices).
+fn ray_edge_search(ring: &[QPoint], u: &QPoint) -> Option<usize> {
+    let n = ring.len();
+    if n < 4 {
+        return None;
+    }
+    let base = &ring[0];
+    // angle(ring[lo]) <= angle(u) < angle(ring[hi]) (hi = n: a full turn).
+    let (mut lo, mut hi) = (0usize, n);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if angle_from_le(base, &ring[mid], u) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(lo)
 }
 
 /// `r_I(u)²`.

@@ -47,7 +47,7 @@
 
 use std::f64::consts::TAU;
 
-use crate::exact::{Dir, Rational, Sign};
+use crate::exact::{Dir, Interval, Rational, Sign, filtered_sign};
 use crate::geom::{QPoint, convex_hull};
 use crate::io::toleranced_part::{ConvexLocation, TolerancedPart, locate_in_convex};
 
@@ -127,58 +127,143 @@ pub enum CriticalInstanceError {
     NoInstance(Bound, f64, String),
 }
 
-fn cross(a: &Dir, p: &QPoint) -> Sign {
-    (a.x() * &p.y - a.y() * &p.x).sign()
+/// A convex ccw polygon (about the origin) prepared for many exact rests
+/// ([`exact_rest`]) from different starts: the f64 enclosures of its
+/// coordinates are computed once.
+#[derive(Clone, Debug)]
+pub struct RestPolygon {
+    poly: Vec<QPoint>,
+    enc: Vec<(Interval, Interval)>,
+}
+
+impl RestPolygon {
+    /// Prepare `poly` (convex, counter-clockwise, origin strictly inside).
+    pub fn new(poly: Vec<QPoint>) -> RestPolygon {
+        let enc = poly
+            .iter()
+            .map(|p| (p.x.enclosure(), p.y.enclosure()))
+            .collect();
+        RestPolygon { poly, enc }
+    }
+
+    /// The polygon.
+    pub fn polygon(&self) -> &[QPoint] {
+        &self.poly
+    }
+
+    /// Exact rest pushed with contact direction `u` (see [`exact_rest`]).
+    pub fn rest(&self, u: &Dir) -> Option<Dir> {
+        rest_walk(
+            &self.poly,
+            &self.enc,
+            support_vertices(&self.poly, &self.enc, u),
+            u,
+        )
+    }
+}
+
+/// The vertices of `poly` attaining `max_v u·v`, in index order (`enc`: the
+/// enclosures of the coordinates): the enclosures of every support value
+/// pick the candidates (those whose upper end reaches the largest lower end
+/// — the exact maximum is among them, and so is every vertex tying with
+/// it), exact products decide among those only. Exact, in `O(n)` interval
+/// products and `O(k)` exact ones for the `k` candidates (usually 1 or 2).
+fn support_vertices(poly: &[QPoint], enc: &[(Interval, Interval)], u: &Dir) -> Vec<usize> {
+    let (ix, iy) = u.approx();
+    let enc: Vec<Interval> = enc.iter().map(|&(x, y)| ix * x + iy * y).collect();
+    let floor = enc.iter().map(|e| e.lo).fold(f64::NEG_INFINITY, f64::max);
+    // An enclosure with a NaN end stays a candidate.
+    let cands: Vec<usize> = (0..poly.len())
+        .filter(|&k| enc[k].hi >= floor || enc[k].hi.is_nan())
+        .collect();
+    let dots: Vec<Rational> = cands
+        .iter()
+        .map(|&k| u.x() * &poly[k].x + u.y() * &poly[k].y)
+        .collect();
+    let Some(best) = dots.iter().max() else {
+        return Vec::new();
+    };
+    cands
+        .iter()
+        .zip(&dots)
+        .filter(|(_, d)| *d == best)
+        .map(|(&k, _)| k)
+        .collect()
 }
 
 /// Exact rest of the convex ccw polygon (about the origin) pushed with
 /// contact direction `u`: rotate downhill to the first edge normal whose
 /// foot lies strictly inside the edge. `None` for an equilibrium start or a
-/// semi-stable foot.
+/// semi-stable foot. (For many starts on one polygon, [`RestPolygon`]
+/// computes the coordinates' enclosures once.)
 pub fn exact_rest(poly: &[QPoint], u: &Dir) -> Option<Dir> {
+    if poly.len() < 3 {
+        return None;
+    }
+    let enc: Vec<(Interval, Interval)> = poly
+        .iter()
+        .map(|p| (p.x.enclosure(), p.y.enclosure()))
+        .collect();
+    rest_walk(poly, &enc, support_vertices(poly, &enc, u), u)
+}
+
+/// The downhill walk of [`exact_rest`] from the support vertices `at` of `u`
+/// (`enc`: the enclosures of the coordinates). Every orientation test is
+/// filtered through the enclosures (exact products only when the enclosure
+/// straddles zero); the exact edge normal is built for the rest only.
+fn rest_walk(
+    poly: &[QPoint],
+    enc: &[(Interval, Interval)],
+    at: Vec<usize>,
+    u: &Dir,
+) -> Option<Dir> {
     let n = poly.len();
     if n < 3 {
         return None;
     }
-    // Each support value once (these polygons are long spirals and the
-    // products are exact rationals).
-    let dots: Vec<Rational> = poly.iter().map(|p| u.x() * &p.x + u.y() * &p.y).collect();
-    let mut i = 0;
-    for k in 1..n {
-        if dots[k] > dots[i] {
-            i = k;
-        }
-    }
-    if (0..n).any(|k| k != i && dots[k] == dots[i]) {
+    // The support vertex (unique, else the start is an equilibrium).
+    let &[mut i] = at.as_slice() else {
         return None;
-    }
+    };
     let normal = |e: usize| -> Option<Dir> {
         let (a, b) = (&poly[e], &poly[(e + 1) % n]);
         Dir::new(&b.y - &a.y, &a.x - &b.x)
     };
-    match cross(u, &poly[i]) {
+    // Sign of cross(normal of edge e, poly[k]).
+    let side = |e: usize, k: usize| -> Sign {
+        let (ea, eb, ek) = (enc[e], enc[(e + 1) % n], enc[k]);
+        let (nx, ny) = (eb.1 - ea.1, ea.0 - eb.0);
+        filtered_sign(nx * ek.1 - ny * ek.0, || {
+            let (a, b, p) = (&poly[e], &poly[(e + 1) % n], &poly[k]);
+            &(&b.y - &a.y) * &p.y - &(&a.x - &b.x) * &p.x
+        })
+    };
+    let (ux, uy) = u.approx();
+    let (px, py) = enc[i];
+    let start = filtered_sign(ux * py - uy * px, || {
+        u.x() * &poly[i].y - u.y() * &poly[i].x
+    });
+    match start {
         Sign::Zero => None,
         Sign::Positive => {
             // r increasing: rotate clockwise.
             for _ in 0..=n {
                 let e = (i + n - 1) % n;
-                let nd = normal(e)?;
-                match cross(&nd, &poly[e]) {
+                match side(e, e) {
                     Sign::Positive => i = e,
                     Sign::Zero => return None,
-                    Sign::Negative => return Some(nd),
+                    Sign::Negative => return normal(e),
                 }
             }
             None
         }
         Sign::Negative => {
             for _ in 0..=n {
-                let nd = normal(i)?;
                 let next = (i + 1) % n;
-                match cross(&nd, &poly[next]) {
+                match side(i, next) {
                     Sign::Negative => i = next,
                     Sign::Zero => return None,
-                    Sign::Positive => return Some(nd),
+                    Sign::Positive => return normal(i),
                 }
             }
             None

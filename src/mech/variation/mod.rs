@@ -25,7 +25,7 @@ pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationErr
 pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
 pub use critical_instance::{
     Bound, Construction, CriticalInstance, CriticalInstanceError, CriticalInstances,
-    CriticalOptions, exact_rest,
+    CriticalOptions, RestPolygon, exact_rest,
 };
 pub use exact_dir::{ExactDir, Lifted, sign_linear_at, sign_quadratic_at};
 pub use generate::{GenParams, SplitMix, generate_toleranced, random_instance, thin_zone};
