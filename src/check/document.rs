@@ -31,6 +31,7 @@ pub const KNOWN_KINDS: &[&str] = &[
     "fixture-tolerance",
     "toleranced-push-plan",
     super::tolerance_claim_facts::KIND,
+    super::half_interval_bound::KIND,
 ];
 
 /// Why a document could not be checked at all (exit code 2, unusable input).
@@ -229,6 +230,9 @@ pub fn check_document(v: &Value) -> Result<DocumentReport, DocumentError> {
         Some("toleranced-push-plan") => super::toleranced::check_toleranced(v),
         Some(super::tolerance_claim_facts::KIND) => {
             super::tolerance_claim_facts::check_tolerance_claim_facts(v)
+        }
+        Some(super::half_interval_bound::KIND) => {
+            super::half_interval_bound::check_half_interval_bound(v)
         }
         _ => Err(DocumentError::UnknownKind {
             found: v["kind"].to_string(),

@@ -52,16 +52,15 @@
 use serde_json::{Value, json};
 
 use crate::exact::enclosure::sin_cos_interval;
-use crate::exact::{Interval, Rational, Sign};
+use crate::exact::{Rational, Sign};
 use crate::geom::{Part, QPoint};
 use crate::io::parse_part_json;
 
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
-
-/// Largest subdivision depth accepted.
-pub const MAX_TREE_DEPTH: usize = 200;
-/// Largest number of tokens per tree accepted.
-pub const MAX_TREE_TOKENS: usize = 10_000_000;
+use super::half_rho_replay::{
+    Cond, IvPoint, Kind, Req, distinct, edge_signs, replay, strictly_convex, violations,
+};
+pub use super::half_rho_replay::{MAX_TREE_DEPTH, MAX_TREE_TOKENS};
 
 const KIND: &str = "feeding-tolerance";
 
@@ -72,214 +71,10 @@ fn malformed(reason: String) -> DocumentError {
     }
 }
 
-type IvPoint = (Interval, Interval);
-
-/// What a condition says (the checker's own list).
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    Convex,
-    EdgeA,
-    EdgeB,
-    HalfOpen,
-    HalfRho,
-}
-
-struct Cond {
-    id: String,
-    kind: Kind,
-    at: usize,
-    j: usize,
-    need: Sign,
-    vars: Vec<usize>,
-    /// Closed requirements `(kind, edge, sign)` of the case.
-    excl: Vec<(Kind, usize, Sign)>,
-}
-
-/// A closed requirement `(kind, edge, sign)` of a case.
-type Req = (Kind, usize, Sign);
-
 fn req_id(r: &Req) -> String {
     let tag = if r.0 == Kind::EdgeA { "a" } else { "b" };
     let sg = if r.2 == Sign::Positive { "+" } else { "-" };
     format!("{tag}{}{sg}", r.1)
-}
-
-fn distinct(v: &[usize]) -> Vec<usize> {
-    let mut out = Vec::new();
-    for &x in v {
-        if !out.contains(&x) {
-            out.push(x);
-        }
-    }
-    out
-}
-
-fn strictly_convex(w: &[QPoint]) -> bool {
-    let n = w.len();
-    if n < 3 {
-        return false;
-    }
-    let mut wraps = 0;
-    for i in 0..n {
-        let d0 = &w[(i + 1) % n] - &w[i];
-        let d1 = &w[(i + 2) % n] - &w[(i + 1) % n];
-        if d0.cross(&d1).sign() != Sign::Positive {
-            return false;
-        }
-        let upper = |d: &QPoint| {
-            d.y.sign() == Sign::Positive || (d.y.is_zero() && d.x.sign() == Sign::Positive)
-        };
-        if upper(&d1) && !upper(&d0) {
-            wraps += 1;
-        }
-    }
-    wraps == 1
-}
-
-#[allow(clippy::too_many_arguments)]
-fn enclose(
-    kind: Kind,
-    k: usize,
-    j: usize,
-    vars: &[usize],
-    w: &[IvPoint],
-    eps: Interval,
-    sc: (Interval, Interval),
-    bx: &[[f64; 4]],
-) -> Interval {
-    let n = w.len();
-    let pos = |v: usize| -> IvPoint {
-        let slot = vars.iter().position(|&x| x == v).unwrap_or(0);
-        let b = bx[slot];
-        (
-            w[v].0 + eps * Interval::new_unchecked(b[0], b[1]),
-            w[v].1 + eps * Interval::new_unchecked(b[2], b[3]),
-        )
-    };
-    let sub = |a: IvPoint, b: IvPoint| (a.0 - b.0, a.1 - b.1);
-    let cross = |a: IvPoint, b: IvPoint| a.0 * b.1 - a.1 * b.0;
-    let dot = |a: IvPoint, b: IvPoint| a.0 * b.0 + a.1 * b.1;
-    match kind {
-        Kind::Convex => {
-            let (p, m, q) = (pos((k + n - 1) % n), pos(k), pos((k + 1) % n));
-            cross(sub(m, p), sub(q, m))
-        }
-        Kind::EdgeA => dot(pos(k), sub(pos((k + 1) % n), pos(k))),
-        Kind::EdgeB => dot(pos((k + 1) % n), sub(pos((k + 1) % n), pos(k))),
-        Kind::HalfOpen | Kind::HalfRho => {
-            let d = sub(pos((k + 1) % n), pos(k));
-            let nk = (d.1, -d.0);
-            let u = pos(j);
-            let u = if kind == Kind::HalfRho {
-                (sc.1 * u.0 - sc.0 * u.1, sc.0 * u.0 + sc.1 * u.1)
-            } else {
-                u
-            };
-            cross(u, nk)
-        }
-    }
-}
-
-/// Exact: does some variable's dyadic box miss the closed unit disk?
-fn misses_disk(bx: &[[f64; 4]]) -> bool {
-    bx.iter().any(|b| {
-        let m = |lo: f64, hi: f64| -> Rational {
-            let (l, h) = (
-                Rational::from_f64(lo).unwrap_or(Rational::ZERO),
-                Rational::from_f64(hi).unwrap_or(Rational::ZERO),
-            );
-            if l.sign() == Sign::Positive {
-                l
-            } else if h.sign() == Sign::Negative {
-                -h
-            } else {
-                Rational::ZERO
-            }
-        };
-        let (s, t) = (m(b[0], b[1]), m(b[2], b[3]));
-        &s.square() + &t.square() > Rational::ONE
-    })
-}
-
-struct Replay<'a> {
-    c: &'a Cond,
-    w: &'a [IvPoint],
-    eps: Interval,
-    sc: (Interval, Interval),
-    tokens: &'a [u8],
-    pos: usize,
-}
-
-impl Replay<'_> {
-    fn node(&mut self, bx: &mut Vec<[f64; 4]>, depth: usize) -> Result<(), String> {
-        let Some(&t) = self.tokens.get(self.pos) else {
-            return Err(format!("tree ends early at token {}", self.pos));
-        };
-        let at = self.pos;
-        self.pos += 1;
-        match t {
-            b'X' => {
-                if misses_disk(bx) {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "token {at}: box {bx:?} meets every disk; it cannot be pruned"
-                    ))
-                }
-            }
-            b'E' => {
-                let c = self.c;
-                let sc0 = (Interval::point(0.0), Interval::point(1.0));
-                let hit = c.excl.iter().any(|r| {
-                    let v = enclose(r.0, r.1, r.1, &c.vars, self.w, self.eps, sc0, bx);
-                    v.sign() == Some(r.2.flip())
-                });
-                if hit {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "token {at}: no requirement of the case is certified violated on box {bx:?}; it cannot be excluded"
-                    ))
-                }
-            }
-            b'P' => {
-                let c = self.c;
-                let v = enclose(c.kind, c.at, c.j, &c.vars, self.w, self.eps, self.sc, bx);
-                if v.sign() == Some(self.c.need) {
-                    Ok(())
-                } else {
-                    Err(format!(
-                        "token {at}: the enclosure [{:e}, {:e}] over box {bx:?} does not have the required sign",
-                        v.lo, v.hi
-                    ))
-                }
-            }
-            b'0'..=b'9' | b'a'..=b'z' => {
-                let d = if t.is_ascii_digit() {
-                    usize::from(t - b'0')
-                } else {
-                    usize::from(t - b'a') + 10
-                };
-                if d >= 2 * bx.len() {
-                    return Err(format!("token {at}: split coordinate {d} does not exist"));
-                }
-                if depth >= MAX_TREE_DEPTH {
-                    return Err(format!("token {at}: deeper than {MAX_TREE_DEPTH}"));
-                }
-                let (slot, half) = (d / 2, d % 2);
-                let (lo, hi) = (bx[slot][2 * half], bx[slot][2 * half + 1]);
-                let mid = (lo + hi) / 2.0;
-                bx[slot][2 * half + 1] = mid;
-                self.node(bx, depth + 1)?;
-                bx[slot][2 * half + 1] = hi;
-                bx[slot][2 * half] = mid;
-                self.node(bx, depth + 1)?;
-                bx[slot][2 * half] = lo;
-                Ok(())
-            }
-            other => Err(format!("token {at}: unknown token '{}'", char::from(other))),
-        }
-    }
 }
 
 /// Check a `feeding-tolerance` certificate.
@@ -334,13 +129,7 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
     if rho.sign() != Sign::Positive || rho >= Rational::from_int(3) || rho_f.is_none() {
         bad("claim.rho", "ρ must be an exact f64 value in (0, 3)".into());
     }
-    let mut a = Vec::with_capacity(n);
-    let mut b = Vec::with_capacity(n);
-    for k in 0..n {
-        let d = &w[(k + 1) % n] - &w[k];
-        a.push(w[k].dot(&d).sign());
-        b.push(w[(k + 1) % n].dot(&d).sign());
-    }
+    let (a, b) = edge_signs(&w);
     if let Some(k) = (0..n).find(|&k| a[k] == Sign::Zero || b[k] == Sign::Zero) {
         bad(
             &format!("edge {k}"),
@@ -547,19 +336,9 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         }
         tokens_total += tree.len();
         let Some(sc) = sc else { continue };
-        let mut r = Replay {
-            c,
-            w: &wenc,
-            eps: eps.enclosure(),
-            sc,
-            tokens: tree.as_bytes(),
-            pos: 0,
-        };
-        let mut bx = vec![[-1.0, 1.0, -1.0, 1.0]; c.vars.len()];
-        match r.node(&mut bx, 0) {
-            Ok(()) if r.pos == tree.len() => {}
-            Ok(()) => bad(&loc, format!("trailing tokens after position {}", r.pos)),
-            Err(e) => bad(&loc, e),
+        let r = replay(c, &wenc, eps.enclosure(), sc, tree);
+        for (l, reason) in violations(&loc, &r) {
+            bad(&l, reason);
         }
     }
     for t in trees {

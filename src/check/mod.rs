@@ -16,6 +16,8 @@ mod convex_polytope_3d_steiner;
 mod document;
 pub mod feeding_tolerance;
 pub mod fixture_tolerance;
+pub mod half_interval_bound;
+mod half_rho_replay;
 pub mod landing;
 pub mod locus_facts;
 mod locus_facts_eval;

@@ -52,6 +52,7 @@ pub mod registry;
 mod tolerance_fact_certs;
 pub mod tolerance_feed;
 mod tolerance_feed_checks;
+mod tolerance_feed_lemma12;
 mod tolerance_fixture;
 mod tolerance_fixture_equations;
 

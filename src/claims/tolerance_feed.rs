@@ -11,14 +11,15 @@ use crate::tolerance::feeding_radius::certificate;
 use super::artifacts::FamilyCertificate;
 use super::registry::{Claim, ClaimContext, ClaimKind, Evidence};
 use super::tolerance_feed_checks as checks;
+use super::tolerance_feed_lemma12 as lemma12;
 
 const PAPER: &str = "shape-tolerance-feeding-fixturing.md";
 
 fn lemma1(_: &ClaimContext) -> Evidence {
-    checks::check_lemma12(false)
+    lemma12::check_lemma12(false)
 }
 fn lemma2(_: &ClaimContext) -> Evidence {
-    checks::check_lemma12(true)
+    lemma12::check_lemma12(true)
 }
 
 /// The registered feeding claims, in paper order.
@@ -136,12 +137,18 @@ pub(crate) static CLAIMS: [Claim; 11] = [
 ];
 
 /// Certificates of the feeding claims: the exact-instance certificates of
-/// `tolerance_fact_certs`, and `feeding-tolerance` certificates of the 3-
+/// `tolerance_fact_certs`, the `half-interval-bound` certificates of
+/// Lemmas 1–2 (`tolerance_feed_lemma12`), and `feeding-tolerance` certificates of the 3-
 /// to 5-edge Table 1 parts for the claims that rest on the certified radius.
 pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCertificate> {
     let facts = super::tolerance_fact_certs::feed(claim, ctx);
     if !facts.is_empty() {
         return facts;
+    }
+    match claim.id {
+        "tol.feed.lemma1.case1-min" => return lemma12::lemma12_certificates(false),
+        "tol.feed.lemma2.case1-max" => return lemma12::lemma12_certificates(true),
+        _ => {}
     }
     let wanted = matches!(
         claim.id,

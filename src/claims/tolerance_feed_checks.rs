@@ -6,20 +6,18 @@ use std::sync::OnceLock;
 use serde_json::{Value, json};
 
 use crate::certify::certify;
-use crate::exact::{Rational, Sign};
+use crate::exact::Rational;
 use crate::geom::{QPoint, same_direction};
 use crate::io::part_to_json;
 use crate::mech::{Action, TransferFunction};
 use crate::tolerance::feeding_class::SplitMix;
 use crate::tolerance::feeding_fig10::{fig10_analysis, fig10_instance};
 use crate::tolerance::feeding_lemmas::{
-    Lemma3Side, LemmaCase, certified_half, eq23_argmax, eq23_term_enclosure, exact_offset_point,
-    lemma3_printed_bound, paper_style_eps, printed_bounds, true_range,
+    Lemma3Side, LemmaCase, certified_half, exact_offset_point, lemma3_printed_bound,
+    paper_style_eps, printed_bounds, true_range,
 };
-use crate::tolerance::feeding_push::{Verdict, dyadic_near, edge_normal, judge};
-use crate::tolerance::feeding_radius::{
-    CondKind, Condition, RadiusOptions, prove_at, prove_condition,
-};
+use crate::tolerance::feeding_push::{Verdict, edge_normal, judge};
+use crate::tolerance::feeding_radius::{CondKind, RadiusOptions, prove_at};
 use crate::tolerance::feeding_table::{Prepared, TABLE1_EDGES, prepare, run_levels, table1_part};
 use crate::tolerance::feeding_topology::paper_topological_eps;
 use crate::tolerance::feeding_witness::{failing_member, perfect_part_check_fails};
@@ -53,7 +51,7 @@ fn pts(v: &[QPoint]) -> Value {
     )
 }
 
-fn not_checkable(e: impl std::fmt::Display) -> Evidence {
+pub(crate) fn not_checkable(e: impl std::fmt::Display) -> Evidence {
     Evidence::NotCheckable {
         reason: e.to_string(),
     }
@@ -232,142 +230,6 @@ pub(crate) fn check_common_push_angle(_ctx: &ClaimContext) -> Evidence {
             "For every Table 1 part, a feeding-tolerance certificate (conditions: convexity, every edge sign that cannot flip, and for every topological case members may realise (§3.5: free signs, each (stable edge, bounding vertex) pair with its sign requirements) ρ inside that member's Ψ', each proved by branch and bound with interval arithmetic over the vertex disks, boxes outside a case excluded) shows that the nominal plan feeds every member of Δ(P, ε_lo): {}. Certificates in proofs/ are re-checked by `pushproof check`; {checked} sampled verified members were judged oriented.",
             lines.join(", ")
         ),
-    }
-}
-
-/// The case-1 edge (positive half-interval at ε = 30) where the printed
-/// bound is farthest from the optimised truth.
-fn case1_edge(rows: &[Prepared], lemma2: bool) -> Option<(&Prepared, usize)> {
-    let mut best: Option<(&Prepared, usize, f64)> = None;
-    for p in rows {
-        for k in p.structure.stable_edges() {
-            if p.structure.left_vertex[k] != Some(k) {
-                continue;
-            }
-            let (Some(b), Some((tmin, tmax))) = (
-                printed_bounds(&p.class.nominal, &p.structure, k, 30.0),
-                true_range(&p.class.nominal, &p.structure, k, 30.0),
-            ) else {
-                continue;
-            };
-            if b.min <= 0.05 || tmin.0 <= 0.05 {
-                continue;
-            }
-            let gap = if lemma2 {
-                b.max - tmax.0
-            } else {
-                tmin.0 - b.min
-            };
-            if best.is_none_or(|x| gap > x.2) {
-                best = Some((p, k, gap));
-            }
-        }
-    }
-    best.map(|(p, k, _)| (p, k))
-}
-
-/// Largest dyadic τ (step 2^-20 from `start` down) for which the B&B proves
-/// the half-interval of edge `k` above (`need = +`) or below (`−`) τ on Δ(P, ε).
-fn prove_threshold(p: &Prepared, k: usize, eps: &Rational, tau: f64, need: Sign) -> bool {
-    let n = p.class.len();
-    let j = p.structure.left_vertex[k].unwrap_or(k);
-    let mut vars = vec![j, k, (k + 1) % n];
-    vars.dedup();
-    if vars.len() == 3 && vars[2] == vars[0] {
-        vars.pop();
-    }
-    let open = Condition {
-        kind: CondKind::HalfOpen,
-        at: k,
-        j,
-        need: Sign::Positive,
-        vars: vars.clone(),
-        excl: Vec::new(),
-    };
-    let c = Condition {
-        kind: CondKind::HalfRho,
-        at: k,
-        j,
-        need,
-        vars,
-        excl: Vec::new(),
-    };
-    let rho = dyadic_near(tau);
-    prove_condition(&open, &p.class.nominal, eps, &rho, 200_000).is_some()
-        && prove_condition(&c, &p.class.nominal, eps, &rho, 200_000).is_some()
-}
-
-/// Lemmas 1 and 2 (Eqs. 2–3) against the certified truth.
-pub(crate) fn check_lemma12(lemma2: bool) -> Evidence {
-    let Ok(rows) = prepared() else {
-        return not_checkable("parts not prepared");
-    };
-    let Some((p, k)) = case1_edge(rows, lemma2) else {
-        return not_checkable("no case-1 edge");
-    };
-    let ef = 30.0;
-    let eps = Rational::from_int(30);
-    let Some(b) = printed_bounds(&p.class.nominal, &p.structure, k, ef) else {
-        return not_checkable("no bounds");
-    };
-    let Some((tmin, tmax)) = true_range(&p.class.nominal, &p.structure, k, ef) else {
-        return not_checkable("no range");
-    };
-    let Some(th) = eq23_argmax(&p.class.nominal, &p.structure, k, ef) else {
-        return not_checkable("no θ");
-    };
-    let theta0 = dyadic_near(th);
-    let Some(term) = eq23_term_enclosure(&p.class.nominal, k, &eps, &theta0, 128) else {
-        return not_checkable("term enclosure failed");
-    };
-    let n = p.class.len();
-    let Some(l) = certified_half(
-        &p.class.nominal[k],
-        &p.class.nominal[k],
-        &p.class.nominal[(k + 1) % n],
-        128,
-    ) else {
-        return not_checkable("no half");
-    };
-    let (printed, truth) = if lemma2 {
-        (b.max, tmax.0)
-    } else {
-        (b.min, tmin.0)
-    };
-    // Certified: printed max ≥ |l| + term(θ0) ≥ bound_lo; printed min ≤ |l| − term(θ0) ≤ bound_hi.
-    let printed_cert = if lemma2 {
-        (&l.lo + &term.lo).to_f64()
-    } else {
-        (&l.hi - &term.lo).to_f64()
-    };
-    let tau = (printed_cert + truth) / 2.0;
-    let proved = if lemma2 {
-        tau < printed_cert && prove_threshold(p, k, &eps, tau, Sign::Negative)
-    } else {
-        tau > printed_cert && prove_threshold(p, k, &eps, tau, Sign::Positive)
-    };
-    let what = if lemma2 { "max" } else { "min" };
-    let instance = json!({"part": part_to_json(&p.part), "edge": k, "eps": "30", "theta0": theta0.to_exact_string(), "printed_f64": printed, "true_f64": truth, "threshold": dyadic_near(tau).to_exact_string()});
-    if proved {
-        Evidence::Refuted {
-            detail: format!(
-                "Eq. {} is not the {what} of |l(e'_i)|: on {} (edge {k}, Case 1, ε = 30), the printed {what} over θ is {printed:.9} (f64, θ grid {}), certified {} {:.9} by evaluating the printed right-hand side at θ₀ = {} with rational interval arithmetic; branch and bound proves |l(e'_i)| {} τ = {:.9} for every placement of v'_i, v'_(i+1) in their disks, and the true {what} found by optimisation is {truth:.9}. The printed formula is conservative by {:.2e} rad (it combines δ + λ into asin(ε(1 + sin θ)/L), and the proof's figure fixes the edge tangent to one disk) — a valid bound here, but not the value the lemma states.",
-                if lemma2 { 3 } else { 2 },
-                p.class.name,
-                THETA_GRID_TEXT,
-                if lemma2 { "≥" } else { "≤" },
-                printed_cert,
-                theta0.to_exact_string(),
-                if lemma2 { "<" } else { ">" },
-                dyadic_near(tau).to_f64(),
-                (printed - truth).abs()
-            ),
-            instance,
-        }
-    } else {
-        not_checkable(format!(
-            "printed {what} {printed:.9} vs true {truth:.9}: the difference could not be certified"
-        ))
     }
 }
 

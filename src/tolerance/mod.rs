@@ -13,6 +13,9 @@
 //! * [`feeding_radius`]: the certified tolerance radius: the branch-and-bound
 //!   proof over the vertex disks, the `feeding-tolerance` certificate, and the
 //!   exact failing member just outside (ε_hi).
+//! * [`feeding_half_bound`]: a certified bound on one left half-interval
+//!   over its vertex disks (Lemmas 1–3's setting) and its
+//!   `half-interval-bound` certificate.
 //! * [`feeding_lemmas`]: Lemmas 1–3 (Eqs. 2–4) as printed, the paper-style ε
 //!   (§3.5), and the certified truth they are compared with.
 //! * [`feeding_fig10`]: the §3.6 Fig. 10 construction (convexity fails).
@@ -33,6 +36,7 @@ pub mod feeding_class;
 pub mod feeding_error;
 pub mod feeding_fast;
 pub mod feeding_fig10;
+pub mod feeding_half_bound;
 pub mod feeding_lemmas;
 pub mod feeding_push;
 pub mod feeding_radius;

@@ -1,0 +1,294 @@
+//! Trusted checker of `half-interval-bound` certificates: "for every
+//! placement of the vertices `v'_j, v'_k, v'_{k+1}` in their closed ε disks
+//! around the nominal vertices (centre of mass fixed at the origin), the
+//! left half-interval of edge `e'_k` bounded by `v'_j` is `> τ` (or `< τ`)"
+//! — the universal bounds on `|l(e'_i)|` of the shape-tolerance paper's
+//! §3.5, Lemmas 1–3 (Eqs. 2–4), proved by the feeding branch and bound.
+//!
+//! **The bounded quantity.** In the centre-of-mass frame, with `n'_k` the
+//! outward normal of `e'_k = v'_k v'_{k+1}` (counter-clockwise outline),
+//! `φ` is the angle from the ray `c v'_j` to `n'_k`, taken in `[0, 2π)`:
+//! the left half-interval `|l(e'_k)|` when `v'_j` bounds it (Case 1 of the
+//! paper's §3.5 is `j = k`, Case 2 `j ≠ k`). Letting the three vertices
+//! range independently with the origin fixed is the paper's own setting for
+//! the lemmas (`c` fixed, the vertices on their ε balls) and contains every
+//! member of Δ(P, ε).
+//!
+//! **What the checker re-derives.** From the part alone (exact): the
+//! centre-of-mass frame, strict convexity, the signs `a_k = sign(w_k·d_k)`,
+//! `b_k = sign(w_{k+1}·d_k)` (no zero sign), that `e_k` is a stable edge
+//! (`a_k < 0 < b_k`), the vertex `v_j` bounding its left half-interval (the
+//! first vertex clockwise from `v_k` with `b_{j−1} > 0`), the case, and the
+//! disk list `j, k, k + 1` (distinct, in that order; it fixes the split
+//! coordinates). The bound `τ` must be an exact `f64` value in `(0, 3)`;
+//! `sin τ`, `cos τ` are certified enclosures (`sin_cos_interval`). Two
+//! conditions are then replayed by `half_rho_replay` (outward-rounded
+//! interval arithmetic over every box; `X` leaves decided exactly):
+//!
+//! * `half-open e_k`: `w'_j × n'_k > 0`, i.e. `φ ∈ (0, π)`;
+//! * `half-rho e_k`: `R(τ)w'_j × n'_k > 0` (direction `≥`) or `< 0`
+//!   (direction `≤`). With `φ ∈ (0, π)` and `τ ∈ (0, π)`,
+//!   `sin(φ − τ) > 0 ⇔ φ > τ` and `sin(φ − τ) < 0 ⇔ φ < τ`.
+//!
+//! So a valid certificate proves the *strict* inequality `φ > τ` (`≥`) or
+//! `φ < τ` (`≤`) on the whole product of closed disks. Every leaf that does
+//! not hold is reported with its path (`tree half-rho e2 node
+//! root/v2.s-lo/v3.t-hi`). Fields the checker does not read (`claim`,
+//! `bound.value_f64`, `context`) are labels for people.
+
+use serde_json::{Value, json};
+
+use crate::exact::enclosure::sin_cos_interval;
+use crate::exact::{Rational, Sign};
+use crate::geom::{Part, QPoint};
+use crate::io::parse_part_json;
+
+use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
+use super::half_rho_replay::{
+    Cond, IvPoint, Kind, bounding_vertex, distinct, edge_signs, replay, strictly_convex, violations,
+};
+
+/// The certificate kind.
+pub const KIND: &str = "half-interval-bound";
+
+/// `bound.direction` of a lower bound (`φ > τ` proved).
+pub const AT_LEAST: &str = "≥";
+/// `bound.direction` of an upper bound (`φ < τ` proved).
+pub const AT_MOST: &str = "≤";
+
+fn malformed(reason: String) -> DocumentError {
+    DocumentError::Malformed {
+        kind: KIND.into(),
+        reason,
+    }
+}
+
+fn index(v: &Value, field: &str) -> Result<usize, DocumentError> {
+    v.as_u64()
+        .map(|x| x as usize)
+        .ok_or_else(|| malformed(format!("field `{field}`: expected a nonnegative integer")))
+}
+
+fn exact(v: &Value, field: &str) -> Result<Rational, DocumentError> {
+    v.as_str()
+        .and_then(|s| Rational::parse(s).ok())
+        .ok_or_else(|| malformed(format!("field `{field}`: expected an exact number string")))
+}
+
+/// Check a `half-interval-bound` certificate.
+pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentError> {
+    let text = serde_json::to_string(&v["part"]).map_err(|e| malformed(e.to_string()))?;
+    let part: Part = parse_part_json(&text, "certificate field `part`")
+        .map_err(|e| malformed(format!("field `part`: {e}")))?;
+    let hi = &v["half_interval"];
+    let k = index(&hi["edge"], "half_interval.edge")?;
+    let j = index(&hi["vertex"], "half_interval.vertex")?;
+    let case = index(&hi["case"], "half_interval.case")?;
+    let eps = exact(&v["disks"]["eps"], "disks.eps")?;
+    let listed: Vec<usize> = v["disks"]["vertices"]
+        .as_array()
+        .ok_or_else(|| malformed("field `disks.vertices`: expected an array".into()))?
+        .iter()
+        .enumerate()
+        .map(|(i, x)| index(x, &format!("disks.vertices[{i}]")))
+        .collect::<Result<_, _>>()?;
+    let tau = exact(&v["bound"]["value"], "bound.value")?;
+    let direction = v["bound"]["direction"].as_str().unwrap_or("");
+    let trees = v["trees"]
+        .as_array()
+        .ok_or_else(|| malformed("field `trees`: expected an array".into()))?;
+
+    let mut viol = Vec::new();
+    let bad = |viol: &mut Vec<DocumentViolation>, location: &str, reason: String| {
+        viol.push(DocumentViolation {
+            location: location.into(),
+            severity: Severity::Invalid,
+            reason,
+        })
+    };
+    let w: Vec<QPoint> = part.hull.iter().map(|p| p - &part.com).collect();
+    let n = w.len();
+    if part.hull.len() != part.region.outline.len()
+        || !part.region.holes.is_empty()
+        || !strictly_convex(&w)
+    {
+        bad(
+            &mut viol,
+            "part",
+            "the part is not a strictly convex polygon".into(),
+        );
+        return Ok(report(viol, json!({})));
+    }
+    let (a, b) = edge_signs(&w);
+    if let Some(e) = (0..n).find(|&e| a[e] == Sign::Zero || b[e] == Sign::Zero) {
+        bad(
+            &mut viol,
+            &format!("part edge {e}"),
+            "semi-stable (degenerate) push structure".into(),
+        );
+        return Ok(report(viol, json!({})));
+    }
+    if k >= n {
+        bad(
+            &mut viol,
+            "half_interval.edge",
+            format!("edge {k} does not exist (the part has {n} edges)"),
+        );
+        return Ok(report(viol, json!({})));
+    }
+    if !(a[k] == Sign::Negative && b[k] == Sign::Positive) {
+        bad(
+            &mut viol,
+            "half_interval.edge",
+            format!("edge {k} is not a stable edge of the part (its half-intervals are undefined)"),
+        );
+    }
+    let jj = bounding_vertex(&b, k);
+    if jj != Some(j) {
+        bad(
+            &mut viol,
+            "half_interval.vertex",
+            format!(
+                "the left half-interval of edge {k} is bounded by vertex {}, not {j}",
+                jj.map_or("none".to_string(), |x| x.to_string())
+            ),
+        );
+    }
+    let want_case = if j == k { 1 } else { 2 };
+    if case != want_case {
+        bad(
+            &mut viol,
+            "half_interval.case",
+            format!("vertex {j} bounding edge {k} is Case {want_case} of §3.5, not Case {case}"),
+        );
+    }
+    let vars = distinct(&[j, k, (k + 1) % n]);
+    if listed != vars {
+        bad(
+            &mut viol,
+            "disks.vertices",
+            format!("expected the disks of vertices {vars:?} (j, k, k + 1), found {listed:?}"),
+        );
+    }
+    if eps.sign() != Sign::Positive {
+        bad(&mut viol, "disks.eps", "ε must be positive".into());
+    }
+    let tau_f = tau.to_f64_exact();
+    if tau.sign() != Sign::Positive || tau >= Rational::from_int(3) || tau_f.is_none() {
+        bad(
+            &mut viol,
+            "bound.value",
+            "the bound τ must be an exact f64 value in (0, 3)".into(),
+        );
+    }
+    let need = match direction {
+        AT_LEAST => Some(Sign::Positive),
+        AT_MOST => Some(Sign::Negative),
+        _ => None,
+    };
+    if need.is_none() {
+        bad(
+            &mut viol,
+            "bound.direction",
+            format!("expected \"{AT_LEAST}\" or \"{AT_MOST}\", found {direction:?}"),
+        );
+    }
+    let conds = [
+        Cond {
+            id: format!("half-open e{k}"),
+            kind: Kind::HalfOpen,
+            at: k,
+            j,
+            need: Sign::Positive,
+            vars: vars.clone(),
+            excl: Vec::new(),
+        },
+        Cond {
+            id: format!("half-rho e{k}"),
+            kind: Kind::HalfRho,
+            at: k,
+            j,
+            need: need.unwrap_or(Sign::Positive),
+            vars: vars.clone(),
+            excl: Vec::new(),
+        },
+    ];
+    let structure_ok = viol.is_empty();
+    let wenc: Vec<IvPoint> = w
+        .iter()
+        .map(|p| (p.x.enclosure(), p.y.enclosure()))
+        .collect();
+    let sc = tau_f.and_then(sin_cos_interval);
+    let mut tokens = 0usize;
+    let mut leaf_failures = 0usize;
+    for c in &conds {
+        let loc = format!("tree {}", c.id);
+        let found: Vec<&Value> = trees
+            .iter()
+            .filter(|t| t["id"].as_str() == Some(c.id.as_str()))
+            .collect();
+        let tree = match found.as_slice() {
+            [one] => one["tree"].as_str().unwrap_or(""),
+            [] => {
+                bad(
+                    &mut viol,
+                    &loc,
+                    "no subdivision tree for this condition".into(),
+                );
+                continue;
+            }
+            _ => {
+                bad(&mut viol, &loc, "several trees for this condition".into());
+                continue;
+            }
+        };
+        tokens += tree.len();
+        // The replay needs j, k, k + 1 valid and the disks as derived.
+        let (true, Some(sc)) = (structure_ok, sc) else {
+            continue;
+        };
+        let r = replay(c, &wenc, eps.enclosure(), sc, tree);
+        leaf_failures += r.failures.len();
+        for (l, reason) in violations(&loc, &r) {
+            bad(&mut viol, &l, reason);
+        }
+    }
+    for (i, t) in trees.iter().enumerate() {
+        let id = t["id"].as_str().unwrap_or("");
+        if !conds.iter().any(|c| c.id == id) {
+            bad(
+                &mut viol,
+                &format!("trees[{i}]"),
+                format!(
+                    "{id:?} is not a condition of this bound (expected half-open e{k}, half-rho e{k})"
+                ),
+            );
+        }
+    }
+    let details = json!({
+        "edge": k,
+        "vertex": j,
+        "case": want_case,
+        "disks": vars,
+        "eps": eps.to_exact_string(),
+        "bound": tau.to_exact_string(),
+        "direction": direction,
+        "tree_tokens": tokens,
+        "failing_leaves": leaf_failures,
+    });
+    let mut rep = report(viol, details);
+    if rep.is_valid() {
+        let rel = if direction == AT_LEAST { ">" } else { "<" };
+        rep.summary.push(format!(
+            "for every placement of vertices {vars:?} in their ε = {} disks (centre of mass at the origin), the left half-interval of edge {k} bounded by v{j} (Case {want_case}) lies in (0, π) and is {rel} τ = {} ≈ {:.9} rad ({tokens} tree tokens)",
+            eps.to_exact_string(),
+            tau.to_exact_string(),
+            tau.to_f64()
+        ));
+    }
+    Ok(rep)
+}
+
+fn report(violations: Vec<DocumentViolation>, details: Value) -> DocumentReport {
+    DocumentReport::new(KIND, violations, Vec::new(), details)
+}
