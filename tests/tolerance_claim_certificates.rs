@@ -8,11 +8,13 @@ use std::path::Path;
 use pushproof::check::check_document;
 use serde_json::Value;
 
-/// Claims without a re-verifiable certificate, and why.
-const KNOWN_WITHOUT_EXACT_CERTIFICATE: &[(&str, &str)] = &[(
-    "tol.feed.lemma1.case1-min",
-    "the refutation is 'the true minimum of |l(e'_i)| over the two vertex disks is above Eq. 2's printed minimum': a universal bound over the disks, proved by the feeding branch and bound (a HalfRho condition tree). No certificate kind re-checks a single half-interval threshold tree yet: `feeding-tolerance` checks a whole plan's condition set, and its tree replay (check/feeding_tolerance.rs, owned by helper fixture-speed) is private. Follow-up: a `half-interval-bound` kind sharing that replay.",
-)];
+/// Claims without a re-verifiable certificate, and why (`(claim id,
+/// reason)`). Empty: the last entry, `tol.feed.lemma1.case1-min` (a
+/// universal bound on |l(e'_i)| over the vertex disks), now carries a
+/// `half-interval-bound` certificate (`check::half_interval_bound`). A
+/// claim whose evidence no certificate kind can re-check goes here, with
+/// the reason and the follow-up.
+const KNOWN_WITHOUT_EXACT_CERTIFICATE: &[(&str, &str)] = &[];
 
 /// Every §3–§4 claim of the paper that the registry holds.
 const CLAIMS: &[&str] = &[
@@ -82,5 +84,33 @@ fn tolerance_fact_certificates_name_their_claim() {
                 assert_eq!(cert["claim"], *id, "{id}: certificate names another claim");
             }
         }
+    }
+}
+
+/// Lemmas 1 and 2 (Eqs. 2–3) are refuted by a universal bound over the
+/// vertex disks: their bundles carry the `half-interval-bound` certificate
+/// of that bound, in the direction that separates it from the printed value.
+#[test]
+fn lemma_1_and_2_bundles_carry_their_half_interval_bound() {
+    for (id, dir) in [
+        ("tol.feed.lemma1.case1-min", "≥"),
+        ("tol.feed.lemma2.case1-max", "≤"),
+    ] {
+        let b = bundle(id);
+        let c = b["certificates"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|c| &c["certificate"])
+            .find(|c| c["kind"] == "half-interval-bound")
+            .unwrap_or_else(|| panic!("{id}: no half-interval-bound certificate"));
+        assert_eq!(c["bound"]["direction"], dir, "{id}");
+        assert_eq!(c["half_interval"]["case"], 1, "{id}: Lemmas 1-2 are Case 1");
+        assert_eq!(
+            c["bound"]["value"], b["evidence"]["instance"]["threshold"],
+            "{id}: the certificate's bound is the refutation's threshold"
+        );
+        let r = check_document(c).expect("usable");
+        assert!(r.is_valid(), "{id}: {:?}", r.violations);
     }
 }

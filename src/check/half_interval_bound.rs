@@ -106,6 +106,13 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
             reason,
         })
     };
+    if v["version"] != json!(1) {
+        bad(
+            &mut viol,
+            "version",
+            format!("expected version 1, found {}", v["version"]),
+        );
+    }
     let w: Vec<QPoint> = part.hull.iter().map(|p| p - &part.com).collect();
     let n = w.len();
     if part.hull.len() != part.region.outline.len()
