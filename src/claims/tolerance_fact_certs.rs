@@ -12,6 +12,7 @@
 //! | `tol.feed.sec3-1.membership-test` | `membership-arcs` (the refuting candidate) |
 //! | `tol.feed.sec3-2.stable-edge` | `stable-edges` on the nine Table 1 parts |
 //! | `tol.feed.sec3-3.m-plus-1-plan` | perfect-part plan certificates of the m + 1 plans |
+//! | `tol.feed.lemma1.case1-min`, `tol.feed.lemma2.case1-max` | none here: a `half-interval-bound` certificate (`tolerance_feed_lemma12`) |
 //! | `tol.feed.lemma3.case2-bounds` | `lemma3-instance` (the refuting member points) |
 //! | `tol.feed.fig10.construction`, `tol.feed.sec3-6.convexity-intuition` | `half-interval-path` |
 //! | `tol.fixture.model` | `fixture-immobilisation` (the downward clamp edge) |
