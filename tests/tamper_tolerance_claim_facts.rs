@@ -24,6 +24,7 @@ const CLAIMS: &[&str] = &[
     "tol.fixture.eq7",
     "tol.fixture.eq8",
     "tol.fixture.fig15-convexity",
+    "tol.fixture.fig19",
 ];
 
 /// Keys whose values are *asserted* quantities (recomputed by the checker):
@@ -48,6 +49,7 @@ const ASSERTED: &[&str] = &[
     "x3",
     "printed_condition",
     "immobilised",
+    "load_failure",
     "defeats_design",
     "x3_monotone",
     "eq5_printed_denominator",

@@ -114,3 +114,36 @@ fn lemma_1_and_2_bundles_carry_their_half_interval_bound() {
         assert!(r.is_valid(), "{id}: {:?}", r.violations);
     }
 }
+
+/// Fig. 19: the bundle holds the exact ε_hi member at clamp height (a),
+/// verified by the fixture facts checker, defeating the design at that same
+/// height (it does not load: the clamp misses it).
+#[test]
+fn fig19_bundle_holds_the_exact_eps_hi_member_at_height_a() {
+    let b = bundle("tol.fixture.fig19");
+    let certs = b["certificates"].as_array().expect("certificates");
+    let a = certs
+        .iter()
+        .find(|c| {
+            c["witness"]
+                .as_str()
+                .is_some_and(|w| w.starts_with("fig19-(a) H = "))
+        })
+        .expect("the fixture-tolerance certificate at (a)");
+    let member = certs
+        .iter()
+        .find(|c| c["witness"] == "fig19-(a) ε_hi member")
+        .expect("the ε_hi member at (a)");
+    let fact = &member["certificate"]["facts"][0];
+    assert_eq!(
+        a["witness"].as_str().expect("witness"),
+        format!(
+            "fig19-(a) H = {}",
+            fact["clamp_height"].as_str().expect("H")
+        )
+    );
+    assert_eq!(fact["defeats_design"], true);
+    assert_eq!(fact["load_failure"], "clamp-misses");
+    let r = check_document(&member["certificate"]).expect("usable");
+    assert!(r.is_valid(), "{:?}", r.violations);
+}

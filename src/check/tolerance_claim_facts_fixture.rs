@@ -22,7 +22,11 @@
 //! * `fixture-immobilisation`: one polygon, clamp height; asserted clamp
 //!   edge, contact vertex, `x₃`, printed condition, verdict; optionally a
 //!   `design` (clamp edge, contact vertex) the polygon defeats or not, and a
-//!   box class (`nominal`, `eps`: every vertex within `ε` in x and y).
+//!   box class (`nominal`, `eps`: every vertex within `ε` in x and y). A
+//!   polygon that does not load is asserted with `load_failure`
+//!   (`"clamp-misses"`: the clamp height is at or above the part's top;
+//!   `"clamp-at-vertex"`) instead of the contact fields; with a `design` it
+//!   defeats it (`defeats_design: true`).
 //! * `fixture-segment` (Fig. 15): a base polygon whose vertex `m` moves to
 //!   `to`; samples `λ` with asserted `x₃` and verdict, and whether `x₃` is
 //!   monotone along the segment.
@@ -67,17 +71,59 @@ fn wrench(p: &QPoint, n: &QPoint) -> [Rational; 3] {
     [n.x.clone(), n.y.clone(), &(&p.x * &n.y) - &(&p.y * &n.x)]
 }
 
+/// Why a polygon does not load.
+enum LoadError {
+    /// Not a valid fixtured polygon (the fact is unusable as an instance).
+    Invalid(String),
+    /// The clamp height is at or above the top of the part: the clamp
+    /// touches no edge (`load_failure: "clamp-misses"`).
+    ClampMisses,
+    /// The clamp touches vertex `i` (`load_failure: "clamp-at-vertex"`).
+    ClampAtVertex(usize),
+}
+
+impl LoadError {
+    /// The `load_failure` tag of a design defeat (`None`: invalid polygon).
+    fn tag(&self) -> Option<&'static str> {
+        match self {
+            LoadError::Invalid(_) => None,
+            LoadError::ClampMisses => Some("clamp-misses"),
+            LoadError::ClampAtVertex(_) => Some("clamp-at-vertex"),
+        }
+    }
+
+    fn text(&self) -> String {
+        match self {
+            LoadError::Invalid(e) => e.clone(),
+            LoadError::ClampMisses => "the clamp misses the part".into(),
+            LoadError::ClampAtVertex(i) => format!("the clamp touches vertex {i}"),
+        }
+    }
+}
+
+impl From<String> for LoadError {
+    fn from(e: String) -> Self {
+        LoadError::Invalid(e)
+    }
+}
+
+impl From<&str> for LoadError {
+    fn from(e: &str) -> Self {
+        LoadError::Invalid(e.into())
+    }
+}
+
 /// Load `v` with the clamp at `h`, or say why it does not load.
-fn load(v: &[QPoint], h: &Rational) -> Result<Loaded, String> {
+fn load(v: &[QPoint], h: &Rational) -> Result<Loaded, LoadError> {
     let n = v.len();
     if n < 4 {
-        return Err(format!("{n} vertices: a fixtured polygon needs at least 4"));
+        return Err(format!("{n} vertices: a fixtured polygon needs at least 4").into());
     }
     if !v[0].y.is_zero() || !v[1].y.is_zero() || v[0].x >= v[1].x {
         return Err("v₀v₁ is not the bottom edge on y = 0 from left to right".into());
     }
     if let Some(i) = (2..n).find(|&i| v[i].y.sign() != Sign::Positive) {
-        return Err(format!("vertex {i} is not above the bottom edge"));
+        return Err(format!("vertex {i} is not above the bottom edge").into());
     }
     for k in 0..n {
         let (a, b, c) = (&v[k], &v[(k + 1) % n], &v[(k + 2) % n]);
@@ -85,14 +131,15 @@ fn load(v: &[QPoint], h: &Rational) -> Result<Loaded, String> {
             return Err(format!(
                 "not strictly convex counter-clockwise at vertex {}",
                 (k + 1) % n
-            ));
+            )
+            .into());
         }
     }
     if h.sign() != Sign::Positive {
         return Err("clamp height not positive".into());
     }
     if let Some(i) = (0..n).find(|&i| &v[i].y == h) {
-        return Err(format!("the clamp touches vertex {i}"));
+        return Err(LoadError::ClampAtVertex(i));
     }
     let mut p = 0;
     for i in 1..n {
@@ -105,7 +152,7 @@ fn load(v: &[QPoint], h: &Rational) -> Result<Loaded, String> {
     }
     let k = (0..n)
         .find(|&k| &v[k].y < h && h < &v[(k + 1) % n].y)
-        .ok_or("the clamp misses the part")?;
+        .ok_or(LoadError::ClampMisses)?;
     let (a, b) = (&v[k], &v[(k + 1) % n]);
     let d = b - a;
     let xc = &a.x + &(&(&(h - &a.y) / &d.y) * &d.x);
@@ -202,12 +249,15 @@ fn compare(
 pub(super) fn immobilisation(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
     let v = points(&f["polygon"], &format!("{loc}.polygon"))?;
     let h = num(&f["clamp_height"], &format!("{loc}.clamp_height"))?;
+    if !f["load_failure"].is_null() {
+        return load_failure(f, loc, &v, &h, out);
+    }
     let edge = index(&f["clamp_edge"], &format!("{loc}.clamp_edge"))?;
     let contact = index(&f["contact_vertex"], &format!("{loc}.contact_vertex"))?;
     let l = match load(&v, &h) {
         Ok(l) => l,
         Err(e) => {
-            out.bad(loc, format!("the polygon does not load: {e}"));
+            out.bad(loc, format!("the polygon does not load: {}", e.text()));
             return Ok(());
         }
     };
@@ -245,6 +295,20 @@ pub(super) fn immobilisation(f: &Value, loc: &str, out: &mut FactOut) -> Result<
         }
         line.push_str(&format!("; defeats the design: {defeats}"));
     }
+    box_class(f, loc, &v, &mut line, out)?;
+    out.summary.push(line);
+    Ok(())
+}
+
+/// The optional box class of a fact: every vertex within `ε` (in x and y)
+/// of `nominal` (fixture frame).
+fn box_class(
+    f: &Value,
+    loc: &str,
+    v: &[QPoint],
+    line: &mut String,
+    out: &mut FactOut,
+) -> Result<(), DocumentError> {
     if !f["nominal"].is_null() {
         let w = points(&f["nominal"], &format!("{loc}.nominal"))?;
         let eps = num(&f["eps"], &format!("{loc}.eps"))?;
@@ -267,6 +331,67 @@ pub(super) fn immobilisation(f: &Value, loc: &str, out: &mut FactOut) -> Result<
             ));
         }
     }
+    Ok(())
+}
+
+/// A fact asserting that the polygon does **not** load at the clamp height
+/// (`load_failure`: `"clamp-misses"` — the clamp is at or above the top of
+/// the part and touches no edge — or `"clamp-at-vertex"`). With a `design`,
+/// a polygon that does not load defeats it, so `defeats_design` must be
+/// `true`. An invalid polygon (not convex, not on the bottom edge) is
+/// rejected: it is no instance.
+fn load_failure(
+    f: &Value,
+    loc: &str,
+    v: &[QPoint],
+    h: &Rational,
+    out: &mut FactOut,
+) -> Result<(), DocumentError> {
+    let said = f["load_failure"].as_str().ok_or_else(|| {
+        malformed(format!(
+            "field `{loc}.load_failure`: expected \"clamp-misses\" or \"clamp-at-vertex\""
+        ))
+    })?;
+    let mut line = match load(v, h) {
+        Ok(l) => {
+            out.bad(
+                loc,
+                format!(
+                    "the polygon loads (clamp on edge {}, arm vertex {}), the certificate says {said}",
+                    l.clamp_edge, l.contact
+                ),
+            );
+            return Ok(());
+        }
+        Err(e) => match e.tag() {
+            Some(t) if t == said => format!(
+                "{loc}: the clamp at H = {} does not load the polygon: {}",
+                qs(h),
+                e.text()
+            ),
+            _ => {
+                out.bad(
+                    loc,
+                    format!(
+                        "loading fails with: {}; the certificate says {said}",
+                        e.text()
+                    ),
+                );
+                return Ok(());
+            }
+        },
+    };
+    if !f["design"].is_null() {
+        let said = boolean(&f["defeats_design"], &format!("{loc}.defeats_design"))?;
+        if !said {
+            out.bad(
+                loc,
+                "a polygon that does not load defeats every design; the certificate says it does not",
+            );
+        }
+        line.push_str("; defeats the design: true");
+    }
+    box_class(f, loc, v, &mut line, out)?;
     out.summary.push(line);
     Ok(())
 }
@@ -302,7 +427,7 @@ pub(super) fn segment(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), Doc
         let l = match load(&v, &h) {
             Ok(l) => l,
             Err(e) => {
-                out.bad(sl.as_str(), format!("does not load: {e}"));
+                out.bad(sl.as_str(), format!("does not load: {}", e.text()));
                 continue;
             }
         };
@@ -387,7 +512,7 @@ pub(super) fn fig17_equations(
         let l = match load(&v, &h_abs) {
             Ok(l) => l,
             Err(e) => {
-                out.bad(sl.as_str(), format!("does not load: {e}"));
+                out.bad(sl.as_str(), format!("does not load: {}", e.text()));
                 continue;
             }
         };

@@ -18,7 +18,7 @@
 //! | `tol.fixture.model` | `fixture-immobilisation` (the downward clamp edge) |
 //! | `tol.fixture.eq5` … `eq8` | `fig17-equations` (four Fig. 17 configurations) |
 //! | `tol.fixture.fig15-convexity` | `fixture-segment` |
-//! | `tol.fixture.fig19` | `fixture-immobilisation` of the ε_hi member at (a) (with `fixture-tolerance` certificates from `tolerance_fixture`) |
+//! | `tol.fixture.fig19` | `fixture-immobilisation` of the ε_hi member at (a), which does not load (`load_failure: clamp-misses`: its clamp-edge top vertex lies below H) (with `fixture-tolerance` certificates from `tolerance_fixture`) |
 
 use serde_json::{Value, json};
 
@@ -35,7 +35,7 @@ use crate::tolerance::feeding_push::edge_normal;
 use crate::tolerance::fixture_convexity::fig15;
 use crate::tolerance::fixture_frame::{Surd, SurdField};
 use crate::tolerance::fixture_model::{
-    Leftmost, immobilised, normal_meets_at, printed_condition, rational_points,
+    Leftmost, LoadFailure, immobilised, normal_meets_at, printed_condition, rational_points,
 };
 
 use super::artifacts::FamilyCertificate;
@@ -206,6 +206,24 @@ pub(crate) fn immobilisation_fact(v: &[Point<Rational>], h: &Rational) -> Option
         "polygon": v.iter().map(|q| json!([q.x.to_exact_string(), q.y.to_exact_string()])).collect::<Vec<_>>(),
         "clamp_height": h.to_exact_string(), "clamp_edge": l.clamp_edge, "contact_vertex": p,
         "x3": x3, "printed_condition": printed_condition(&f, &sv, &l)?, "immobilised": ok,
+    }))
+}
+
+/// The `fixture-immobilisation` fact of a rational fixture-frame polygon
+/// that does **not** load at `h` (`load_failure`: the clamp misses the part
+/// or touches a vertex, as `tolerance::fixture_model::load` decides); `None`
+/// if it loads or is not a fixtured polygon.
+pub(crate) fn load_failure_fact(v: &[Point<Rational>], h: &Rational) -> Option<Value> {
+    let f = SurdField::rationals();
+    let tag = match immobilised(&f, &rational_points(v), &Surd::rational(h.clone())) {
+        Err(LoadFailure::ClampMisses) => "clamp-misses",
+        Err(LoadFailure::ClampAtVertex(_)) => "clamp-at-vertex",
+        _ => return None,
+    };
+    Some(json!({
+        "fact": "fixture-immobilisation",
+        "polygon": v.iter().map(|q| json!([q.x.to_exact_string(), q.y.to_exact_string()])).collect::<Vec<_>>(),
+        "clamp_height": h.to_exact_string(), "load_failure": tag,
     }))
 }
 

@@ -19,7 +19,7 @@ use crate::tolerance::fixture_frame::{Surd, SurdField};
 use crate::tolerance::fixture_model::{
     FixtureDesign, corrected_condition, immobilised, printed_condition, rational_points,
 };
-use crate::tolerance::fixture_radius::{CertifiedRadius, certified_radius};
+use crate::tolerance::fixture_radius::{CertifiedRadius, Defeat, certified_radius};
 use crate::tolerance::fixture_table2::{run_table2, table2_cases, table2_markdown};
 
 use super::artifacts::FamilyCertificate;
@@ -534,10 +534,22 @@ fn check_fig19(_ctx: &ClaimContext) -> Evidence {
     } else {
         0.0
     };
+    let how = match radii
+        .get(1)
+        .and_then(|(_, r)| r.as_ref().ok()?.eps_hi.as_ref())
+    {
+        Some((_, _, Defeat::LoadFails)) => {
+            "the clamp at H does not load it (its vertices all lie below H: the top of the clamp edge moved down by ε_hi, past the §4.2 restriction H < y(v_c2)); a fixture-immobilisation fact with load_failure verifies it"
+        }
+        Some((_, _, Defeat::NotImmobilised)) => "loaded as designed but not immobilised",
+        Some((_, _, Defeat::ClampEdgeChanges(_))) => "the clamp lands on another edge",
+        Some((_, _, Defeat::ContactVertexChanges)) => "the arm touches another vertex",
+        None => "no failing member found",
+    };
     if ratio > 1.15 && certified[1].0 > certified[0].0 {
         Evidence::ConfirmedCertified {
             detail: format!(
-                "Reproduced with our part a (fixture_pentagon), bottom edge {}, clamp edge {}: ε(H) over the valid heights ({lo:.3}…{hi:.3}) is a tent (limited by f1 below the peak, by f2 above it). As in Fig. 19, the slightly lower clamp (b) is the more robust one: at H = {:.4} the certified ε_lo = {:.5}, while {:.1} mm higher, at (a) H = {:.4}, an exact member of Δ(P, ε_hi) with ε_hi = {:.5} already defeats the design — a certified ratio of at least {ratio:.2} for a clamp move of {:.1} % of the edge's range. Curve (H→ε, paper algorithm): {}.",
+                "Reproduced with our part a (fixture_pentagon), bottom edge {}, clamp edge {}: ε(H) over the valid heights ({lo:.3}…{hi:.3}) is a tent (limited by f1 below the peak, by f2 above it). As in Fig. 19, the slightly lower clamp (b) is the more robust one: at H = {:.4} the certified ε_lo = {:.5}, while {:.1} mm higher, at (a) H = {:.4}, an exact member of Δ(P, ε_hi) with ε_hi = {:.5} already defeats the design ({how}) — a certified ratio of at least {ratio:.2} for a clamp move of {:.1} % of the edge's range. Curve (H→ε, paper algorithm): {}.",
                 FIG19.0,
                 FIG19.1,
                 certified[0].0,
@@ -582,6 +594,7 @@ fn fig19_certificates(claim: &Claim) -> Vec<FamilyCertificate> {
     if let Some((h, Ok(cr))) = radii.get(1)
         && let Some((eps_hi, member, _)) = &cr.eps_hi
         && let Some(mut fact) = super::tolerance_fact_certs::immobilisation_fact(member, h)
+            .or_else(|| super::tolerance_fact_certs::load_failure_fact(member, h))
     {
         fact["design"] = json!({"clamp_edge": cr.placed.vc1, "contact_vertex": cr.placed.vp});
         let defeats = fact["immobilised"] != json!(true)
