@@ -66,7 +66,77 @@ impl LevelTree {
 
     /// The first leaf in `[a, b]` whose minimum may be `≤ x` (`below`) or
     /// whose maximum may be `≥ x` (`!below`).
+    ///
+    /// Bottom-up finger search from leaf `a`: climb while the current node
+    /// is a right child, step to the right sibling, stop at the first
+    /// sibling whose bound admits `x`, then descend to its leftmost
+    /// admitting leaf. `O(log d)` for a hit `d` leaves away (the
+    /// classification's hits are mostly near), `O(log n)` at worst.
     pub(crate) fn first(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+        if a > b || a >= self.len() {
+            return None;
+        }
+        let b = b.min(self.len() - 1);
+        let mut v = self.size + a;
+        if !self.sat(v, x, below) {
+            loop {
+                while v > 1 && v & 1 == 1 {
+                    v >>= 1;
+                }
+                if v <= 1 {
+                    return None;
+                }
+                v += 1;
+                if self.sat(v, x, below) {
+                    break;
+                }
+            }
+            while v < self.size {
+                v *= 2;
+                if !self.sat(v, x, below) {
+                    v += 1;
+                }
+            }
+        }
+        let leaf = v - self.size;
+        (leaf <= b).then_some(leaf)
+    }
+
+    /// The last leaf in `[a, b]` with the same property (the mirror finger
+    /// search from leaf `b`).
+    pub(crate) fn last(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+        if a > b || a >= self.len() {
+            return None;
+        }
+        let b = b.min(self.len() - 1);
+        let mut v = self.size + b;
+        if !self.sat(v, x, below) {
+            loop {
+                while v > 1 && v & 1 == 0 {
+                    v >>= 1;
+                }
+                if v <= 1 {
+                    return None;
+                }
+                v -= 1;
+                if self.sat(v, x, below) {
+                    break;
+                }
+            }
+            while v < self.size {
+                v = 2 * v + 1;
+                if !self.sat(v, x, below) {
+                    v -= 1;
+                }
+            }
+        }
+        let leaf = v - self.size;
+        (leaf >= a).then_some(leaf)
+    }
+
+    /// The top-down range search the finger search replaced (test oracle).
+    #[cfg(test)]
+    fn first_top_down(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
         if a > b || a >= self.len() {
             return None;
         }
@@ -74,8 +144,9 @@ impl LevelTree {
         self.first_in(1, 0, self.size - 1, a, b, x, below)
     }
 
-    /// The last leaf in `[a, b]` with the same property.
-    pub(crate) fn last(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+    /// The top-down mirror (test oracle).
+    #[cfg(test)]
+    fn last_top_down(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
         if a > b || a >= self.len() {
             return None;
         }
@@ -83,6 +154,7 @@ impl LevelTree {
         self.last_in(1, 0, self.size - 1, a, b, x, below)
     }
 
+    #[cfg(test)]
     #[allow(clippy::too_many_arguments)]
     fn first_in(
         &self,
@@ -105,6 +177,7 @@ impl LevelTree {
             .or_else(|| self.first_in(2 * v + 1, mid + 1, hi, a, b, x, below))
     }
 
+    #[cfg(test)]
     #[allow(clippy::too_many_arguments)]
     fn last_in(
         &self,
@@ -150,6 +223,8 @@ mod tests {
             let lin_last = (a..=top).rev().find(|&i| ok(i));
             prop_assert_eq!(t.first(a, b, x, below), lin_first);
             prop_assert_eq!(t.last(a, b, x, below), lin_last);
+            prop_assert_eq!(t.first_top_down(a, b, x, below), lin_first);
+            prop_assert_eq!(t.last_top_down(a, b, x, below), lin_last);
         }
     }
 }

@@ -348,8 +348,15 @@ impl ZoneF64 {
         let f = |r: &[crate::geom::QPoint]| -> Vec<[f64; 2]> {
             r.iter().map(|p| [p.x.to_f64(), p.y.to_f64()]).collect()
         };
-        let inner = ConvexF64::new(f(&part.inner));
-        let outer = ConvexF64::new(f(&part.outer));
+        ZoneF64::from_rings(f(&part.inner), f(&part.outer))
+    }
+
+    /// From f64 vertex rings (counter-clockwise, origin strictly inside
+    /// `inner ⊂ outer`; not validated — for benchmarks and tests that skip
+    /// the exact validation of [`TolerancedPart::new`]).
+    pub fn from_rings(inner: Vec<[f64; 2]>, outer: Vec<[f64; 2]>) -> ZoneF64 {
+        let inner = ConvexF64::new(inner);
+        let outer = ConvexF64::new(outer);
         let tables = [
             PieceTable::new(&inner, false),
             PieceTable::new(&outer, false),
