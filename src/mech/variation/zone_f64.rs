@@ -82,10 +82,8 @@ impl ConvexF64 {
         }
         let vangle: Vec<f64> = v.iter().map(|p| wrap(p[1].atan2(p[0]))).collect();
         let vnorm: Vec<f64> = v.iter().map(|p| p[0].hypot(p[1])).collect();
-        let mut by_normal: Vec<usize> = (0..n).collect();
-        by_normal.sort_by(|&a, &b| normal[a].total_cmp(&normal[b]));
-        let mut by_vangle: Vec<usize> = (0..n).collect();
-        by_vangle.sort_by(|&a, &b| vangle[a].total_cmp(&vangle[b]));
+        let by_normal = cyclic_order(&normal);
+        let by_vangle = cyclic_order(&vangle);
         ConvexF64 {
             v,
             normal,
@@ -137,6 +135,28 @@ impl ConvexF64 {
     pub fn distance_breaks(&self) -> Vec<f64> {
         self.by_vangle.iter().map(|&i| self.vangle[i]).collect()
     }
+}
+
+/// The indices of `vals` sorted by value (`total_cmp`, ties in index
+/// order). For a convex polygon about an interior origin the edge normals
+/// and vertex directions are cyclically increasing, so the order is the
+/// rotation starting at the first minimum — checked in `O(n)`; anything
+/// else (an unvalidated ring) falls back to the sort, same result.
+fn cyclic_order(vals: &[f64]) -> Vec<usize> {
+    let n = vals.len();
+    let Some(s) = (0..n).min_by(|&a, &b| vals[a].total_cmp(&vals[b])) else {
+        return Vec::new();
+    };
+    let ord: Vec<usize> = (0..n).map(|k| (s + k) % n).collect();
+    if ord
+        .windows(2)
+        .all(|w| vals[w[0]].total_cmp(&vals[w[1]]).is_lt())
+    {
+        return ord;
+    }
+    let mut o: Vec<usize> = (0..n).collect();
+    o.sort_by(|&a, &b| vals[a].total_cmp(&vals[b]));
+    o
 }
 
 /// `r_I`, `r_E`, `δ_E` of a toleranced part (f64).
@@ -550,13 +570,33 @@ impl ZoneF64 {
 
     /// Every angle in `[0, 2π)` where `δ_E = r_I` (the unstable-interval
     /// endpoints of Lemma 3.1), sorted.
+    ///
+    /// One sweep: the breakpoints of `r_I` (edge normals of `P_I`) and of
+    /// `δ_E` (vertex directions of `P_E`), each already in angular order, are
+    /// merged (not sorted), and the pieces active on each gap are tracked by
+    /// two pointers advancing with the sweep (not searched per gap); only
+    /// the wrapping last gap uses the `O(log n)` lookups. `O(n)`.
     pub fn delta_equals_r_inner(&self) -> Vec<f64> {
-        let mut breaks = self.inner.radius_breaks();
-        breaks.extend(self.outer.distance_breaks());
-        breaks.sort_by(f64::total_cmp);
+        let (ci, co) = (&self.inner, &self.outer);
+        let (ni, no) = (ci.by_normal.len(), co.by_vangle.len());
+        let rb = |a: usize| ci.normal[ci.by_normal[a]];
+        let db = |b: usize| co.vangle[co.by_vangle[b]];
+        let mut breaks: Vec<f64> = Vec::with_capacity(ni + no);
+        let (mut a, mut b) = (0, 0);
+        while a < ni || b < no {
+            if b >= no || (a < ni && rb(a).total_cmp(&db(b)).is_le()) {
+                breaks.push(rb(a));
+                a += 1;
+            } else {
+                breaks.push(db(b));
+                b += 1;
+            }
+        }
         breaks.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
         let mut out = Vec::new();
         let m = breaks.len();
+        // Sweep pointers: entries of by_normal / by_vangle that are ≤ mid.
+        let (mut ka, mut kb) = (0usize, 0usize);
         for k in 0..m {
             let lo = breaks[k];
             let hi = if k + 1 < m {
@@ -565,8 +605,22 @@ impl ZoneF64 {
                 breaks[0] + TAU
             };
             let mid = 0.5 * (lo + hi);
-            let i = self.inner.support_vertex(mid);
-            let j = self.outer.ray_edge(mid);
+            let (i, j) = if k + 1 < m && ni > 0 && no > 0 {
+                // mid ∈ [0, 2π): the same partition points as
+                // support_vertex / ray_edge, found by advancing.
+                while ka < ni && rb(ka) <= mid {
+                    ka += 1;
+                }
+                while kb < no && db(kb) <= mid {
+                    kb += 1;
+                }
+                (
+                    (ci.by_normal[(ka + ni - 1) % ni] + 1) % ni,
+                    co.by_vangle[(kb + no - 1) % no],
+                )
+            } else {
+                (ci.support_vertex(mid), co.ray_edge(mid))
+            };
             let (a, ta) = (self.inner.vnorm[i], self.inner.vangle[i]);
             let (h, tn) = (self.outer.dist[j], self.outer.normal[j]);
             // a cos(θ−ta) cos(θ−tn) = h  ⇔  cos(2θ − ta − tn) = 2h/a − cos(tn − ta)
