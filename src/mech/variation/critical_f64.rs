@@ -130,7 +130,11 @@ impl ZoneF64 {
     }
 
     fn visibility_with(&self, theta: f64, hit: HitFn<'_>) -> Visibility {
-        let d = self.delta_outer(theta);
+        self.visibility_at(theta, self.delta_outer(theta), hit)
+    }
+
+    /// The visibility from `θ` at the level `d = δ_E(θ)` (already known).
+    fn visibility_at(&self, theta: f64, d: f64, hit: HitFn<'_>) -> Visibility {
         Visibility {
             b_upper: hit(Func::RInner, theta, d, true),
             e_upper: hit(Func::ROuter, theta, d, true),
@@ -145,14 +149,15 @@ impl ZoneF64 {
     }
 
     fn kind_at_with(&self, theta: f64, hit: HitFn<'_>) -> CriticalKind {
-        if self.delta_outer(theta) < self.r_inner(theta) {
+        let d = self.delta_outer(theta);
+        if d < self.r_inner(theta) {
             return if self.r_outer_increasing(theta) {
                 CriticalKind::CwUnstable
             } else {
                 CriticalKind::CcwUnstable
             };
         }
-        let v = self.visibility_with(theta, hit);
+        let v = self.visibility_at(theta, d, hit);
         match (v.is_r(), v.is_l()) {
             (true, true) => CriticalKind::RL,
             (true, false) => CriticalKind::R,
@@ -168,6 +173,42 @@ impl ZoneF64 {
 
     /// The candidates; with `prune`, the horizontal hits whose ray is
     /// provably blocked (see [`Self::ray_blocked`]) are left out.
+    ///
+    /// **Only the first `δ_E` hit of each horizontal ray is taken (Lemma 3.5),
+    /// and that suffices.** The type of `ψ` changes only where `B_U`, `B_L`
+    /// or the first `r_E`-hits at level `ℓ = δ_E(ψ)` jump, i.e. where `ℓ`
+    /// passes the level of a local maximum of `r_I` (vertex `v`, angle
+    /// `θ_v`) or a local minimum of `r_E` (edge `j`, angle `θ_j`) that the
+    /// ray reaches unobstructed. Let `φ` be a *later* hit: `δ_E(φ) = |v|`,
+    /// `φ` beyond the first hit `θ₁` (say left of `θ_v`; right is the mirror),
+    /// with `r_I < |v|` on `(φ, θ_v)` (else `B_U` does not jump at `φ`).
+    ///
+    /// * `r_I` maximum. `δ_E(θ₁) = δ_E(φ) = |v|`. If `δ_E < |v|` somewhere in
+    ///   `(φ, θ₁)`, `δ_E` has a local minimum `m` there below `|v|`, which is
+    ///   a local minimum of `r_E` with `r_E(m) = δ_E(m) < |v|`
+    ///   (Observation 2.1). For `ψ` near `φ` on either side the right ray at
+    ///   `ℓ ≈ |v|` starts with `r_E(ψ) ≥ δ_E(ψ) = ℓ` and meets `r_E = ℓ`
+    ///   before `m` — while `r_I < ℓ` on `[ψ, m]` (its maximum there is
+    ///   `< |v|`), so before `B_U(ψ)`: `ψ` is not R-type on either side and
+    ///   the jump of `B_U` at `φ` changes no type. (The left ray, hence
+    ///   L-ness, does not see `θ_v`.) Otherwise `δ_E ≥ |v|` on `[φ, θ₁]`
+    ///   with equality at `θ₁`, so `θ₁` is itself a local minimum of `δ_E`,
+    ///   hence of `r_E`, at level `h_j = |v|` (a tie); its own leftward ray
+    ///   at the same level hits `φ` first (or an earlier touching minimum,
+    ///   whose ray continues the chain), so `φ` is a candidate anyway.
+    /// * `r_E` minimum (level `h_j`, ray to the right from `θ_j`, first hit
+    ///   `θ'`, later hit `φ`). The left `r_E`-hit of `ψ ≈ φ` jumps across
+    ///   `θ_j` only if `r_E > h_j` on `(θ_j, φ)`. Then `δ_E ≥ h_j` on
+    ///   `[θ', φ]` (a dip below would be a local minimum of `r_E` below
+    ///   `h_j`), and with `δ_E > h_j` on `(θ_j, θ')` the point `θ'` is a
+    ///   local minimum of `δ_E`, so of `r_E`, with value `h_j` inside
+    ///   `(θ_j, φ)` — contradicting `r_E > h_j` there. So nothing jumps at
+    ///   `φ`, except in the tie `r_E(θ') = h_j`, where `θ'`'s own ray
+    ///   supplies the next hit as above.
+    ///
+    /// The test `lemma_3_5_first_hit_suffices_all_hits_classify_alike`
+    /// (f64_oracle_tests.rs) checks this against every hit on generated,
+    /// thin-zone and near-tie parts.
     fn candidate_endpoints_with(&self, hit: HitFn<'_>, prune: bool) -> Vec<f64> {
         let mut c = self.delta_equals_r_inner();
         let o = &self.outer;
@@ -269,6 +310,56 @@ impl ZoneF64 {
 
     fn classify_gaps(&self, hit: HitFn<'_>, prune: bool) -> CriticalF64 {
         let c = self.candidate_endpoints_with(hit, prune);
+        self.classify_candidates(&c, hit)
+    }
+
+    /// The Lemma 3.5 oracle without the "first hit" restriction: every
+    /// angle where the horizontal ray from a local maximum of `r_I` or a
+    /// local minimum of `r_E` meets `δ_E` within a turn, in both directions,
+    /// is a candidate (plus the roots of `δ_E = r_I` and the minima of
+    /// `r_E`); the gaps are classified as in [`Self::critical_intervals`].
+    /// See [`Self::candidate_endpoints_with`] for why the first hit suffices.
+    #[cfg(test)]
+    pub(crate) fn critical_intervals_all_hits(&self) -> CriticalF64 {
+        let hit: HitFn<'_> = &|f, t, l, fw| self.first_hit(f, t, l, fw);
+        let mut c = self.delta_equals_r_inner();
+        let mut rays: Vec<(f64, f64)> = Vec::new();
+        let o = &self.outer;
+        for j in 0..o.v.len() {
+            c.push(o.normal[j]);
+            rays.push((o.normal[j], o.dist[j]));
+        }
+        let i = &self.inner;
+        for k in 0..i.v.len() {
+            rays.push((i.vangle[k], i.vnorm[k]));
+        }
+        let cap = 4 * (o.v.len() + i.v.len()) + 8;
+        for (start, level) in rays {
+            for fw in [true, false] {
+                let mut t = start;
+                for _ in 0..cap {
+                    let Some(nx) = hit(Func::DeltaOuter, t, level, fw) else {
+                        break;
+                    };
+                    if (nx - start).abs() > TAU - ANGLE_EPS {
+                        break;
+                    }
+                    c.push(wrap(nx));
+                    t = nx;
+                }
+            }
+        }
+        c.sort_by(f64::total_cmp);
+        c.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
+        if c.len() > 1 && (c[0] + TAU - c[c.len() - 1]) < ANGLE_EPS {
+            c.pop();
+        }
+        self.classify_candidates(&c, hit)
+    }
+
+    /// Classify S¹ given the sorted, deduplicated candidate endpoints `c`:
+    /// each gap at its midpoint, equal neighbours merged.
+    fn classify_candidates(&self, c: &[f64], hit: HitFn<'_>) -> CriticalF64 {
         let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
         if c.is_empty() {
             let kind = self.kind_at_with(0.0, hit);

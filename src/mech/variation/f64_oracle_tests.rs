@@ -274,3 +274,34 @@ fn pruned_candidates_classify_like_all_candidates_on_large_parts() {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1200))]
+
+    /// Lemma 3.5 takes only the first `δ_E` hit of each horizontal ray from
+    /// an extremum; adding every later hit as a candidate must not change
+    /// the classification (the argument is on
+    /// `ZoneF64::candidate_endpoints_with`), on generated, thin-zone and
+    /// near-tie parts (equal extremum levels included).
+    #[test]
+    fn lemma_3_5_first_hit_suffices_all_hits_classify_alike(seed: u64, which in 0u8..2) {
+        let part = if which == 0 {
+            generate_toleranced(seed, &params(3 + (seed % 30) as usize, (seed % 8) as usize, seed % 2 == 0))
+        } else {
+            near_tie_part(seed)
+        };
+        let Some(part) = part else { return Ok(()); };
+        let z = ZoneF64::new(&part);
+        let (first, all) = (z.critical_intervals(), z.critical_intervals_all_hits());
+        // One interval of one type over the whole turn: its `lo` is just the
+        // first candidate, which the extra candidates may move.
+        let whole_turn = |c: &CriticalF64| c.intervals.len() == 1;
+        if whole_turn(&first) && whole_turn(&all) {
+            prop_assert_eq!(first.intervals[0].kind, all.intervals[0].kind);
+            return Ok(());
+        }
+        if let Err(m) = same_classification(&first, &all) {
+            return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
+        }
+    }
+}
