@@ -15,6 +15,7 @@
 //!
 //! Run: `cargo bench --bench plan_certify_check`. Restrict the sizes with
 //! `PUSHPROOF_BENCH_N=8,64` (the default is `8,64,512,4096`).
+//! `PUSHPROOF_BENCH_ACTIONS=push` (or `squeeze`) restricts the actions.
 //! `PUSHPROOF_BENCH_ONESHOT=1` prints the one-shot report only (for
 //! `valgrind --tool=callgrind`, whose instruction counts do not depend on
 //! the machine's load: plan, certify and check each run twice, check once
@@ -26,12 +27,12 @@ use std::time::{Duration, Instant};
 use criterion::{BatchSize, BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
 use serde_json::Value;
 
-use pushproof::certify::{Certified, certify};
+use pushproof::certify::{Certified, certify_sourced, certify_sourced_timed};
 use pushproof::check::landing::clear_enclosure_memo;
 use pushproof::check::{check_certificate, transfer_for};
 use pushproof::exact::{exact_fallbacks, filtered_calls, reset_filter_counters};
 use pushproof::geom::{Part, QPoint, QRegion};
-use pushproof::io::{parse_part_json, part_to_json};
+use pushproof::io::{SourcedPart, parse_part_json, part_to_json};
 use pushproof::mech::{Action, TransferFunction};
 use pushproof::plan::{Plan, PlanOptions, Planner, plan};
 
@@ -48,7 +49,9 @@ struct Case {
     action: Action,
     hull_size: usize,
     part: Part,
-    part_json: Value,
+    /// The part object and the part parsed from it (what `pushproof
+    /// certify` holds after reading a plan file).
+    sourced: SourcedPart,
     plan: Plan,
     cert: Certified,
 }
@@ -74,7 +77,14 @@ fn make_case(n: usize, action: Action) -> Option<Case> {
                 continue;
             }
         };
-        let part_json = part_to_json(&part);
+        let part_json: Value = part_to_json(&part);
+        let sourced = match SourcedPart::parse(part_json, "bench") {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("[n={n} seed={seed} {action:?}] skipped: part JSON rejected: {e}");
+                continue;
+            }
+        };
         let pl = match plan(&part, action, Planner::Goldberg, &PlanOptions::default()) {
             Ok(p) => p,
             Err(e) => {
@@ -82,13 +92,7 @@ fn make_case(n: usize, action: Action) -> Option<Case> {
                 continue;
             }
         };
-        match certify(
-            &part,
-            part_json.clone(),
-            action,
-            &pl.angles,
-            Some(&pl.final_orientations),
-        ) {
+        match certify_sourced(&sourced, action, &pl.angles, Some(&pl.final_orientations)) {
             Ok(cert) => {
                 return Some(Case {
                     n,
@@ -96,7 +100,7 @@ fn make_case(n: usize, action: Action) -> Option<Case> {
                     action,
                     hull_size: part.hull.len(),
                     part,
-                    part_json,
+                    sourced,
                     plan: pl,
                     cert,
                 });
@@ -125,14 +129,13 @@ fn report(c: &Case) {
 
     reset_filter_counters();
     let t = Instant::now();
-    let _ = certify(
-        &c.part,
-        c.part_json.clone(),
+    let (r, ph) = certify_sourced_timed(
+        &c.sourced,
         a,
         &c.plan.angles,
         Some(&c.plan.final_orientations),
-    )
-    .expect("certified before");
+    );
+    r.expect("certified before");
     let t_cert = t.elapsed();
     let (cf, cc) = (exact_fallbacks(), filtered_calls());
 
@@ -162,7 +165,7 @@ fn report(c: &Case) {
 
     eprintln!(
         "[n={} seed={} {:?}] hull={} plan_len={} symmetry={} rests(check)={} rests(mech)={}\n  \
-         one-shot: plan {} | certify {} (incl. check) | check {} = parse_part {} + rederive {} + steps ~{} | mech TransferFunction {}\n  \
+         one-shot: plan {} | certify {} = derive {} + execute {} + margins {} + self-check {} | check {} = parse_part {} + rederive {} + steps ~{} | mech TransferFunction {}\n  \
          fallbacks/filtered: certify(incl. check) {cf}/{cc} | check {kf}/{kc} | check.rederive {rf}/{rc} | mech {mf}/{mc}",
         c.n,
         c.seed,
@@ -174,6 +177,10 @@ fn report(c: &Case) {
         tf.steps.rests.len(),
         fmt_d(t_plan),
         fmt_d(t_cert),
+        fmt_d(ph.derive),
+        fmt_d(ph.execute),
+        fmt_d(ph.margins),
+        fmt_d(ph.self_check),
         fmt_d(t_check),
         fmt_d(t_parse),
         fmt_d(t_rederive),
@@ -220,9 +227,8 @@ fn bench_case(crit: &mut Criterion, c: &Case) {
         b.iter_batched(
             clear_enclosure_memo,
             |()| {
-                certify(
-                    black_box(&c.part),
-                    c.part_json.clone(),
+                certify_sourced(
+                    black_box(&c.sourced),
                     action,
                     &c.plan.angles,
                     Some(&c.plan.final_orientations),
@@ -247,6 +253,9 @@ fn benches(crit: &mut Criterion) {
         let mut actions = vec![Action::Push];
         if n == 512 {
             actions.push(Action::Squeeze);
+        }
+        if let Ok(only) = std::env::var("PUSHPROOF_BENCH_ACTIONS") {
+            actions.retain(|a| only.split(',').any(|t| t.trim() == a.name()));
         }
         for action in actions {
             let Some(case) = make_case(n, action) else {

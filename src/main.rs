@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use serde_json::json;
 
-use pushproof::certify::{CertifyError, certify, plan_and_certify};
+use pushproof::certify::{CertifyError, plan_and_certify};
 use pushproof::check::{
     CheckReport, ViolationKind, check_certificate, check_document, parse_certificate,
 };
@@ -386,16 +386,10 @@ fn cmd_plan(
 }
 
 fn certify_plan_file(pf: &PlanFile, label: &str) -> Result<pushproof::certify::Certified, Exit> {
-    let part =
-        parse_part_json(&pf.part.to_string(), &format!("{label}: part")).map_err(bad_input)?;
+    let part = pushproof::io::SourcedPart::parse(pf.part.clone(), &format!("{label}: part"))
+        .map_err(bad_input)?;
     let action = parse_action(&pf.action)?;
-    certify(
-        &part,
-        pf.part.clone(),
-        action,
-        &pf.angles,
-        Some(&pf.final_orientations),
-    )
+    pushproof::certify::certify_sourced(&part, action, &pf.angles, Some(&pf.final_orientations))
     .map_err(|e| match e {
         CertifyError::NonFinite(_) | CertifyError::Empty => Exit(2, e.into()),
         other => Exit(1, other.into()),

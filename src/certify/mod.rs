@@ -7,12 +7,15 @@
 
 pub mod toleranced;
 
+use std::time::{Duration, Instant};
+
 use serde_json::Value;
 use thiserror::Error;
 
 use crate::check::landing::{
     Enclosed, Verdict, lands, left_room, position, right_room, rotate_enclosed,
 };
+use crate::check::with_part::check_certificate_with_part;
 use crate::check::{CheckReport, check_certificate, dir_text, orientations};
 use crate::exact::Rational;
 use crate::geom::{Part, Point, QPoint, cmp_angle};
@@ -20,6 +23,7 @@ use crate::io::certificate_file::{
     CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue,
     Landing, OrientationEnclosure, RestRef,
 };
+use crate::io::SourcedPart;
 use crate::mech::{Action, Location, StepFunction, StepFunctionError, TransferFunction};
 
 /// Enclosure precisions tried, in order, before a landing is declared not robust.
@@ -206,8 +210,16 @@ fn land(
     })
 }
 
-/// Per-step records and the final run `(first, last)` of an exact execution.
-type Execution = (Vec<CertStep>, usize, usize);
+/// Per-step records (margins not yet filled in), the landings the margins
+/// are measured at (per step: the step of the transfer function and the
+/// enclosure of each end of the shifted set; `None` for the first action),
+/// and the final run `(first, last)` of an exact execution.
+struct Execution {
+    steps: Vec<CertStep>,
+    landings: Vec<Option<[(usize, Enclosed); 2]>>,
+    first: usize,
+    last: usize,
+}
 
 /// Execute the plan exactly, starting from the run of all rests that begins
 /// at rest `start`; returns the per-step records and the final run.
@@ -230,6 +242,7 @@ fn execute(
         state_last: texts.rest_ref(last),
         margin: None,
     }];
+    let mut landings = vec![None];
     for i in 1..exact.len() {
         let step = i + 1;
         let delta = &exact[i] - &exact[i - 1];
@@ -246,10 +259,6 @@ fn execute(
             to_break: texts.brk((j + 1) % n),
             bits,
         };
-        let room = Rational::min(
-            &left_room(&sf.breaks[j1], &e1, k, crate::check::REPORT_BITS),
-            &right_room(&sf.breaks[(j2 + 1) % n], &e2, k, crate::check::REPORT_BITS),
-        );
         let wraps = j1 == j2 && first != last && {
             // Both ends in one step: either in order (no wrap) or the shifted
             // run goes once round the circle (its image is every rest).
@@ -270,10 +279,33 @@ fn execute(
             last_lands: Some(landing(j2, bits2)),
             state_first: texts.rest_ref(first),
             state_last: texts.rest_ref(last),
-            margin: Some(ev(&room.floor_dyadic(64))),
+            margin: None,
         });
+        landings.push(Some([(j1, e1), (j2, e2)]));
     }
-    Ok((steps, first, last))
+    Ok(Execution {
+        steps,
+        landings,
+        first,
+        last,
+    })
+}
+
+/// Fill in each step's margin: the certified room between the shifted
+/// set's ends and the breaks of the step they land in, measured exactly as
+/// the checker measures it (so the floor written never exceeds its room).
+fn fill_margins(sf: &StepFunction<Rational>, ex: &mut Execution) {
+    let n = sf.breaks.len();
+    let k = sf.symmetry;
+    for (st, l) in ex.steps.iter_mut().zip(&ex.landings) {
+        if let Some([(j1, e1), (j2, e2)]) = l {
+            let room = Rational::min(
+                &left_room(&sf.breaks[*j1], e1, k, crate::check::REPORT_BITS),
+                &right_room(&sf.breaks[(*j2 + 1) % n], e2, k, crate::check::REPORT_BITS),
+            );
+            st.margin = Some(ev(&room.floor_dyadic(64)));
+        }
+    }
 }
 
 /// Starting rests to try, best first: the run after the largest gap (the
@@ -291,9 +323,24 @@ fn start_order(sf: &StepFunction<Rational>) -> Vec<usize> {
     v
 }
 
+/// Where one [`certify`] run spent its time (benches report it).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CertifyPhases {
+    /// The exact transfer function (integer frame, `mech`).
+    pub derive: Duration,
+    /// Exact execution of the plan and writing the certificate.
+    pub execute: Duration,
+    /// The certified per-step margins.
+    pub margins: Duration,
+    /// The closing self-check by `check`.
+    pub self_check: Duration,
+}
+
 /// Certify `angles` (world jaw directions, radians) for `action` on `part`.
 /// `part_json` is the part object as given (stored in the certificate);
-/// `claimed` are the plan's claimed final orientations, if any.
+/// `claimed` are the plan's claimed final orientations, if any. The closing
+/// self-check parses `part_json` from scratch; see [`certify_sourced`] for a
+/// part already parsed from its JSON.
 pub fn certify(
     part: &Part,
     part_json: Value,
@@ -301,6 +348,62 @@ pub fn certify(
     angles: &[f64],
     claimed: Option<&[f64]>,
 ) -> Result<Certified, CertifyError> {
+    certify_impl(part, part_json, None, action, angles, claimed).0
+}
+
+/// [`certify`] for a part parsed from its JSON object ([`SourcedPart`]):
+/// the closing self-check (`check::with_part`) reuses that parse instead of
+/// validating the same object again; the checker's own re-derivation and
+/// every step test still run.
+pub fn certify_sourced(
+    sourced: &SourcedPart,
+    action: Action,
+    angles: &[f64],
+    claimed: Option<&[f64]>,
+) -> Result<Certified, CertifyError> {
+    certify_sourced_timed(sourced, action, angles, claimed).0
+}
+
+/// [`certify_sourced`], also returning where the time went.
+pub fn certify_sourced_timed(
+    sourced: &SourcedPart,
+    action: Action,
+    angles: &[f64],
+    claimed: Option<&[f64]>,
+) -> (Result<Certified, CertifyError>, CertifyPhases) {
+    certify_impl(
+        sourced.part(),
+        sourced.json().clone(),
+        Some(sourced),
+        action,
+        angles,
+        claimed,
+    )
+}
+
+fn certify_impl(
+    part: &Part,
+    part_json: Value,
+    sourced: Option<&SourcedPart>,
+    action: Action,
+    angles: &[f64],
+    claimed: Option<&[f64]>,
+) -> (Result<Certified, CertifyError>, CertifyPhases) {
+    let mut phases = CertifyPhases::default();
+    let r = certify_phases(part, part_json, sourced, action, angles, claimed, &mut phases);
+    (r, phases)
+}
+
+fn certify_phases(
+    part: &Part,
+    part_json: Value,
+    sourced: Option<&SourcedPart>,
+    action: Action,
+    angles: &[f64],
+    claimed: Option<&[f64]>,
+    phases: &mut CertifyPhases,
+) -> Result<Certified, CertifyError> {
+    let t = Instant::now();
     if angles.is_empty() {
         return Err(CertifyError::Empty);
     }
@@ -327,11 +430,13 @@ pub fn certify(
     let nr = sf.rests.len();
     let k = sf.symmetry;
     let texts = DirTexts::new(sf);
+    phases.derive = t.elapsed();
+    let t = Instant::now();
     let mut outcome: Option<Result<Execution, CertifyError>> = None;
     for start in start_order(sf) {
         let r = execute(sf, &texts, &exact, start);
         match &r {
-            Ok((_, f, l)) if f == l => {
+            Ok(ex) if ex.first == ex.last => {
                 outcome = Some(r);
                 break;
             }
@@ -342,7 +447,8 @@ pub fn certify(
             }
         }
     }
-    let (steps, first, last) = outcome.expect("at least one start")?;
+    let mut ex = outcome.expect("at least one start")?;
+    let (first, last) = (ex.first, ex.last);
     if first != last {
         let mut approx = Vec::new();
         let mut i = first;
@@ -396,6 +502,11 @@ pub fn certify(
             })
             .collect(),
     };
+    phases.execute = t.elapsed();
+    let t = Instant::now();
+    fill_margins(sf, &mut ex);
+    phases.margins = t.elapsed();
+    let t = Instant::now();
     let certificate = Certificate {
         format: CERTIFICATE_FORMAT.into(),
         version: CERTIFICATE_VERSION,
@@ -404,11 +515,15 @@ pub fn certify(
         action: action.name().into(),
         angles: exact.iter().map(ev).collect(),
         symmetry: k,
-        steps,
+        steps: ex.steps,
         outcome,
     };
-    let report = check_certificate(&certificate)
-        .map_err(|e| CertifyError::CheckerDisagrees(e.to_string()))?;
+    let report = match sourced {
+        Some(sp) => check_certificate_with_part(&certificate, sp),
+        None => check_certificate(&certificate),
+    }
+    .map_err(|e| CertifyError::CheckerDisagrees(e.to_string()))?;
+    phases.self_check = t.elapsed();
     if !report.is_valid() {
         let v: Vec<String> = report
             .violations

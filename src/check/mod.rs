@@ -26,6 +26,7 @@ pub mod toleranced;
 pub mod toleranced_witness;
 pub mod toleranced_zone;
 mod verify;
+pub mod with_part;
 
 pub use document::{
     DocumentError, DocumentReport, DocumentViolation, KNOWN_KINDS, Severity, check_document,

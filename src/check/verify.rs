@@ -197,6 +197,16 @@ pub fn transfer_for(part: &Part, action: &str) -> Result<CheckedSteps, UnusableC
 
 /// Check a certificate.
 pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCertificate> {
+    check_kind(cert)?;
+    // The part object as already parsed with the certificate (no second
+    // text round trip; the same checks and errors as a part file).
+    let part = parse_part_value(&cert.part, "certificate.part")
+        .map_err(|e| UnusableCertificate::Part(e.to_string()))?;
+    check_with_parsed_part(cert, &part)
+}
+
+/// The format / version / kind gate of [`check_certificate`].
+fn check_kind(cert: &Certificate) -> Result<(), UnusableCertificate> {
     if cert.format != CERTIFICATE_FORMAT
         || cert.version != CERTIFICATE_VERSION
         || cert.kind != "perfect-part-plan"
@@ -206,11 +216,17 @@ pub fn check_certificate(cert: &Certificate) -> Result<CheckReport, UnusableCert
             cert.format, cert.version, cert.kind
         )));
     }
-    // The part object as already parsed with the certificate (no second
-    // text round trip; the same checks and errors as a part file).
-    let part = parse_part_value(&cert.part, "certificate.part")
-        .map_err(|e| UnusableCertificate::Part(e.to_string()))?;
-    let cs = transfer_for(&part, &cert.action)?;
+    Ok(())
+}
+
+/// [`check_certificate`] after its part parsing: `part` must be what
+/// `parse_part_value` makes of `cert.part` (see `super::with_part`).
+pub(super) fn check_with_parsed_part(
+    cert: &Certificate,
+    part: &Part,
+) -> Result<CheckReport, UnusableCertificate> {
+    check_kind(cert)?;
+    let cs = transfer_for(part, &cert.action)?;
     let k = cs.symmetry;
     let mut ctx = Ctx {
         cs: &cs,

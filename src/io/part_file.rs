@@ -301,6 +301,36 @@ pub fn parse_part_value_with_notes(
         .map_err(|e| part_err(file, e, vec![]))
 }
 
+/// A part together with the JSON part object it was made from by
+/// [`parse_part_value`] — the only way to build one. Lets a producer that
+/// has parsed a part object once hand both to a consumer that would parse
+/// the same object again (e.g. `certify`'s closing self-check,
+/// `check::with_part`), which then compares the objects instead.
+#[derive(Clone, Debug)]
+pub struct SourcedPart {
+    part: Part,
+    json: Value,
+}
+
+impl SourcedPart {
+    /// Parse `json` with [`parse_part_value`] (same checks, same errors) and
+    /// keep the object with its part.
+    pub fn parse(json: Value, file_label: &str) -> Result<SourcedPart, PartFileError> {
+        let part = parse_part_value(&json, file_label)?;
+        Ok(SourcedPart { part, json })
+    }
+
+    /// The part parsed from [`SourcedPart::json`].
+    pub fn part(&self) -> &Part {
+        &self.part
+    }
+
+    /// The JSON part object, as given.
+    pub fn json(&self) -> &Value {
+        &self.json
+    }
+}
+
 /// Import a DXF drawing's bytes as a part (see
 /// [`dxf_import`](super::dxf_import)). The part's name is the file stem of
 /// `file_label`; its units come from `$INSUNITS`.
