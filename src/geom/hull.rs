@@ -4,12 +4,50 @@
 use crate::exact::Orientation;
 
 use super::point::Point;
-use super::scalar::Scalar;
+use super::scalar::{Scalar, SmallIntFrame};
 
 /// The strictly convex hull of `points`, counter-clockwise, starting at the
 /// lexicographically smallest point; collinear and repeated points removed.
 /// Returns fewer than 3 points when all points are collinear.
 pub fn convex_hull<T: Scalar>(points: &[Point<T>]) -> Vec<Point<T>> {
+    match T::small_integer_frame(points) {
+        Some(frame) => small_integer_hull(points, &frame),
+        None => generic_hull(points),
+    }
+}
+
+/// Andrew's chain on a small integer grid (`frame` is `L · points`, `L > 0`:
+/// the same order and orientations, decided exactly in `i128`), returning
+/// the original points: the same hull as [`generic_hull`].
+fn small_integer_hull<T: Scalar>(points: &[Point<T>], frame: &SmallIntFrame) -> Vec<Point<T>> {
+    let c = &frame.coords;
+    let mut idx: Vec<usize> = (0..points.len()).collect();
+    idx.sort_by_key(|&i| c[i]);
+    idx.dedup_by_key(|i| c[*i]);
+    if idx.len() < 3 {
+        return idx.iter().map(|&i| points[i].clone()).collect();
+    }
+    let chain = |order: &mut dyn Iterator<Item = usize>| {
+        let mut h: Vec<usize> = Vec::with_capacity(idx.len());
+        for p in order {
+            while h.len() >= 2
+                && frame.orient2d(h[h.len() - 2], h[h.len() - 1], p)
+                    != Orientation::CounterClockwise
+            {
+                h.pop();
+            }
+            h.push(p);
+        }
+        h.pop();
+        h
+    };
+    let mut hull = chain(&mut idx.iter().copied());
+    hull.extend(chain(&mut idx.iter().rev().copied()));
+    hull.iter().map(|&i| points[i].clone()).collect()
+}
+
+/// Andrew's chain with the scalar's own predicates.
+fn generic_hull<T: Scalar>(points: &[Point<T>]) -> Vec<Point<T>> {
     let mut pts: Vec<Point<T>> = points.to_vec();
     pts.sort_by(|a, b| {
         a.x.partial_cmp(&b.x)
@@ -66,6 +104,53 @@ mod tests {
         ];
         let h = convex_hull(&pts);
         assert_eq!(h, vec![p(0, 0), p(4, 0), p(4, 4), p(0, 4)]);
+    }
+
+    use crate::exact::Rational;
+    use proptest::prelude::*;
+
+    /// Points on a small grid (many collinear and repeated ones), scaled by
+    /// a rational so that the fast path sees non-trivial denominators.
+    fn grid_points() -> impl Strategy<Value = (Vec<(i64, i64)>, i64, i64)> {
+        (
+            proptest::collection::vec((-6i64..7, -6i64..7), 0..40),
+            1i64..12,
+            1i64..12,
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(400))]
+        /// The small-integer hull is the generic exact hull, on inputs with
+        /// repeated, collinear and all-collinear points.
+        #[test]
+        fn small_integer_hull_is_the_generic_hull((pts, num, den) in grid_points()) {
+            let s = Rational::from_frac(num, den).unwrap();
+            let q: Vec<QPoint> = pts
+                .iter()
+                .map(|&(x, y)| {
+                    crate::geom::Point::new(&Rational::from_int(x) * &s, &Rational::from_int(y) * &s)
+                })
+                .collect();
+            let frame = Rational::small_integer_frame(&q).expect("small grid");
+            prop_assert_eq!(small_integer_hull(&q, &frame), generic_hull(&q));
+            prop_assert_eq!(convex_hull(&q), generic_hull(&q));
+        }
+    }
+
+    #[test]
+    fn coordinates_too_large_for_the_fast_path_use_the_generic_hull() {
+        let p = |x: Rational, y: i64| crate::geom::Point::new(x, Rational::from_int(y));
+        let big = Rational::pow2(70);
+        let pts = vec![
+            p(Rational::ZERO, 0),
+            p(big.clone(), 0),
+            p(big.clone(), 1),
+            p(Rational::ZERO, 1),
+            p(Rational::pow2(69), 0),
+        ];
+        assert!(Rational::small_integer_frame(&pts).is_none());
+        assert_eq!(convex_hull(&pts).len(), 4);
     }
 
     #[test]

@@ -16,7 +16,7 @@ pub use integer_frame::integer_frame;
 pub use mass::{area_centroid, twice_signed_area};
 pub use point::{Point, QPoint};
 pub use region::{QRegion, Region};
-pub use scalar::{Scalar, cross_sign};
+pub use scalar::{SMALL_INT_LIMIT, Scalar, SmallIntFrame, cross_sign};
 mod clip;
 mod part;
 mod validate;

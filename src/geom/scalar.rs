@@ -49,6 +49,14 @@ pub trait Scalar:
     fn cross_sign(u: &Point<Self>, v: &Point<Self>) -> Sign;
     /// Sign of `dot(u, v)` (filtered for [`Rational`]).
     fn dot_sign(u: &Point<Self>, v: &Point<Self>) -> Sign;
+    /// The points scaled by the least common denominator `L > 0` of their
+    /// coordinates, as integers of magnitude below 2^62, with `L`; `None`
+    /// when that is not possible (or for `f64`). Orientation signs and the
+    /// lexicographic order are unchanged by the scaling, and the fast
+    /// integer paths of the hull and the ring sums use it.
+    fn small_integer_frame(_points: &[Point<Self>]) -> Option<SmallIntFrame> {
+        None
+    }
     /// Twice the signed area of a closed ring and six times its first
     /// moment, `(Σ cross(pᵢ, pᵢ₊₁), Σ (pᵢ + pᵢ₊₁)·cross(pᵢ, pᵢ₊₁))`.
     /// [`Rational`] overrides this with integer arithmetic over a common
@@ -65,6 +73,94 @@ pub trait Scalar:
         }
         (a, Point::new(mx, my))
     }
+}
+
+/// Points on an integer grid: `coords[i] = L · points[i]` exactly, every
+/// coordinate of magnitude below [`SMALL_INT_LIMIT`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SmallIntFrame {
+    /// The scaled coordinates, in the input order.
+    pub coords: Vec<(i64, i64)>,
+    /// The scale `L` (the least common denominator, at most 2^62).
+    pub scale: u64,
+}
+
+/// Bound (exclusive) on the magnitude of a [`SmallIntFrame`] coordinate:
+/// differences then fit an `i64` and a 2×2 determinant of differences an
+/// `i128` without overflow.
+pub const SMALL_INT_LIMIT: i64 = 1 << 62;
+
+impl SmallIntFrame {
+    /// The exact orientation of the scaled points `a, b, c` (indices).
+    pub fn orient2d(&self, a: usize, b: usize, c: usize) -> Orientation {
+        let (a, b, c) = (self.coords[a], self.coords[b], self.coords[c]);
+        let ux = i128::from(b.0 - a.0);
+        let uy = i128::from(b.1 - a.1);
+        let vx = i128::from(c.0 - a.0);
+        let vy = i128::from(c.1 - a.1);
+        let d = ux * vy - uy * vx;
+        match d.cmp(&0) {
+            std::cmp::Ordering::Greater => Orientation::CounterClockwise,
+            std::cmp::Ordering::Less => Orientation::Clockwise,
+            std::cmp::Ordering::Equal => Orientation::Collinear,
+        }
+    }
+
+    /// Twice the signed area and six times the first moment of the scaled
+    /// ring (integers, so `L²` and `L³` times the unscaled sums), or `None`
+    /// on `i128` overflow.
+    fn ring_sums(&self) -> Option<(i128, i128, i128)> {
+        let p = &self.coords;
+        let n = p.len();
+        let (mut a, mut mx, mut my) = (0i128, 0i128, 0i128);
+        for i in 0..n {
+            let (u, v) = (p[i], p[(i + 1) % n]);
+            let c = i128::from(u.0)
+                .checked_mul(i128::from(v.1))?
+                .checked_sub(i128::from(u.1).checked_mul(i128::from(v.0))?)?;
+            a = a.checked_add(c)?;
+            mx = mx.checked_add((i128::from(u.0) + i128::from(v.0)).checked_mul(c)?)?;
+            my = my.checked_add((i128::from(u.1) + i128::from(v.1)).checked_mul(c)?)?;
+        }
+        Some((a, mx, my))
+    }
+}
+
+/// [`Scalar::small_integer_frame`] for exact points.
+fn rational_small_integer_frame(points: &[Point<Rational>]) -> Option<SmallIntFrame> {
+    let mut l = UBig::ONE;
+    for p in points {
+        for v in [&p.x, &p.y] {
+            let d = v.denom();
+            if !d.is_one() && !(&l % d).is_zero() {
+                let g = l.clone().gcd(d);
+                l = &l / &g * d;
+                if l.bit_len() > 62 {
+                    return None;
+                }
+            }
+        }
+    }
+    let scale = u64::try_from(&l).ok()?;
+    let li = IBig::from(l);
+    let int = |v: &Rational| -> Option<i64> {
+        let x = if v.denom().is_one() {
+            if scale == 1 {
+                v.numer().clone()
+            } else {
+                v.numer() * &li
+            }
+        } else {
+            v.numer() * (&li / IBig::from(v.denom().clone()))
+        };
+        let x = i64::try_from(&x).ok()?;
+        (x > -SMALL_INT_LIMIT && x < SMALL_INT_LIMIT).then_some(x)
+    };
+    let coords = points
+        .iter()
+        .map(|p| Some((int(&p.x)?, int(&p.y)?)))
+        .collect::<Option<Vec<_>>>()?;
+    Some(SmallIntFrame { coords, scale })
 }
 
 /// Largest common denominator [`Rational::ring_sums`] uses integer
@@ -130,7 +226,20 @@ impl Scalar for Rational {
     fn cross_sign(u: &Point<Rational>, v: &Point<Rational>) -> Sign {
         cross_sign(u, v)
     }
+    fn small_integer_frame(points: &[Point<Rational>]) -> Option<SmallIntFrame> {
+        rational_small_integer_frame(points)
+    }
     fn ring_sums(ring: &[Point<Rational>]) -> (Rational, Point<Rational>) {
+        // Small integer grid: machine integers, one division each at the end.
+        if let Some(f) = rational_small_integer_frame(ring)
+            && let Some((a, mx, my)) = f.ring_sums()
+        {
+            let l = UBig::from(f.scale);
+            let l2 = Rational::from_ubig(&l * &l);
+            let l3 = Rational::from_ubig(&l * &l * &l);
+            let big = |v: i128| Rational::from_ibig(IBig::from(v));
+            return (big(a) / l2, Point::new(big(mx) / l3.clone(), big(my) / l3));
+        }
         // Common denominator L of every coordinate; X = x·L is an integer.
         let mut l = UBig::ONE;
         for p in ring {
@@ -237,6 +346,43 @@ mod ring_sums_tests {
             let (ga, gm) = generic_ring_sums(r);
             assert_eq!(a, ga);
             assert_eq!(m, gm);
+        }
+    }
+
+    /// Coordinates near the small-integer limit: the i128 sums overflow
+    /// and the big-integer path gives the generic sums.
+    #[test]
+    fn ring_sums_near_the_small_integer_limit_fall_back_exactly() {
+        let b = Rational::from_int(SMALL_INT_LIMIT - 1);
+        let r = vec![
+            Point::new(-b.clone(), -b.clone()),
+            Point::new(b.clone(), -b.clone()),
+            Point::new(b.clone(), b.clone()),
+            Point::new(-b.clone(), q("1/3")),
+        ];
+        let f = rational_small_integer_frame(&r[..3]).unwrap();
+        assert!(f.ring_sums().is_none());
+        assert_eq!(Rational::ring_sums(&r), generic_ring_sums(&r));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+        /// The small-integer ring sums equal the generic rational sums, on
+        /// rings with repeated and collinear vertices, self-intersections and
+        /// either orientation, scaled by a rational.
+        #[test]
+        fn small_integer_ring_sums_are_the_generic_sums(
+            pts in proptest::collection::vec((-50i64..51, -50i64..51), 0..30),
+            num in -9i64..10,
+            den in 1i64..16,
+        ) {
+            let s = Rational::from_frac(num, den).unwrap();
+            let r: Vec<Point<Rational>> = pts
+                .iter()
+                .map(|&(x, y)| Point::new(&Rational::from_int(x) * &s, &Rational::from_int(y) * &s))
+                .collect();
+            proptest::prop_assert!(rational_small_integer_frame(&r).is_some());
+            proptest::prop_assert_eq!(Rational::ring_sums(&r), generic_ring_sums(&r));
         }
     }
 }

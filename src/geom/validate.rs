@@ -44,7 +44,7 @@ use crate::exact::{Orientation, Rational, Sign};
 use super::mass::{area_centroid, twice_signed_area};
 use super::point::{Point, QPoint};
 use super::region::QRegion;
-use super::scalar::Scalar;
+use super::scalar::{Scalar, SmallIntFrame};
 
 /// Most vertices (outline plus all holes) a region may have.
 pub const MAX_VERTICES: usize = 20_000;
@@ -524,6 +524,9 @@ struct Prepared {
     simple: bool,
     /// [`Scalar::ring_sums`] of `pts`, once the per-ring checks reached them.
     sums: Option<(Rational, QPoint)>,
+    /// `pts` on a small integer grid, when they fit one (exact machine
+    /// integer orientations and order; see [`Scalar::small_integer_frame`]).
+    frame: Option<SmallIntFrame>,
 }
 
 impl Prepared {
@@ -570,6 +573,31 @@ fn prepare(ring: Ring, input: &[QPoint], notes: &mut Vec<RegionNote>) -> Prepare
         usable: false,
         simple: false,
         sums: None,
+        frame: None,
+    }
+}
+
+impl Prepared {
+    /// Orientation of the triple of vertices `(a, b, c)` (indices), exact.
+    fn orient(&self, a: usize, b: usize, c: usize) -> Orientation {
+        match &self.frame {
+            Some(f) => f.orient2d(a, b, c),
+            None => Rational::orient2d(&self.pts[a], &self.pts[b], &self.pts[c]),
+        }
+    }
+
+    /// The number of distinct vertices.
+    fn distinct_count(&self) -> usize {
+        match &self.frame {
+            // Scaling by L > 0 is injective: equal scaled points are equal.
+            Some(f) => {
+                let mut v = f.coords.clone();
+                v.sort_unstable();
+                v.dedup();
+                v.len()
+            }
+            None => distinct_count(&self.pts),
+        }
     }
 }
 
@@ -626,10 +654,13 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
         .collect();
 
     for p in prepared.iter_mut() {
+        if !too_large {
+            p.frame = Rational::small_integer_frame(&p.pts);
+        }
         let distinct = if p.pts.len() < 3 {
             p.pts.len()
         } else {
-            distinct_count(&p.pts)
+            p.distinct_count()
         };
         if distinct < 3 {
             issues.push(RegionIssue::TooFewVertices {
@@ -641,11 +672,7 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
         if too_large {
             continue;
         }
-        let (a, b) = (&p.pts[0], &p.pts[1]);
-        if p.pts[2..]
-            .iter()
-            .all(|c| Rational::orient2d(a, b, c) == Orientation::Collinear)
-        {
+        if (2..p.pts.len()).all(|c| p.orient(0, 1, c) == Orientation::Collinear) {
             issues.push(RegionIssue::Collinear { ring: p.ring });
             continue;
         }
@@ -872,7 +899,7 @@ fn same_ring_pair(p: &Prepared, i: usize, j: usize, issues: &mut Issues) -> bool
             let prev = &p.pts[(v + n - 1) % n];
             let here = &p.pts[v];
             let next = &p.pts[(v + 1) % n];
-            if Rational::orient2d(prev, here, next) == Orientation::Collinear
+            if p.orient((v + n - 1) % n, v, (v + 1) % n) == Orientation::Collinear
                 && (prev - here).dot(&(next - here)).sign() == Sign::Positive
             {
                 issues.push(RegionIssue::Spike {

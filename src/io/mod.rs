@@ -12,5 +12,6 @@ pub mod toleranced_part;
 pub use dxf_import::{DEFAULT_CHORD_TOLERANCE, DxfImport, DxfImportError, DxfOptions, import_dxf};
 pub use number::{ExactNumber, NumberError};
 pub use part_file::{
-    PartFileError, SourcedPart, load_part, load_part_with, parse_part_dxf, parse_part_json, part_to_json,
+    PartFileError, SourcedPart, load_part, load_part_with, parse_part_dxf, parse_part_json,
+    part_to_json,
 };

@@ -23,6 +23,7 @@ use std::path::Path;
 
 use serde_json::{Map, Value};
 
+use crate::exact::Rational;
 use crate::geom::{
     MAX_VERTICES, Part, PartError, QPoint, QRegion, RegionIssue, RegionNote, format_issues,
 };
@@ -184,8 +185,49 @@ fn read_ring(v: &Value, path: &str, file: &str) -> Result<Vec<QPoint>, PartFileE
     items
         .iter()
         .enumerate()
-        .map(|(i, p)| read_point(p, &format!("{path}[{i}]")).map_err(|e| number_err(file, e)))
+        .map(|(i, p)| match plain_integer_point(p) {
+            Some(q) => Ok(q),
+            None => read_point(p, &format!("{path}[{i}]")).map_err(|e| number_err(file, e)),
+        })
         .collect()
+}
+
+/// Longest digit string [`plain_integer`] reads itself (any 18-digit
+/// number fits an `i64`).
+const PLAIN_INTEGER_DIGITS: usize = 18;
+
+/// `[x, y]` with both coordinates plain integers: exactly the point
+/// [`read_point`] reads, without building the field paths its errors would
+/// name (anything else, valid or not, goes to [`read_point`]).
+fn plain_integer_point(p: &Value) -> Option<QPoint> {
+    let Value::Array(a) = p else {
+        return None;
+    };
+    if a.len() != 2 {
+        return None;
+    }
+    Some(QPoint::new(plain_integer(&a[0])?, plain_integer(&a[1])?))
+}
+
+/// A JSON integer in `i64`, or a string of an optional `-` and 1 to
+/// [`PLAIN_INTEGER_DIGITS`] ASCII digits (no sign `+`, spaces, point or
+/// exponent): its exact value, as [`read_number`](super::number::read_number)
+/// gives it (well inside every size limit).
+fn plain_integer(v: &Value) -> Option<Rational> {
+    match v {
+        Value::Number(n) => n.as_i64().map(Rational::from_int),
+        Value::String(s) => {
+            let digits = s.strip_prefix('-').unwrap_or(s);
+            if digits.is_empty()
+                || digits.len() > PLAIN_INTEGER_DIGITS
+                || !digits.bytes().all(|b| b.is_ascii_digit())
+            {
+                return None;
+            }
+            s.parse::<i64>().ok().map(Rational::from_int)
+        }
+        _ => None,
+    }
 }
 
 fn optional_string(
@@ -478,7 +520,6 @@ pub fn part_to_json(part: &Part) -> Value {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::Rational;
 
     #[test]
     fn round_trip_is_exact() {
@@ -516,6 +557,65 @@ mod tests {
             let b = parse_part_value_with_notes(&v, "f.json").map_err(|e| e.to_string());
             assert_eq!(a, b, "{t}");
         }
+    }
+
+    /// The plain-integer fast path reads exactly what the general number
+    /// reader reads, and leaves everything else (signs, spaces, decimals,
+    /// overlong digit strings, bad text) to it, errors included.
+    #[test]
+    fn plain_integer_fast_path_agrees_with_read_point() {
+        let items = [
+            "0",
+            "-0",
+            "7",
+            "-12",
+            "007",
+            "123456789012345678",
+            "-999999999999999999",
+            "1234567890123456789",
+            "+5",
+            " 5",
+            "5 ",
+            "1.0",
+            "1e3",
+            "1/2",
+            "",
+            "-",
+            "x",
+            "--1",
+            "9223372036854775807",
+        ];
+        for t in items {
+            let v = serde_json::json!([t, "3"]);
+            let fast = plain_integer_point(&v);
+            let slow = super::read_point(&v, "p").ok();
+            if let Some(f) = &fast {
+                assert_eq!(Some(f), slow.as_ref(), "{t}");
+            }
+            let plain = t.len() <= 19
+                && t.len() > usize::from(t.starts_with('-'))
+                && t.trim_start_matches('-').len() <= PLAIN_INTEGER_DIGITS
+                && !t.starts_with("--")
+                && t.trim_start_matches('-')
+                    .bytes()
+                    .all(|b| b.is_ascii_digit());
+            assert_eq!(fast.is_some(), plain, "{t}");
+        }
+        for v in [
+            serde_json::json!([1, -2]),
+            serde_json::json!([i64::MAX, i64::MIN]),
+            serde_json::json!([u64::MAX, 0]),
+            serde_json::json!([0.5, 1]),
+            serde_json::json!([1, 2, 3]),
+            serde_json::json!([1, null]),
+        ] {
+            let fast = plain_integer_point(&v);
+            let slow = super::read_point(&v, "p").ok();
+            if fast.is_some() {
+                assert_eq!(fast, slow, "{v}");
+            }
+        }
+        assert!(plain_integer_point(&serde_json::json!([u64::MAX, 0])).is_none());
     }
 
     #[test]

@@ -444,3 +444,68 @@ fn validated_area_centroid_is_area_centroid_of_the_region() {
         assert_eq!(Some(v.area_centroid), area_centroid(r));
     }
 }
+
+mod small_integer_fast_path {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn ring(max_len: usize) -> impl Strategy<Value = Vec<(i64, i64)>> {
+        proptest::collection::vec((-5i64..6, -5i64..6), 0..max_len)
+    }
+
+    fn to_ring(v: &[(i64, i64)], s: &Rational) -> Vec<QPoint> {
+        v.iter()
+            .map(|&(x, y)| QPoint::new(&Rational::from_int(x) * s, &Rational::from_int(y) * s))
+            .collect()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(500))]
+        /// Validation on a small integer grid (machine-integer orientations,
+        /// distinct counts) decides exactly as on the same region scaled by
+        /// 2^-70, whose denominators force the general rational path: the
+        /// same issues in the same order, the same notes, the same
+        /// normalized region (scaled), on random rings — self-intersecting,
+        /// repeated, collinear and spiky ones included — with holes.
+        #[test]
+        fn small_integer_validation_decides_as_the_rational_path(
+            outline in ring(12),
+            holes in proptest::collection::vec(ring(6), 0..3),
+        ) {
+            let one = Rational::ONE;
+            let tiny = Rational::pow2(-70);
+            let region = |s: &Rational| QRegion {
+                outline: to_ring(&outline, s),
+                holes: holes.iter().map(|h| to_ring(h, s)).collect(),
+            };
+            let (fast_r, slow_r) = (region(&one), region(&tiny));
+            for r in fast_r.outline.iter().chain(fast_r.holes.iter().flatten()) {
+                prop_assert!(r.x.denom().is_one());
+            }
+            prop_assert!(Rational::small_integer_frame(&slow_r.outline).is_none() || slow_r.outline.iter().all(|p| p.x.is_zero() && p.y.is_zero()));
+            let fast = validate_region_with_notes(&fast_r);
+            let slow = validate_region_with_notes(&slow_r);
+            match (fast, slow) {
+                (Ok(f), Ok(s)) => {
+                    prop_assert_eq!(f.notes, s.notes);
+                    let back = |v: &[QPoint]| -> Vec<QPoint> {
+                        v.iter().map(|p| QPoint::new(&p.x * &tiny, &p.y * &tiny)).collect()
+                    };
+                    prop_assert_eq!(back(&f.region.outline), s.region.outline);
+                    prop_assert_eq!(f.region.holes.len(), s.region.holes.len());
+                    for (a, b) in f.region.holes.iter().zip(&s.region.holes) {
+                        prop_assert_eq!(&back(a), b);
+                    }
+                    prop_assert_eq!(&f.area_centroid.0 * &(&tiny * &tiny), s.area_centroid.0);
+                }
+                (Err(f), Err(s)) => {
+                    let kinds = |v: &[RegionIssue]| -> Vec<std::mem::Discriminant<RegionIssue>> {
+                        v.iter().map(std::mem::discriminant).collect()
+                    };
+                    prop_assert_eq!(kinds(&f), kinds(&s));
+                }
+                (f, s) => prop_assert!(false, "fast {:?} vs slow {:?}", f.is_ok(), s.is_ok()),
+            }
+        }
+    }
+}
