@@ -390,10 +390,10 @@ fn certify_plan_file(pf: &PlanFile, label: &str) -> Result<pushproof::certify::C
         .map_err(bad_input)?;
     let action = parse_action(&pf.action)?;
     pushproof::certify::certify_sourced(&part, action, &pf.angles, Some(&pf.final_orientations))
-    .map_err(|e| match e {
-        CertifyError::NonFinite(_) | CertifyError::Empty => Exit(2, e.into()),
-        other => Exit(1, other.into()),
-    })
+        .map_err(|e| match e {
+            CertifyError::NonFinite(_) | CertifyError::Empty => Exit(2, e.into()),
+            other => Exit(1, other.into()),
+        })
 }
 
 fn cmd_certify(plan: &Path, o: Option<&Path>, as_json: bool) -> Result<u8, Exit> {

@@ -19,11 +19,11 @@ use crate::check::with_part::check_certificate_with_part;
 use crate::check::{CheckReport, check_certificate, dir_text, orientations};
 use crate::exact::Rational;
 use crate::geom::{Part, Point, QPoint, cmp_angle};
+use crate::io::SourcedPart;
 use crate::io::certificate_file::{
     CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue,
     Landing, OrientationEnclosure, RestRef,
 };
-use crate::io::SourcedPart;
 use crate::mech::{Action, Location, StepFunction, StepFunctionError, TransferFunction};
 
 /// Enclosure precisions tried, in order, before a landing is declared not robust.
@@ -390,7 +390,15 @@ fn certify_impl(
     claimed: Option<&[f64]>,
 ) -> (Result<Certified, CertifyError>, CertifyPhases) {
     let mut phases = CertifyPhases::default();
-    let r = certify_phases(part, part_json, sourced, action, angles, claimed, &mut phases);
+    let r = certify_phases(
+        part,
+        part_json,
+        sourced,
+        action,
+        angles,
+        claimed,
+        &mut phases,
+    );
     (r, phases)
 }
 
