@@ -147,3 +147,37 @@ fn fig19_bundle_holds_the_exact_eps_hi_member_at_height_a() {
     let r = check_document(&member["certificate"]).expect("usable");
     assert!(r.is_valid(), "{:?}", r.violations);
 }
+
+/// A `load_failure` fact states that the polygon does not load, so it has no
+/// clamp edge, arm contact or verdict: adding one beside it contradicts the
+/// fact and must be rejected, not ignored (review finding on the Fig. 19
+/// ε_hi member at height (a)).
+#[test]
+fn load_failure_fact_rejects_contradicting_load_fields() {
+    let b = bundle("tol.fixture.fig19");
+    let certs = b["certificates"].as_array().cloned().unwrap_or_default();
+    let mut cert = certs
+        .iter()
+        .map(|c| c["certificate"].clone())
+        .find(|c| c["facts"][0]["load_failure"].is_string())
+        .expect("the Fig. 19 bundle holds the ε_hi member at (a) as a load-failure fact");
+    assert!(check_document(&cert).is_ok_and(|r| r.is_valid()));
+    for (field, value) in [
+        ("clamp_edge", serde_json::json!(2)),
+        ("contact_vertex", serde_json::json!(4)),
+        ("immobilised", serde_json::json!(false)),
+    ] {
+        let mut t = cert.clone();
+        t["facts"][0][field] = value;
+        let rep = check_document(&t).expect("usable document");
+        assert!(!rep.is_valid(), "{field} beside load_failure was accepted");
+        let text = format!("{:?}", rep.violations);
+        assert!(
+            text.contains(field),
+            "{field}: violation does not name it: {text}"
+        );
+    }
+    // The stated failure must be the one the checker re-derives.
+    cert["facts"][0]["load_failure"] = serde_json::json!("clamp-at-vertex");
+    assert!(!check_document(&cert).expect("usable").is_valid());
+}

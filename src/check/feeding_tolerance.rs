@@ -335,7 +335,15 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             continue;
         }
         tokens_total += tree.len();
-        let Some(sc) = sc else { continue };
+        // Fail closed: without certified sin ρ, cos ρ nothing is replayed.
+        let Some(sc) = sc else {
+            bad(
+                &loc,
+                "no certified enclosure of sin ρ, cos ρ: the tree cannot be replayed (not certified)"
+                    .into(),
+            );
+            continue;
+        };
         let r = replay(c, &wenc, eps.enclosure(), sc, tree);
         for (l, reason) in violations(&loc, &r) {
             bad(&l, reason);

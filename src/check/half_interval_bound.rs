@@ -251,7 +251,18 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
         };
         tokens += tree.len();
         // The replay needs j, k, k + 1 valid and the disks as derived.
-        let (true, Some(sc)) = (structure_ok, sc) else {
+        if !structure_ok {
+            continue;
+        }
+        // Fail closed: without certified sin τ, cos τ nothing is replayed,
+        // so the bound is not certified.
+        let Some(sc) = sc else {
+            bad(
+                &mut viol,
+                &loc,
+                "no certified enclosure of sin τ, cos τ: the tree cannot be replayed (not certified)"
+                    .into(),
+            );
             continue;
         };
         let r = replay(c, &wenc, eps.enclosure(), sc, tree);
@@ -287,7 +298,7 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
     if rep.is_valid() {
         let rel = if direction == AT_LEAST { ">" } else { "<" };
         rep.summary.push(format!(
-            "for every placement of vertices {vars:?} in their ε = {} disks (centre of mass at the origin), the left half-interval of edge {k} bounded by v{j} (Case {want_case}) lies in (0, π) and is {rel} τ = {} ≈ {:.9} rad ({tokens} tree tokens)",
+            "for every placement of vertices {vars:?} in their ε = {} disks (centre of mass at the origin), the angle φ from the normal of edge {k} to the ray to v{j} lies in (0, π) and is {rel} τ = {} ≈ {:.9} rad ({tokens} tree tokens); φ is the left half-interval of edge {k} wherever v{j} bounds it (Case {want_case}); that v{j} keeps bounding it over the disks is not part of this proof",
             eps.to_exact_string(),
             tau.to_exact_string(),
             tau.to_f64()

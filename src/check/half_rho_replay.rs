@@ -142,8 +142,15 @@ pub(super) fn enclose(
 ) -> Interval {
     let n = w.len();
     let pos = |v: usize| -> IvPoint {
-        let slot = vars.iter().position(|&x| x == v).unwrap_or(0);
-        let b = bx[slot];
+        // A vertex that is not one of the box's subdivided variables ranges
+        // over its whole disk: its bounding square `[-1, 1]²` (sound; it was
+        // slot 0's box before, which is neither the vertex's nominal position
+        // nor its disk).
+        let whole = [-1.0, 1.0, -1.0, 1.0];
+        let b = match vars.iter().position(|&x| x == v) {
+            Some(slot) => bx.get(slot).copied().unwrap_or(whole),
+            None => whole,
+        };
         (
             w[v].0 + eps * Interval::new_unchecked(b[0], b[1]),
             w[v].1 + eps * Interval::new_unchecked(b[2], b[3]),

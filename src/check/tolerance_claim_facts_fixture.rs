@@ -352,6 +352,23 @@ fn load_failure(
             "field `{loc}.load_failure`: expected \"clamp-misses\" or \"clamp-at-vertex\""
         ))
     })?;
+    // A polygon that does not load has no clamp edge, arm contact or
+    // immobilisation verdict: such fields beside `load_failure` contradict
+    // it and are rejected, not ignored.
+    for field in [
+        "clamp_edge",
+        "contact_vertex",
+        "immobilised",
+        "x3",
+        "printed_condition",
+    ] {
+        if !f[field].is_null() {
+            out.bad(
+                loc,
+                format!("`{field}` given with `load_failure` ({said}): a polygon that does not load has none; remove it"),
+            );
+        }
+    }
     let mut line = match load(v, h) {
         Ok(l) => {
             out.bad(

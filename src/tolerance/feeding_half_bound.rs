@@ -1,8 +1,11 @@
 //! A certified bound on one left half-interval over the vertex disks: the
-//! universal statement "`|l(e'_k)| > τ`" (or "`< τ`") for every placement of
+//! universal statement "`φ > τ`" (or "`< τ`") for every placement of
 //! `v'_j, v'_k, v'_{k+1}` in their ε disks around the nominal vertices, the
 //! centre of mass fixed at the origin — the setting of Lemmas 1–3 of the
-//! shape-tolerance paper's §3.5 (Eqs. 2–4).
+//! shape-tolerance paper's §3.5 (Eqs. 2–4). `φ` is the angle from the ray
+//! `c→v'_j` to the normal of `e'_k`, which is `|l(e'_k)|` wherever `v'_j`
+//! bounds the half-interval (the nominal case persists); that the case
+//! persists over the disks is not part of the statement.
 //!
 //! It is the feeding branch and bound ([`super::feeding_radius`]) on two
 //! conditions: `half-open e_k` (`w'_j × n'_k > 0`: the half-interval is in
