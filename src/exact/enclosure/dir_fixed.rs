@@ -62,6 +62,37 @@ fn floor_scaled(theta: &Rational, big_w: u32) -> IBig {
     }
 }
 
+/// The fixed-point reduction and series behind both `sin_cos_raw_fixed`
+/// (the parent module) and [`dir_enclosure_fixed`] — one copy, so the two
+/// stay bit for bit the same. For `0 < |θ| < 10^9` returns `(S, C, E, k, W)`
+/// with `W = w + 48`, `r = θ − k·π/2`, `|r| ≤ 1` and
+/// `sin r ∈ [S − E, S + E]·2^-W`, `cos r ∈ [C − E, C + E]·2^-W`.
+///
+/// `Θ = ⌊θ·2^W⌋` and `P` ([`half_pi_fixed`]) give
+/// `r·2^W ∈ Θ − k·P + [0, 1) − k·[0, 2)` (either sign of `k`, within
+/// `1 + 2|k|` units of `R = Θ − k·P`, added to `E`). Any integer `k` is a
+/// valid reduction; `k` is the nearest one from an f64 estimate, so
+/// `|r| ≤ π/4 + 2^-40 < 1` and the series applies (checked exactly:
+/// `|R| ≤ 2^W`, else `None`). `|k| < 2^30`, so the reduction error stays
+/// below `2^-(w+16)`.
+pub(super) fn reduced_fixed_sums(theta: &Rational, w: u32) -> Option<(IBig, IBig, IBig, i64, u32)> {
+    let tf = theta.to_f64();
+    let in_range = tf.abs() < 1e9; // arch: f64-ok (domain screen; None falls back to the rational path)
+    if !in_range {
+        return None;
+    }
+    let k = (tf / std::f64::consts::FRAC_PI_2).round() as i64; // arch: f64-ok (any integer k is a valid reduction; this one keeps |r| small)
+    let big_w = w + 48;
+    let r = floor_scaled(theta, big_w) - IBig::from(k) * half_pi_fixed(big_w);
+    let one = IBig::ONE << big_w as usize;
+    if r > one || r < -&one {
+        return None;
+    }
+    let (s, c, err) = sin_cos_fixed_sums(&r, big_w);
+    let err = err + IBig::from(1 + 2 * k.unsigned_abs());
+    Some((s, c, err, k, big_w))
+}
+
 /// `[(v − e), (v + e)]`, intersected with `[−2^W, 2^W]` when that leaves it
 /// nonempty (as [`super::clamp_unit`]).
 fn clamped(v: &IBig, e: &IBig, one: &IBig) -> Fixed {
@@ -103,21 +134,9 @@ pub(super) fn dir_enclosure_fixed(theta: &Rational, bits: u32) -> Option<(Dir, D
     // attempt is sin_cos_raw(θ, b1 + guard(b1)).
     let b1 = bits + 5;
     let w = b1 + guard(b1);
-    // sin_cos_raw_fixed(θ, w), on integers.
-    let tf = theta.to_f64();
-    let in_range = tf.abs() < 1e9; // arch: f64-ok (the same domain screen as sin_cos_raw_fixed; None falls back)
-    if !in_range {
-        return None;
-    }
-    let k = (tf / std::f64::consts::FRAC_PI_2).round() as i64; // arch: f64-ok (the same integer k as sin_cos_raw_fixed: any k is a valid reduction)
-    let big_w = w + 48;
-    let r = floor_scaled(theta, big_w) - IBig::from(k) * half_pi_fixed(big_w);
+    // sin_cos_raw_fixed(θ, w), on integers: the same reduction and sums.
+    let (s, c, err, k, big_w) = reduced_fixed_sums(theta, w)?;
     let one = IBig::ONE << big_w as usize;
-    if r > one || r < -&one {
-        return None;
-    }
-    let (s, c, err) = sin_cos_fixed_sums(&r, big_w);
-    let err = err + IBig::from(1 + 2 * k.unsigned_abs());
     let (s, c) = (clamped(&s, &err, &one), clamped(&c, &err, &one));
     let (s, c) = match k.rem_euclid(4) {
         0 => (s, c),

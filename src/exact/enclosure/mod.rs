@@ -529,29 +529,10 @@ fn half_pi_fixed(big_w: u32) -> IBig {
 
 /// `sin θ`, `cos θ` entirely in fixed point for `0 < |θ| < 10^9`: the
 /// reduction `r = θ − k·π/2` and the series are integer operations on
-/// multiples of `2^-W`. `None` outside that range.
-///
-/// `Θ = ⌊θ·2^W⌋` and `P` ([`half_pi_fixed`]) give `r·2^W ∈ Θ − k·P + [0, 1) − k·[0, 2)`
-/// (for either sign of `k`, within `1 + 2|k|` units of `R = Θ − k·P`).
-/// Any integer `k` is a valid reduction; `k` is the nearest one from an f64
-/// estimate, so `|r| ≤ π/4 + 2^-40 < 1` and the series of
-/// [`sin_cos_fixed_sums`] applies (checked exactly: `|R| ≤ 2^W`).
+/// multiples of `2^-W` ([`dir_fixed::reduced_fixed_sums`], shared with the
+/// rotation enclosure's fast path). `None` outside that range.
 fn sin_cos_raw_fixed(theta: &Rational, w: u32) -> Option<(RInterval, RInterval)> {
-    let tf = theta.to_f64();
-    let in_range = tf.abs() < 1e9; // arch: f64-ok (domain screen; None falls back to the rational path)
-    if !in_range {
-        return None;
-    }
-    let k = (tf / std::f64::consts::FRAC_PI_2).round() as i64; // arch: f64-ok (any integer k is a valid reduction; this one keeps |r| small)
-    let big_w = w + 48; // |k| < 2^30: the reduction error 1 + 2|k| units stays below 2^-(w+16)
-    let scaled = (theta * &Rational::pow2(big_w as i32)).floor();
-    let r = scaled - IBig::from(k) * half_pi_fixed(big_w);
-    let one = IBig::ONE << big_w as usize;
-    if r > one || r < -&one {
-        return None;
-    }
-    let (s, c, err) = sin_cos_fixed_sums(&r, big_w);
-    let err = err + IBig::from(1 + 2 * k.unsigned_abs());
+    let (s, c, err, k, big_w) = dir_fixed::reduced_fixed_sums(theta, w)?;
     let at = |v: &IBig| {
         clamp_unit(ri(
             Rational::from_dyadic_ibig(v - &err, big_w),
