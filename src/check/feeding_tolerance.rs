@@ -58,7 +58,7 @@ use crate::io::parse_part_json;
 
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
 use super::half_rho_replay::{
-    Cond, IvPoint, Kind, Req, distinct, edge_signs, replay, strictly_convex, violations,
+    Cond, IvPoint, Kind, Req, TreeSetting, distinct, edge_signs, replay_trees, strictly_convex,
 };
 pub use super::half_rho_replay::{MAX_TREE_DEPTH, MAX_TREE_TOKENS};
 
@@ -311,53 +311,28 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
         .iter()
         .map(|p| (p.x.enclosure(), p.y.enclosure()))
         .collect();
-    let sc = rho_f.and_then(sin_cos_interval);
-    let mut tokens_total = 0usize;
-    for c in &conds {
-        let found: Vec<&Value> = trees
-            .iter()
-            .filter(|t| t["id"].as_str() == Some(c.id.as_str()))
-            .collect();
-        let loc = format!("condition {}", c.id);
-        let tree = match found.as_slice() {
-            [one] => one["tree"].as_str().unwrap_or(""),
-            [] => {
-                bad(&loc, "no subdivision tree for this condition".into());
-                continue;
-            }
-            _ => {
-                bad(&loc, "several trees for this condition".into());
-                continue;
-            }
-        };
-        if tree.len() > MAX_TREE_TOKENS {
-            bad(&loc, format!("tree longer than {MAX_TREE_TOKENS} tokens"));
-            continue;
-        }
-        tokens_total += tree.len();
-        // Fail closed: without certified sin ρ, cos ρ nothing is replayed.
-        let Some(sc) = sc else {
-            bad(
-                &loc,
-                "no certified enclosure of sin ρ, cos ρ: the tree cannot be replayed (not certified)"
-                    .into(),
-            );
-            continue;
-        };
-        let r = replay(c, &wenc, eps.enclosure(), sc, tree);
-        for (l, reason) in violations(&loc, &r) {
-            bad(&l, reason);
-        }
-    }
-    for t in trees {
-        let id = t["id"].as_str().unwrap_or("");
-        if !conds.iter().any(|c| c.id == id) {
-            bad(
-                &format!("condition {id}"),
+    let done = replay_trees(
+        &conds,
+        trees,
+        &TreeSetting {
+            w: &wenc,
+            eps: eps.enclosure(),
+            sc: rho_f.and_then(sin_cos_interval),
+            angle: "ρ",
+            replay: true,
+        },
+        &|id| format!("condition {id}"),
+        &|_, id| {
+            (
+                format!("condition {id}"),
                 "not a condition of this part and plan".into(),
-            );
-        }
+            )
+        },
+    );
+    for (l, reason) in done.violations {
+        bad(&l, reason);
     }
+    let tokens_total = done.tokens;
     let details = json!({
         "eps": eps.to_exact_string(),
         "rho": rho.to_exact_string(),

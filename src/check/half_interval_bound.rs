@@ -45,7 +45,8 @@ use crate::io::parse_part_json;
 
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
 use super::half_rho_replay::{
-    Cond, IvPoint, Kind, bounding_vertex, distinct, edge_signs, replay, strictly_convex, violations,
+    Cond, IvPoint, Kind, TreeSetting, bounding_vertex, distinct, edge_signs, replay_trees,
+    strictly_convex,
 };
 
 /// The certificate kind.
@@ -225,64 +226,31 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
         .iter()
         .map(|p| (p.x.enclosure(), p.y.enclosure()))
         .collect();
-    let sc = tau_f.and_then(sin_cos_interval);
-    let mut tokens = 0usize;
-    let mut leaf_failures = 0usize;
-    for c in &conds {
-        let loc = format!("tree {}", c.id);
-        let found: Vec<&Value> = trees
-            .iter()
-            .filter(|t| t["id"].as_str() == Some(c.id.as_str()))
-            .collect();
-        let tree = match found.as_slice() {
-            [one] => one["tree"].as_str().unwrap_or(""),
-            [] => {
-                bad(
-                    &mut viol,
-                    &loc,
-                    "no subdivision tree for this condition".into(),
-                );
-                continue;
-            }
-            _ => {
-                bad(&mut viol, &loc, "several trees for this condition".into());
-                continue;
-            }
-        };
-        tokens += tree.len();
-        // The replay needs j, k, k + 1 valid and the disks as derived.
-        if !structure_ok {
-            continue;
-        }
-        // Fail closed: without certified sin τ, cos τ nothing is replayed,
-        // so the bound is not certified.
-        let Some(sc) = sc else {
-            bad(
-                &mut viol,
-                &loc,
-                "no certified enclosure of sin τ, cos τ: the tree cannot be replayed (not certified)"
-                    .into(),
-            );
-            continue;
-        };
-        let r = replay(c, &wenc, eps.enclosure(), sc, tree);
-        leaf_failures += r.failures.len();
-        for (l, reason) in violations(&loc, &r) {
-            bad(&mut viol, &l, reason);
-        }
-    }
-    for (i, t) in trees.iter().enumerate() {
-        let id = t["id"].as_str().unwrap_or("");
-        if !conds.iter().any(|c| c.id == id) {
-            bad(
-                &mut viol,
-                &format!("trees[{i}]"),
+    let done = replay_trees(
+        &conds,
+        trees,
+        &TreeSetting {
+            w: &wenc,
+            eps: eps.enclosure(),
+            sc: tau_f.and_then(sin_cos_interval),
+            angle: "τ",
+            // The replay needs j, k, k + 1 valid and the disks as derived.
+            replay: structure_ok,
+        },
+        &|id| format!("tree {id}"),
+        &|i, id| {
+            (
+                format!("trees[{i}]"),
                 format!(
                     "{id:?} is not a condition of this bound (expected half-open e{k}, half-rho e{k})"
                 ),
-            );
-        }
+            )
+        },
+    );
+    for (l, reason) in done.violations {
+        bad(&mut viol, &l, reason);
     }
+    let (tokens, leaf_failures) = (done.tokens, done.leaf_failures);
     let details = json!({
         "edge": k,
         "vertex": j,

@@ -23,6 +23,8 @@
 //! with its path and the replay goes on, so **every** violating leaf is
 //! reported.
 
+use serde_json::Value;
+
 use crate::exact::{Interval, Rational, Sign};
 use crate::geom::QPoint;
 
@@ -412,6 +414,102 @@ pub(super) fn violations(loc: &str, r: &Replayed) -> Vec<(String, String)> {
                 r.failures.len()
             ),
         ));
+    }
+    out
+}
+
+/// The per-condition trees of one certificate after [`replay_trees`].
+pub(super) struct TreesReplayed {
+    /// `(location, reason)` of every violation: per condition in order, then
+    /// every tree whose id names no condition.
+    pub violations: Vec<(String, String)>,
+    /// Tokens of all trees found (trees over [`MAX_TREE_TOKENS`] excluded).
+    pub tokens: usize,
+    /// Failing leaves over all replayed trees.
+    pub leaf_failures: usize,
+}
+
+/// What [`replay_trees`] replays against, and how it names locations.
+pub(super) struct TreeSetting<'a> {
+    /// The part's vertices in its centre-of-mass frame, enclosed.
+    pub w: &'a [IvPoint],
+    /// The disk radius ε, enclosed.
+    pub eps: Interval,
+    /// Certified enclosures of `sin ρ`, `cos ρ`; `None` fails closed (every
+    /// condition is reported not certified, nothing is replayed).
+    pub sc: Option<(Interval, Interval)>,
+    /// The angle's name in messages (`ρ`, `τ`).
+    pub angle: &'a str,
+    /// `false` when the certificate's structure is already wrong: trees are
+    /// still looked up and counted, but not replayed.
+    pub replay: bool,
+}
+
+/// Finds each condition's tree in `trees` by id (exactly one), replays it
+/// ([`replay`]) and lists its [`violations`]; then flags every tree whose
+/// id is no condition. `loc(id)` names a condition's location;
+/// `unknown(i, id)` gives the `(location, reason)` of tree `i` naming none.
+/// Shared by the `feeding-tolerance` and `half-interval-bound` checkers.
+pub(super) fn replay_trees(
+    conds: &[Cond],
+    trees: &[Value],
+    at: &TreeSetting<'_>,
+    loc: &dyn Fn(&str) -> String,
+    unknown: &dyn Fn(usize, &str) -> (String, String),
+) -> TreesReplayed {
+    let mut out = TreesReplayed {
+        violations: Vec::new(),
+        tokens: 0,
+        leaf_failures: 0,
+    };
+    for c in conds {
+        let here = loc(&c.id);
+        let found: Vec<&Value> = trees
+            .iter()
+            .filter(|t| t["id"].as_str() == Some(c.id.as_str()))
+            .collect();
+        let tree = match found.as_slice() {
+            [one] => one["tree"].as_str().unwrap_or(""),
+            [] => {
+                out.violations
+                    .push((here, "no subdivision tree for this condition".into()));
+                continue;
+            }
+            _ => {
+                out.violations
+                    .push((here, "several trees for this condition".into()));
+                continue;
+            }
+        };
+        if tree.len() > MAX_TREE_TOKENS {
+            out.violations
+                .push((here, format!("tree longer than {MAX_TREE_TOKENS} tokens")));
+            continue;
+        }
+        out.tokens += tree.len();
+        if !at.replay {
+            continue;
+        }
+        // Fail closed: without certified sin, cos nothing is replayed.
+        let Some(sc) = at.sc else {
+            out.violations.push((
+                here,
+                format!(
+                    "no certified enclosure of sin {a}, cos {a}: the tree cannot be replayed (not certified)",
+                    a = at.angle
+                ),
+            ));
+            continue;
+        };
+        let r = replay(c, at.w, at.eps, sc, tree);
+        out.leaf_failures += r.failures.len();
+        out.violations.extend(violations(&here, &r));
+    }
+    for (i, t) in trees.iter().enumerate() {
+        let id = t["id"].as_str().unwrap_or("");
+        if !conds.iter().any(|c| c.id == id) {
+            out.violations.push(unknown(i, id));
+        }
     }
     out
 }
