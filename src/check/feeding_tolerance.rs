@@ -51,14 +51,13 @@
 
 use serde_json::{Value, json};
 
-use crate::exact::enclosure::sin_cos_interval;
 use crate::exact::{Rational, Sign};
 use crate::geom::{Part, QPoint};
 use crate::io::parse_part_json;
 
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
 use super::half_rho_replay::{
-    Cond, IvPoint, Kind, Req, TreeSetting, distinct, edge_signs, replay_trees, strictly_convex,
+    Cond, Kind, Req, TreeSetting, distinct, edge_signs, replay_trees, strictly_convex,
 };
 pub use super::half_rho_replay::{MAX_TREE_DEPTH, MAX_TREE_TOKENS};
 
@@ -307,18 +306,14 @@ pub fn check_feeding_tolerance(v: &Value) -> Result<DocumentReport, DocumentErro
             }
         }
     }
-    let wenc: Vec<IvPoint> = w
-        .iter()
-        .map(|p| (p.x.enclosure(), p.y.enclosure()))
-        .collect();
     let done = replay_trees(
         &conds,
         trees,
         &TreeSetting {
-            w: &wenc,
-            eps: eps.enclosure(),
-            sc: rho_f.and_then(sin_cos_interval),
-            angle: "ρ",
+            w: &w,
+            eps: &eps,
+            angle: rho_f,
+            angle_name: "ρ",
             replay: true,
         },
         &|id| format!("condition {id}"),

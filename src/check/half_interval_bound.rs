@@ -38,15 +38,13 @@
 
 use serde_json::{Value, json};
 
-use crate::exact::enclosure::sin_cos_interval;
 use crate::exact::{Rational, Sign};
 use crate::geom::{Part, QPoint};
 use crate::io::parse_part_json;
 
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
 use super::half_rho_replay::{
-    Cond, IvPoint, Kind, TreeSetting, bounding_vertex, distinct, edge_signs, replay_trees,
-    strictly_convex,
+    Cond, Kind, TreeSetting, bounding_vertex, distinct, edge_signs, replay_trees, strictly_convex,
 };
 
 /// The certificate kind.
@@ -222,18 +220,14 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
         },
     ];
     let structure_ok = viol.is_empty();
-    let wenc: Vec<IvPoint> = w
-        .iter()
-        .map(|p| (p.x.enclosure(), p.y.enclosure()))
-        .collect();
     let done = replay_trees(
         &conds,
         trees,
         &TreeSetting {
-            w: &wenc,
-            eps: eps.enclosure(),
-            sc: tau_f.and_then(sin_cos_interval),
-            angle: "τ",
+            w: &w,
+            eps: &eps,
+            angle: tau_f,
+            angle_name: "τ",
             // The replay needs j, k, k + 1 valid and the disks as derived.
             replay: structure_ok,
         },

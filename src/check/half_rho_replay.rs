@@ -25,6 +25,7 @@
 
 use serde_json::Value;
 
+use crate::exact::enclosure::sin_cos_interval;
 use crate::exact::{Interval, Rational, Sign};
 use crate::geom::QPoint;
 
@@ -431,15 +432,16 @@ pub(super) struct TreesReplayed {
 
 /// What [`replay_trees`] replays against, and how it names locations.
 pub(super) struct TreeSetting<'a> {
-    /// The part's vertices in its centre-of-mass frame, enclosed.
-    pub w: &'a [IvPoint],
-    /// The disk radius ε, enclosed.
-    pub eps: Interval,
-    /// Certified enclosures of `sin ρ`, `cos ρ`; `None` fails closed (every
-    /// condition is reported not certified, nothing is replayed).
-    pub sc: Option<(Interval, Interval)>,
+    /// The part's vertices in its centre-of-mass frame.
+    pub w: &'a [QPoint],
+    /// The disk radius ε.
+    pub eps: &'a Rational,
+    /// The angle ρ (or τ) as an exact f64, `None` if it is not one. Its
+    /// `sin`, `cos` are enclosed with certified bounds; without them the
+    /// replay fails closed (every condition is reported not certified).
+    pub angle: Option<f64>,
     /// The angle's name in messages (`ρ`, `τ`).
-    pub angle: &'a str,
+    pub angle_name: &'a str,
     /// `false` when the certificate's structure is already wrong: trees are
     /// still looked up and counted, but not replayed.
     pub replay: bool,
@@ -462,6 +464,12 @@ pub(super) fn replay_trees(
         tokens: 0,
         leaf_failures: 0,
     };
+    let w: Vec<IvPoint> =
+        at.w.iter()
+            .map(|p| (p.x.enclosure(), p.y.enclosure()))
+            .collect();
+    let eps = at.eps.enclosure();
+    let sc = at.angle.and_then(sin_cos_interval);
     for c in conds {
         let here = loc(&c.id);
         let found: Vec<&Value> = trees
@@ -491,17 +499,17 @@ pub(super) fn replay_trees(
             continue;
         }
         // Fail closed: without certified sin, cos nothing is replayed.
-        let Some(sc) = at.sc else {
+        let Some(sc) = sc else {
             out.violations.push((
                 here,
                 format!(
                     "no certified enclosure of sin {a}, cos {a}: the tree cannot be replayed (not certified)",
-                    a = at.angle
+                    a = at.angle_name
                 ),
             ));
             continue;
         };
-        let r = replay(c, at.w, at.eps, sc, tree);
+        let r = replay(c, &w, eps, sc, tree);
         out.leaf_failures += r.failures.len();
         out.violations.extend(violations(&here, &r));
     }
