@@ -59,3 +59,45 @@ fn every_certificate_in_proofs_is_valid() {
     }
     assert!(n >= 20, "only {n} certificates in proofs/");
 }
+
+/// The perfect-part plan witnesses of the eccentricity paper (Goldberg and
+/// Chen–Ierardi plans of the Fig. 6 thin n-gons and of generated parts) sit
+/// only in that paper's bundles: they were once attached to any claim whose
+/// id merely contained `lemma2` (`tol.feed.lemma2.*`, `orient.lemma2.*`).
+#[test]
+fn every_bundle_holds_only_its_own_claims_witnesses() {
+    const ECC_PAPER: &str = "eccentricity-manipulation-plans.md";
+    let mut foreign = Vec::new();
+    let mut n_plans = 0;
+    for e in std::fs::read_dir(Path::new("proofs")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_none_or(|x| x != "json") {
+            continue;
+        }
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+        let id = v["claim"]["id"].as_str().unwrap();
+        let paper = v["claim"]["paper"].as_str().unwrap();
+        assert_eq!(
+            p.file_stem().and_then(|s| s.to_str()),
+            Some(id),
+            "{}: bundle of another claim",
+            p.display()
+        );
+        for c in v["certificates"].as_array().unwrap() {
+            let producer = c["planner"].as_str().unwrap_or("");
+            if matches!(producer, "goldberg" | "chen-ierardi") {
+                n_plans += 1;
+                if paper != ECC_PAPER || !id.starts_with("ecc.") {
+                    foreign.push(format!("{id}: {} ({producer})", c["witness"]));
+                }
+            }
+        }
+    }
+    assert!(n_plans > 0, "no eccentricity plan witnesses in proofs/");
+    assert!(
+        foreign.is_empty(),
+        "witnesses of other claims:\n{}",
+        foreign.join("\n")
+    );
+}

@@ -29,14 +29,41 @@ pub const PROOF_FORMAT: &str = "pushproof-claim-proof";
 /// Relative path → file contents.
 pub type Artifacts = BTreeMap<String, String>;
 
-/// Witness parts whose certified plans accompany a claim.
+/// Which perfect-part plan witnesses accompany an eccentricity-paper claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum PlanWitnesses {
+    /// The Fig. 6 thin n-gons (n = 5, 8) and three generated parts with
+    /// Chen–Ierardi push, Goldberg squeeze and Goldberg push plans.
+    Plans,
+    /// The Fig. 6 thin n-gons only (Goldberg push plans).
+    ThinNgons,
+    /// Goldberg push plans of three generated parts.
+    Pushes,
+}
+
+/// The claims with perfect-part plan witnesses, by exact claim id (every
+/// other claim, of any paper, has none).
+const PLAN_WITNESSES: [(&str, PlanWitnesses); 9] = [
+    ("ecc.push-function.monotone-step", PlanWitnesses::Pushes),
+    ("ecc.sec2.settles-at-local-minimum", PlanWitnesses::Pushes),
+    ("ecc.chen-ierardi.m-plus-1", PlanWitnesses::Plans),
+    ("ecc.chen-ierardi.m-half-plus-1", PlanWitnesses::Plans),
+    ("ecc.lemma2.unique-alpha", PlanWitnesses::Plans),
+    ("ecc.lemma2.proof-ceiling-step", PlanWitnesses::Plans),
+    ("ecc.thm3.plan-length-bound", PlanWitnesses::Plans),
+    ("ecc.fig6.thin-ngon-equilibria", PlanWitnesses::ThinNgons),
+    ("ecc.fig6.min-radius-value", PlanWitnesses::ThinNgons),
+];
+
+/// Witness parts whose certified plans accompany a claim (looked up by the
+/// claim's exact id in [`PLAN_WITNESSES`]).
 fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Planner)> {
     let mut out = Vec::new();
-    let id = claim.id;
-    let plan_claim = id.contains("thm3") || id.contains("lemma2") || id.contains("chen-ierardi");
-    let fig6 = id.contains("fig6");
-    let push_claim = id.contains("push-function") || id.contains("sec2");
-    if fig6 || plan_claim {
+    let Some(&(_, set)) = PLAN_WITNESSES.iter().find(|(id, _)| *id == claim.id) else {
+        return out;
+    };
+    let plan_claim = set == PlanWitnesses::Plans;
+    if set == PlanWitnesses::ThinNgons || plan_claim {
         for n in [5usize, 8] {
             if let Ok(ng) = thin_ngon(n)
                 && let Ok(p) = thin_ngon_part(&ng, ThinCom::ArcCentreOverride)
@@ -50,7 +77,7 @@ fn witnesses(claim: &Claim, ctx: &ClaimContext) -> Vec<(String, Part, Action, Pl
             }
         }
     }
-    if plan_claim || push_claim {
+    if plan_claim || set == PlanWitnesses::Pushes {
         for g in generate_parts(ctx.seed, 3) {
             let name = format!("generated-{}", g.index);
             if plan_claim {
@@ -229,4 +256,37 @@ pub fn proof_certificates(bundle: &Value) -> Vec<(String, Value)> {
                 .collect()
         })
         .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::claims::registry::all_claims;
+
+    /// Every id of the witness table is a registered claim of the
+    /// eccentricity paper, and no claim of another paper gets its plan
+    /// witnesses (the ids were once matched by substring, so
+    /// `tol.feed.lemma2.*` and `orient.lemma2.*` received them).
+    #[test]
+    fn plan_witnesses_go_only_to_the_claims_named_in_the_table() {
+        let claims = all_claims();
+        let ecc_paper = claims
+            .iter()
+            .find(|c| c.id.starts_with("ecc."))
+            .map(|c| c.paper)
+            .expect("the eccentricity claims are registered");
+        for (id, _) in PLAN_WITNESSES {
+            let c = claims.iter().find(|c| c.id == id);
+            assert!(
+                c.is_some_and(|c| c.paper == ecc_paper),
+                "{id} is not a claim of {ecc_paper}"
+            );
+        }
+        let ctx = ClaimContext::default();
+        for c in &claims {
+            let n = witnesses(c, &ctx).len();
+            let listed = PLAN_WITNESSES.iter().any(|(id, _)| *id == c.id);
+            assert_eq!(n > 0, listed, "{}: {n} plan witnesses", c.id);
+        }
+    }
 }
