@@ -15,7 +15,7 @@ use std::cmp::Ordering;
 use serde_json::{Value, json};
 
 use crate::exact::{Dir, Rational};
-use crate::geom::{HalfPlane, QPoint, QRegion, clip_ring, convex_hull};
+use crate::geom::{QPoint, QRegion};
 use crate::io::number::ring_json;
 use crate::locus::{
     ComLocus, LargestDisplacement, StrictAfterM, TolerancePair, certify_locus, com_locus,
@@ -24,6 +24,9 @@ use crate::locus::{
 
 use super::artifacts::FamilyCertificate;
 use super::eccentricity::not_checkable;
+use super::locus_section3_survey::{
+    frame_with_hole_pair, nested_squares_pair, notch_pair, survey_pairs, validated,
+};
 use super::registry::{Claim, ClaimContext, ClaimKind, Evidence};
 
 const PAPER: &str = "com-locus-shape-variation.md";
@@ -101,122 +104,6 @@ pub(crate) static CLAIMS: [Claim; 7] = [
         test: "claims_locus::locus_sec3_2_resembles",
     },
 ];
-
-fn ring(pts: &[(i64, i64)]) -> Vec<QPoint> {
-    pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect()
-}
-
-fn square(cx: i64, cy: i64, h: i64) -> Vec<QPoint> {
-    ring(&[
-        (cx - h, cy - h),
-        (cx + h, cy - h),
-        (cx + h, cy + h),
-        (cx - h, cy + h),
-    ])
-}
-
-/// The Lemma 1(c) counterexample family: `P_E = [0,20]×[0,2]`, `P_I = P_E`
-/// minus the notch `[a,20]×[1,2]` (`0 < a < 20`). For direction `+x`,
-/// `P*[x] = P_E` for `x ≤ a`, whose centroid is at `x = 10`.
-pub(crate) fn notch_pair(a: &Rational) -> (QRegion, QRegion) {
-    let outer = QRegion::simple(ring(&[(0, 0), (20, 0), (20, 2), (0, 2)]));
-    let inner = QRegion::simple(vec![
-        QPoint::from_ints(0, 0),
-        QPoint::from_ints(20, 0),
-        QPoint::from_ints(20, 1),
-        QPoint::new(a.clone(), Rational::ONE),
-        QPoint::new(a.clone(), Rational::from_int(2)),
-        QPoint::from_ints(0, 2),
-    ]);
-    (inner, outer)
-}
-
-/// A deterministic star-shaped ring about the origin (`n` vertices, radii
-/// 300…1000), from a linear congruential generator (generation only; the
-/// integer vertices are then used exactly).
-fn star(seed: u64, n: usize) -> Vec<QPoint> {
-    let mut s = seed
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
-    let mut next = move || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 33) as f64 / (1u64 << 31) as f64
-    };
-    (0..n)
-        .map(|i| {
-            let th = 2.0 * std::f64::consts::PI * (i as f64 + 0.8 * next()) / n as f64;
-            let r = 300.0 + 700.0 * next();
-            QPoint::from_ints((r * th.cos()).round() as i64, (r * th.sin()).round() as i64)
-        })
-        .collect()
-}
-
-/// The survey of tolerance pairs: `(name, P_I, P_E)`.
-pub(crate) fn survey_pairs(seed: u64) -> Vec<(String, QRegion, QRegion)> {
-    let q = |n: i64, d: i64| Rational::from_frac(n, d).unwrap_or(Rational::ONE);
-    let mut out = vec![
-        (
-            "nested-squares".to_string(),
-            QRegion::simple(square(0, 0, 1)),
-            QRegion::simple(square(0, 0, 2)),
-        ),
-        {
-            let (i, o) = notch_pair(&Rational::from_int(18));
-            ("notch-a18".to_string(), i, o)
-        },
-        (
-            "L-shape-in-box".to_string(),
-            QRegion::simple(ring(&[(0, 0), (8, 0), (8, 2), (2, 2), (2, 8), (0, 8)])),
-            QRegion::simple(ring(&[(-1, -1), (9, -1), (9, 9), (-1, 9)])),
-        ),
-        (
-            "frame-with-hole".to_string(),
-            QRegion {
-                outline: square(0, 0, 8),
-                holes: vec![square(1, 0, 5)],
-            },
-            QRegion {
-                outline: square(0, 0, 10),
-                holes: vec![square(1, 0, 3)],
-            },
-        ),
-    ];
-    for t in 0..4u64 {
-        let n = 5 + (t as usize * 3) % 7;
-        let pts = star(seed ^ (t + 1), n);
-        let lam = q(4 + t as i64, 10);
-        let inner: Vec<QPoint> = pts.iter().map(|p| p.scale(&lam)).collect();
-        let (mut o, mut i) = (QRegion::simple(pts.clone()), QRegion::simple(inner));
-        if t % 2 == 1 {
-            o.holes.push(square(10, 5, 4));
-            i.holes.push(square(10, 5, 8));
-        }
-        out.push((format!("star-{t}"), i, o));
-        let hull = convex_hull(&pts);
-        if hull.len() >= 3 {
-            let hp = HalfPlane::new(Rational::ONE, q(t as i64 - 1, 2), Rational::from_int(0));
-            let cut = clip_ring(&hull, &hp);
-            if cut.len() >= 3 {
-                out.push((
-                    format!("convex-cut-{t}"),
-                    QRegion::simple(cut),
-                    QRegion::simple(hull),
-                ));
-            }
-        }
-    }
-    out
-}
-
-/// Validated survey pairs (a pair the generator made invalid is skipped).
-fn validated(seed: u64) -> Vec<(String, TolerancePair)> {
-    survey_pairs(seed)
-        .into_iter()
-        .filter_map(|(n, i, o)| TolerancePair::new(&i, &o).ok().map(|p| (n, p)))
-        .collect()
-}
 
 /// `X_c` of `P*[x]` in units of `t`, by exact clipping (independent of the
 /// piecewise polynomials).
@@ -652,24 +539,10 @@ pub(crate) fn certificates(claim: &Claim, ctx: &ClaimContext) -> Vec<FamilyCerti
         let (i, o) = notch_pair(&Rational::from_int(18));
         witnesses.push(("notch-a18".into(), i, o, 8));
     } else {
-        witnesses.push((
-            "nested-squares".into(),
-            QRegion::simple(square(0, 0, 1)),
-            QRegion::simple(square(0, 0, 2)),
-            8,
-        ));
-        witnesses.push((
-            "frame-with-hole".into(),
-            QRegion {
-                outline: square(0, 0, 8),
-                holes: vec![square(1, 0, 5)],
-            },
-            QRegion {
-                outline: square(0, 0, 10),
-                holes: vec![square(1, 0, 3)],
-            },
-            16,
-        ));
+        let (i, o) = nested_squares_pair();
+        witnesses.push(("nested-squares".into(), i, o, 8));
+        let (i, o) = frame_with_hole_pair();
+        witnesses.push(("frame-with-hole".into(), i, o, 16));
     }
     witnesses
         .into_iter()

@@ -41,6 +41,7 @@ mod locus_3d;
 mod locus_3d_thm5;
 mod locus_facts_doc;
 mod locus_section3;
+mod locus_section3_survey;
 mod locus_section4;
 mod locus_section4_certs;
 mod locus_section4_certs_examples;
