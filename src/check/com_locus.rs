@@ -256,27 +256,17 @@ fn in_unit(t: &Rational) -> bool {
     t.sign() != Sign::Negative && *t <= Rational::ONE
 }
 
+/// `(min, max)` of two rationals.
+fn span<'a>(u: &'a Rational, v: &'a Rational) -> (&'a Rational, &'a Rational) {
+    if u <= v { (u, v) } else { (v, u) }
+}
+
+/// The closed bounding boxes of the segments `[p, q]` and `[a, b]` are disjoint.
 fn bbox_disjoint(p: &QPoint, q: &QPoint, a: &QPoint, b: &QPoint) -> bool {
-    let (pxl, pxh) = if p.x <= q.x {
-        (&p.x, &q.x)
-    } else {
-        (&q.x, &p.x)
-    };
-    let (pyl, pyh) = if p.y <= q.y {
-        (&p.y, &q.y)
-    } else {
-        (&q.y, &p.y)
-    };
-    let (axl, axh) = if a.x <= b.x {
-        (&a.x, &b.x)
-    } else {
-        (&b.x, &a.x)
-    };
-    let (ayl, ayh) = if a.y <= b.y {
-        (&a.y, &b.y)
-    } else {
-        (&b.y, &a.y)
-    };
+    let (pxl, pxh) = span(&p.x, &q.x);
+    let (pyl, pyh) = span(&p.y, &q.y);
+    let (axl, axh) = span(&a.x, &b.x);
+    let (ayl, ayh) = span(&a.y, &b.y);
     pxh < axl || axh < pxl || pyh < ayl || ayh < pyl
 }
 
