@@ -147,6 +147,52 @@ pub(super) fn array<'a>(v: &'a Value, path: &str) -> Result<&'a Vec<Value>, Docu
     Ok(a)
 }
 
+/// The fields of one fact object, each read with its path `<loc>.<key>` in
+/// the error message.
+#[derive(Clone, Copy)]
+pub(super) struct Fields<'a> {
+    /// The fact object.
+    pub f: &'a Value,
+    /// Its location in the certificate.
+    pub loc: &'a str,
+}
+
+impl<'a> Fields<'a> {
+    fn path(&self, key: &str) -> String {
+        format!("{}.{key}", self.loc)
+    }
+
+    /// [`num`] of field `key`.
+    pub fn num(&self, key: &str) -> Result<Rational, DocumentError> {
+        num(&self.f[key], &self.path(key))
+    }
+
+    /// [`point`] of field `key`.
+    pub fn point(&self, key: &str) -> Result<QPoint, DocumentError> {
+        point(&self.f[key], &self.path(key))
+    }
+
+    /// [`points`] of field `key`.
+    pub fn points(&self, key: &str) -> Result<Vec<QPoint>, DocumentError> {
+        points(&self.f[key], &self.path(key))
+    }
+
+    /// [`boolean`] of field `key`.
+    pub fn boolean(&self, key: &str) -> Result<bool, DocumentError> {
+        boolean(&self.f[key], &self.path(key))
+    }
+
+    /// [`index`] of field `key`.
+    pub fn index(&self, key: &str) -> Result<usize, DocumentError> {
+        index(&self.f[key], &self.path(key))
+    }
+
+    /// [`array`] of field `key`.
+    pub fn array(&self, key: &str) -> Result<&'a Vec<Value>, DocumentError> {
+        array(&self.f[key], &self.path(key))
+    }
+}
+
 pub(super) fn qs(x: &Rational) -> String {
     x.to_exact_string()
 }
@@ -195,16 +241,18 @@ fn arc_empty(a: &QPoint, b: &QPoint, eps: &Rational) -> bool {
 }
 
 fn membership_arcs(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
-    let w = points(&f["nominal"], &format!("{loc}.nominal"))?;
-    let eps = num(&f["eps"], &format!("{loc}.eps"))?;
-    let cand = points(&f["candidate"], &format!("{loc}.candidate"))?;
-    let claimed: Vec<usize> = array(&f["empty_arcs"], &format!("{loc}.empty_arcs"))?
+    let fields = Fields { f, loc };
+    let w = fields.points("nominal")?;
+    let eps = fields.num("eps")?;
+    let cand = fields.points("candidate")?;
+    let claimed: Vec<usize> = fields
+        .array("empty_arcs")?
         .iter()
         .enumerate()
         .map(|(i, x)| index(x, &format!("{loc}.empty_arcs[{i}]")))
         .collect::<Result<_, _>>()?;
-    let union = boolean(&f["union_nonempty"], &format!("{loc}.union_nonempty"))?;
-    let member = boolean(&f["member"], &format!("{loc}.member"))?;
+    let union = fields.boolean("union_nonempty")?;
+    let member = fields.boolean("member")?;
     if eps.sign() != Sign::Positive {
         out.bad(loc, "ε must be positive");
     }
@@ -303,9 +351,11 @@ fn outward_normal(a: &QPoint, b: &QPoint) -> QPoint {
 }
 
 fn stable_edges(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
+    let fields = Fields { f, loc };
     let part = parse_part_json(&f["part"].to_string(), &format!("{loc}.part"))
         .map_err(|e| malformed(format!("{loc}.part: {e}")))?;
-    let claimed: Vec<usize> = array(&f["stable"], &format!("{loc}.stable"))?
+    let claimed: Vec<usize> = fields
+        .array("stable")?
         .iter()
         .enumerate()
         .map(|(i, x)| index(x, &format!("{loc}.stable[{i}]")))
@@ -374,18 +424,16 @@ fn bounding_vertex(b: &[Sign], k: usize) -> Option<usize> {
 }
 
 fn lemma3_instance(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
-    let w = points(&f["nominal"], &format!("{loc}.nominal"))?;
-    let eps = num(&f["eps"], &format!("{loc}.eps"))?;
-    let j = index(&f["j"], &format!("{loc}.j"))?;
-    let k = index(&f["k"], &format!("{loc}.k"))?;
-    let mj = point(&f["moved_j"], &format!("{loc}.moved_j"))?;
-    let mk = point(&f["moved_k"], &format!("{loc}.moved_k"))?;
-    let mk1 = point(&f["moved_k1"], &format!("{loc}.moved_k1"))?;
-    let hi = num(&f["half_interval_hi"], &format!("{loc}.half_interval_hi"))?;
-    let lower = num(
-        &f["printed_min_lower_bound"],
-        &format!("{loc}.printed_min_lower_bound"),
-    )?;
+    let fields = Fields { f, loc };
+    let w = fields.points("nominal")?;
+    let eps = fields.num("eps")?;
+    let j = fields.index("j")?;
+    let k = fields.index("k")?;
+    let mj = fields.point("moved_j")?;
+    let mk = fields.point("moved_k")?;
+    let mk1 = fields.point("moved_k1")?;
+    let hi = fields.num("half_interval_hi")?;
+    let lower = fields.num("printed_min_lower_bound")?;
     let n = w.len();
     if n < 3 || j >= n || k >= n {
         out.bad(
@@ -492,13 +540,14 @@ fn relation(o: Ordering) -> &'static str {
 }
 
 fn half_interval_path(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
-    let c = point(&f["c"], &format!("{loc}.c"))?;
-    let vi = point(&f["v_i"], &format!("{loc}.v_i"))?;
-    let v1 = point(&f["v_i1"], &format!("{loc}.v_i1"))?;
-    let vpp = point(&f["v_i1_pp"], &format!("{loc}.v_i1_pp"))?;
-    let v2 = point(&f["v_i2"], &format!("{loc}.v_i2"))?;
-    let samples = array(&f["samples"], &format!("{loc}.samples"))?;
-    let rels = array(&f["relations"], &format!("{loc}.relations"))?;
+    let fields = Fields { f, loc };
+    let c = fields.point("c")?;
+    let vi = fields.point("v_i")?;
+    let v1 = fields.point("v_i1")?;
+    let vpp = fields.point("v_i1_pp")?;
+    let v2 = fields.point("v_i2")?;
+    let samples = fields.array("samples")?;
+    let rels = fields.array("relations")?;
     let ends = f["ends"].as_str().unwrap_or("");
     // The construction, exactly.
     let checks = [

@@ -45,7 +45,7 @@ use crate::geom::QPoint;
 
 use super::document::DocumentError;
 use super::tolerance_claim_facts::{
-    FactOut, array, boolean, index, malformed, num, opt_num, point, points, qs,
+    FactOut, Fields, array, boolean, index, malformed, num, opt_num, points, qs,
 };
 
 /// The loaded configuration.
@@ -247,13 +247,14 @@ fn compare(
 }
 
 pub(super) fn immobilisation(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
-    let v = points(&f["polygon"], &format!("{loc}.polygon"))?;
-    let h = num(&f["clamp_height"], &format!("{loc}.clamp_height"))?;
+    let fields = Fields { f, loc };
+    let v = fields.points("polygon")?;
+    let h = fields.num("clamp_height")?;
     if !f["load_failure"].is_null() {
         return load_failure(f, loc, &v, &h, out);
     }
-    let edge = index(&f["clamp_edge"], &format!("{loc}.clamp_edge"))?;
-    let contact = index(&f["contact_vertex"], &format!("{loc}.contact_vertex"))?;
+    let edge = fields.index("clamp_edge")?;
+    let contact = fields.index("contact_vertex")?;
     let l = match load(&v, &h) {
         Ok(l) => l,
         Err(e) => {
@@ -289,7 +290,7 @@ pub(super) fn immobilisation(f: &Value, loc: &str, out: &mut FactOut) -> Result<
             &format!("{loc}.design.contact_vertex"),
         )?;
         let defeats = !l.immobilised || l.clamp_edge != de || l.contact != dc;
-        let said = boolean(&f["defeats_design"], &format!("{loc}.defeats_design"))?;
+        let said = fields.boolean("defeats_design")?;
         if said != defeats {
             out.bad(loc, format!("defeats the design (clamp edge {de}, contact {dc}): {defeats}, the certificate says {said}"));
         }
@@ -309,9 +310,10 @@ fn box_class(
     line: &mut String,
     out: &mut FactOut,
 ) -> Result<(), DocumentError> {
+    let fields = Fields { f, loc };
     if !f["nominal"].is_null() {
-        let w = points(&f["nominal"], &format!("{loc}.nominal"))?;
-        let eps = num(&f["eps"], &format!("{loc}.eps"))?;
+        let w = fields.points("nominal")?;
+        let eps = fields.num("eps")?;
         if w.len() != v.len() {
             out.bad(loc, "nominal and polygon differ in vertex count");
         } else {
@@ -347,6 +349,7 @@ fn load_failure(
     h: &Rational,
     out: &mut FactOut,
 ) -> Result<(), DocumentError> {
+    let fields = Fields { f, loc };
     let said = f["load_failure"].as_str().ok_or_else(|| {
         malformed(format!(
             "field `{loc}.load_failure`: expected \"clamp-misses\" or \"clamp-at-vertex\""
@@ -399,7 +402,7 @@ fn load_failure(
         },
     };
     if !f["design"].is_null() {
-        let said = boolean(&f["defeats_design"], &format!("{loc}.defeats_design"))?;
+        let said = fields.boolean("defeats_design")?;
         if !said {
             out.bad(
                 loc,
@@ -414,13 +417,14 @@ fn load_failure(
 }
 
 pub(super) fn segment(f: &Value, loc: &str, out: &mut FactOut) -> Result<(), DocumentError> {
-    let base = points(&f["base"], &format!("{loc}.base"))?;
-    let m = index(&f["moving_vertex"], &format!("{loc}.moving_vertex"))?;
-    let to = point(&f["to"], &format!("{loc}.to"))?;
-    let h = num(&f["clamp_height"], &format!("{loc}.clamp_height"))?;
-    let edge = index(&f["clamp_edge"], &format!("{loc}.clamp_edge"))?;
-    let mono = boolean(&f["x3_monotone"], &format!("{loc}.x3_monotone"))?;
-    let samples = array(&f["samples"], &format!("{loc}.samples"))?;
+    let fields = Fields { f, loc };
+    let base = fields.points("base")?;
+    let m = fields.index("moving_vertex")?;
+    let to = fields.point("to")?;
+    let h = fields.num("clamp_height")?;
+    let edge = fields.index("clamp_edge")?;
+    let mono = fields.boolean("x3_monotone")?;
+    let samples = fields.array("samples")?;
     if m >= base.len() {
         out.bad(loc, "moving_vertex out of range");
         return Ok(());
@@ -487,10 +491,11 @@ pub(super) fn fig17_equations(
     loc: &str,
     out: &mut FactOut,
 ) -> Result<(), DocumentError> {
-    let fixed = point(&f["fixed"], &format!("{loc}.fixed"))?;
-    let lower = boolean(&f["fixed_is_lower"], &format!("{loc}.fixed_is_lower"))?;
-    let h_abs = num(&f["clamp_height"], &format!("{loc}.clamp_height"))?;
-    let samples = array(&f["samples"], &format!("{loc}.samples"))?;
+    let fields = Fields { f, loc };
+    let fixed = fields.point("fixed")?;
+    let lower = fields.boolean("fixed_is_lower")?;
+    let h_abs = fields.num("clamp_height")?;
+    let samples = fields.array("samples")?;
     if samples.len() < 4 {
         out.bad(
             loc,
