@@ -541,14 +541,27 @@ fn parse(v: &Value) -> Result<Parsed, DocumentError> {
     })
 }
 
-fn check_steiner(
-    s: &Value,
-    body: &Body,
-    volume: &Rational,
-    bits: u32,
-    out: &mut Vec<DocumentViolation>,
-    summary: &mut Vec<String>,
-) -> Result<Value, DocumentError> {
+/// What the check of one section (`steiner`, `chord`, `distance`) reads —
+/// the stated polytope, its recomputed volume and centroid, the stated
+/// precision — and where it writes its violations and summary lines.
+pub(super) struct Section<'a> {
+    pub(super) body: &'a Body,
+    pub(super) volume: &'a Rational,
+    pub(super) centroid: &'a P3,
+    pub(super) bits: u32,
+    pub(super) out: &'a mut Vec<DocumentViolation>,
+    pub(super) summary: &'a mut Vec<String>,
+}
+
+fn check_steiner(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
+    let Section {
+        body,
+        volume,
+        bits,
+        out,
+        summary,
+        ..
+    } = at;
     let surface = interval(&s["surface"], "steiner.surface")?;
     let mc = interval(&s["mean_curvature"], "steiner.mean_curvature")?;
     let mw = interval(&s["mean_width"], "steiner.mean_width")?;
@@ -735,10 +748,18 @@ pub fn check_convex_polytope_3d(v: &Value) -> Result<DocumentReport, DocumentErr
             }
             continue;
         }
+        let at = Section {
+            body: &p.body,
+            volume: &volume,
+            centroid: &c,
+            bits: p.bits,
+            out: &mut out,
+            summary: &mut summary,
+        };
         let d = match *section {
-            "steiner" => check_steiner(s, &p.body, &volume, p.bits, &mut out, &mut summary)?,
-            "chord" => check_chord(s, &p.body, &c, p.bits, &mut out, &mut summary)?,
-            _ => check_distance(s, &p.body, &c, p.bits, &mut out, &mut summary)?,
+            "steiner" => check_steiner(s, at)?,
+            "chord" => check_chord(s, at)?,
+            _ => check_distance(s, at)?,
         };
         details[*section] = d;
     }

@@ -9,10 +9,10 @@ use crate::exact::{RInterval, Rational, Sign, enclosure};
 use crate::io::number::exact_json;
 
 use super::convex_polytope_3d::{
-    Body, GUARD_BITS, P3, array, cross, dot, enclosure_violations, index, interval, is_zero,
-    malformed, neg, num, point, pt, sub, violation,
+    Body, GUARD_BITS, P3, Section, array, cross, dot, enclosure_violations, index, interval,
+    is_zero, malformed, neg, num, point, pt, sub, violation,
 };
-use super::document::{DocumentError, DocumentViolation};
+use super::document::DocumentError;
 
 /// Lemma 4 proof: the chord ratio bound `d/(d + 1)` for `d = 3`.
 fn chord_bound() -> Rational {
@@ -80,14 +80,15 @@ fn max_chord_ratio(body: &Body, c: &P3) -> (Rational, P3) {
     best
 }
 
-pub(super) fn check_chord(
-    s: &Value,
-    body: &Body,
-    c: &P3,
-    bits: u32,
-    out: &mut Vec<DocumentViolation>,
-    summary: &mut Vec<String>,
-) -> Result<Value, DocumentError> {
+pub(super) fn check_chord(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
+    let Section {
+        body,
+        centroid: c,
+        bits,
+        out,
+        summary,
+        ..
+    } = at;
     let stated_max = num(&s["max_ratio"], "chord.max_ratio")?;
     let d = point(&s["direction"], "chord.direction")?;
     let rho_p = num(&s["rho_plus"], "chord.rho_plus")?;
@@ -190,14 +191,15 @@ pub(super) fn check_chord(
     )
 }
 
-pub(super) fn check_distance(
-    s: &Value,
-    body: &Body,
-    c: &P3,
-    bits: u32,
-    out: &mut Vec<DocumentViolation>,
-    summary: &mut Vec<String>,
-) -> Result<Value, DocumentError> {
+pub(super) fn check_distance(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
+    let Section {
+        body,
+        centroid: c,
+        bits,
+        out,
+        summary,
+        ..
+    } = at;
     let d2 = num(&s["diameter2"], "distance.diameter2")?;
     let pair = array(&s["diameter_pair"], "distance.diameter_pair")?;
     let (i, j) = match pair.as_slice() {
