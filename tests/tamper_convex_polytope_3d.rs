@@ -16,7 +16,7 @@ use serde_json::Value;
 
 #[path = "support/json_tamper.rs"]
 mod json_tamper;
-use json_tamper::{Leaves, at, number_paths, verdict};
+use json_tamper::{Leaves, at, node_paths, number_paths, verdict};
 
 const LEMMA3: &str = "locus.lemma3.steiner-3d";
 const CHORD: &str = "locus.lemma4.chord-ratio-3d";
@@ -81,29 +81,6 @@ fn all_certs() -> Vec<(String, Value)> {
 
 fn rejected(v: &Value) -> bool {
     verdict(v).is_none_or(|l| !l.is_empty())
-}
-
-/// Paths to every object field and array element (for dropping).
-fn nodes(v: &Value, path: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                path.push(Value::String(k.clone()));
-                out.push(path.clone());
-                nodes(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Value::from(i));
-                out.push(path.clone());
-                nodes(x, path, out);
-                path.pop();
-            }
-        }
-        _ => {}
-    }
 }
 
 fn text(path: &[Value]) -> String {
@@ -297,9 +274,7 @@ fn far_precisions_are_rejected() {
 #[test]
 fn dropping_any_field_or_element_is_rejected() {
     for (name, c) in all_certs() {
-        let mut paths = Vec::new();
-        nodes(&c, &mut Vec::new(), &mut paths);
-        for path in &paths {
+        for path in &node_paths(&c) {
             let (last, parent) = path.split_last().unwrap();
             let mut t = c.clone();
             let p = at(&mut t, parent);

@@ -11,6 +11,10 @@ use pushproof::check::check_document;
 use pushproof::exact::Rational;
 use serde_json::Value;
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{at, leaf_paths};
+
 /// The claims whose bundles hold `tolerance-claim-facts` certificates.
 const CLAIMS: &[&str] = &[
     "tol.feed.sec3-1.membership-test",
@@ -146,43 +150,17 @@ fn verdict(doc: &Value, fact: usize) -> Option<bool> {
     Some(false)
 }
 
-/// Every leaf path under a fact: (path, top-level key).
-fn leaves(v: &Value, path: &mut Vec<Step>, top: &str, out: &mut Vec<(Vec<Step>, String)>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                if path.is_empty() && k == "fact" {
-                    continue;
-                }
-                let t = if path.is_empty() { k.as_str() } else { top };
-                path.push(Step::Key(k.clone()));
-                leaves(x, path, t, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Step::Index(i));
-                leaves(x, path, top, out);
-                path.pop();
-            }
-        }
-        Value::Null => {}
-        _ => out.push((path.clone(), top.to_string())),
-    }
-}
-
-#[derive(Clone, Debug)]
-enum Step {
-    Key(String),
-    Index(usize),
-}
-
-fn at<'a>(v: &'a mut Value, path: &[Step]) -> &'a mut Value {
-    path.iter().fold(v, |v, s| match s {
-        Step::Key(k) => &mut v[k.as_str()],
-        Step::Index(i) => &mut v[*i],
-    })
+/// Every leaf path under a fact outside its `fact` tag and `null`s, with
+/// its top-level key.
+fn leaves(fact: &Value) -> Vec<(Vec<Value>, String)> {
+    leaf_paths(fact)
+        .into_iter()
+        .filter_map(|p| {
+            let top = p[0].as_str()?.to_string();
+            let null = at(&mut fact.clone(), &p).is_null();
+            (top != "fact" && !null).then_some((p, top))
+        })
+        .collect()
 }
 
 /// The changed values of a leaf, each with its direction (+1 / −1 / 0).
@@ -227,15 +205,14 @@ fn tolerance_claim_facts_any_single_change_is_rejected_or_accepted_for_a_stated_
         // Large fact lists (nine parts) are sampled: every 5th leaf.
         for (fi, fact) in facts.iter().enumerate() {
             let tag = fact["fact"].as_str().expect("tag").to_string();
-            let mut ls = Vec::new();
-            leaves(fact, &mut Vec::new(), "", &mut ls);
+            let ls = leaves(fact);
             let stride = if tag == "stable-edges" { 7 } else { 1 };
             let mut instance_rejected = 0usize;
             for (path, top) in ls.iter().step_by(stride) {
                 let original = at(&mut fact.clone(), path).clone();
                 for (m, dir) in mutations(&original) {
                     let mut doc = cert.clone();
-                    let mut p = vec![Step::Key("facts".into()), Step::Index(fi)];
+                    let mut p = vec![Value::from("facts"), Value::from(fi)];
                     p.extend(path.iter().cloned());
                     *at(&mut doc, &p) = m.clone();
                     let v = verdict(&doc, fi);

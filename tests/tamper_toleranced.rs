@@ -18,11 +18,14 @@
 //!   certificate right (a witness `rest`, an `index`/`step` number, the
 //!   format fields).
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
 #[path = "support/toleranced_builder.rs"]
 mod toleranced_builder;
 #[path = "support/toleranced_oracle.rs"]
 mod toleranced_oracle;
 
+use json_tamper::{leaf_paths, node_paths, pointer};
 use pushproof::check::check_document;
 use pushproof::check::toleranced_zone::parse_zone;
 use pushproof::exact::Rational;
@@ -46,40 +49,6 @@ fn parts() -> Vec<Value> {
             &[(1.953125, 1.25), (-1.53125, -0.09375), (0.796875, -1.75)],
         ),
     ]
-}
-
-fn leaves(v: &Value, path: String, out: &mut Vec<String>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                leaves(x, format!("{path}/{k}"), out);
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                leaves(x, format!("{path}/{i}"), out);
-            }
-        }
-        _ => out.push(path),
-    }
-}
-
-fn containers(v: &Value, path: String, out: &mut Vec<(String, String)>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                out.push((path.clone(), k.clone()));
-                containers(x, format!("{path}/{k}"), out);
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                out.push((path.clone(), i.to_string()));
-                containers(x, format!("{path}/{i}"), out);
-            }
-        }
-        _ => {}
-    }
 }
 
 fn nudge(r: &Rational, big: bool) -> Rational {
@@ -235,8 +204,7 @@ fn never_right(path: &str) -> bool {
 
 fn tamper(cert: &Value) -> (usize, usize) {
     assert!(check_document(cert).unwrap().is_valid());
-    let mut paths = Vec::new();
-    leaves(cert, String::new(), &mut paths);
+    let paths: Vec<String> = leaf_paths(cert).iter().map(|p| pointer(p)).collect();
     let (mut rejected, mut accepted) = (0, 0);
     for path in &paths {
         let original = cert.pointer(path).unwrap().clone();
@@ -304,9 +272,12 @@ fn dropping_any_hint_or_element_is_rejected() {
             .into_iter()
             .flatten()
         {
-            let mut items = Vec::new();
-            containers(&cert, String::new(), &mut items);
-            for (parent, key) in items {
+            for path in node_paths(&cert) {
+                let (last, up) = path.split_last().expect("a node below the root");
+                let (parent, key) = (
+                    pointer(up),
+                    last.as_str().map_or(last.to_string(), str::to_string),
+                );
                 if key == "approx" || parent.ends_with("/approx") {
                     continue;
                 }

@@ -58,6 +58,60 @@ pub fn number_paths(v: &Value, which: &Leaves) -> Vec<Vec<Value>> {
     out
 }
 
+/// Visit every node below `v` (object fields and array elements, in
+/// pre-order: a node before its children) with its path.
+fn visit(v: &Value, path: &mut Vec<Value>, f: &mut dyn FnMut(&[Value], &Value)) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                path.push(Value::String(k.clone()));
+                f(path, x);
+                visit(x, path, f);
+                path.pop();
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                path.push(Value::from(i));
+                f(path, x);
+                visit(x, path, f);
+                path.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Paths to every object field and array element of `v` (for dropping),
+/// a node before its children.
+pub fn node_paths(v: &Value) -> Vec<Vec<Value>> {
+    let mut out = Vec::new();
+    visit(v, &mut Vec::new(), &mut |p, _| out.push(p.to_vec()));
+    out
+}
+
+/// Paths to every leaf of `v` (a value that is neither an object nor an
+/// array, `null` included), in document order.
+pub fn leaf_paths(v: &Value) -> Vec<Vec<Value>> {
+    let mut out = Vec::new();
+    visit(v, &mut Vec::new(), &mut |p, x| {
+        if !x.is_object() && !x.is_array() {
+            out.push(p.to_vec());
+        }
+    });
+    out
+}
+
+/// `path` as a JSON pointer (`/steps/0/rest`), for `Value::pointer`.
+pub fn pointer(path: &[Value]) -> String {
+    path.iter()
+        .map(|k| match k {
+            Value::String(s) => format!("/{}", s.replace('~', "~0").replace('/', "~1")),
+            other => format!("/{other}"),
+        })
+        .collect()
+}
+
 /// The value at `path` (object keys and array indices).
 pub fn at<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
     path.iter().fold(v, |v, k| match k {
