@@ -17,26 +17,31 @@ fn run(args: &[&str]) -> (i32, String, String) {
 
 const PENTAGON: &str = "examples/parts/fixture_pentagon.json";
 
+/// The arguments of `tolerance fixture PART --bottom-edge B --clamp-edge C --height H`.
+fn fixture<'a>(part: &'a str, bottom: &'a str, clamp: &'a str, height: &'a str) -> Vec<&'a str> {
+    vec![
+        "tolerance",
+        "fixture",
+        part,
+        "--bottom-edge",
+        bottom,
+        "--clamp-edge",
+        clamp,
+        "--height",
+        height,
+    ]
+}
+
 #[test]
 fn tolerance_fixture_certifies_and_the_certificate_checks() {
     let dir = std::env::temp_dir().join(format!("pushproof-cli-fixture-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cert = dir.join("cert.json");
     let c = cert.to_str().unwrap();
-    let (code, out, err) = run(&[
-        "--json",
-        "tolerance",
-        "fixture",
-        PENTAGON,
-        "--bottom-edge",
-        "1",
-        "--clamp-edge",
-        "3",
-        "--height",
-        "33.4",
-        "-o",
-        c,
-    ]);
+    let mut args = vec!["--json"];
+    args.extend(fixture(PENTAGON, "1", "3", "33.4"));
+    args.extend(["-o", c]);
+    let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let lo = v["eps_lo_f64"].as_f64().unwrap();
@@ -66,17 +71,7 @@ fn fixture_design_lists_and_draws() {
 
 #[test]
 fn bad_edge_index_is_a_typed_error() {
-    let (code, _, err) = run(&[
-        "tolerance",
-        "fixture",
-        PENTAGON,
-        "--bottom-edge",
-        "9",
-        "--clamp-edge",
-        "3",
-        "--height",
-        "30",
-    ]);
+    let (code, _, err) = run(&fixture(PENTAGON, "9", "3", "30"));
     assert_eq!(code, 2);
     assert!(
         err.contains("bottom_edge = 9 is out of range") && err.contains("5 hull edges"),
@@ -86,34 +81,14 @@ fn bad_edge_index_is_a_typed_error() {
 
 #[test]
 fn height_outside_the_clamp_edge_is_a_typed_error() {
-    let (code, _, err) = run(&[
-        "tolerance",
-        "fixture",
-        PENTAGON,
-        "--bottom-edge",
-        "1",
-        "--clamp-edge",
-        "3",
-        "--height",
-        "80",
-    ]);
+    let (code, _, err) = run(&fixture(PENTAGON, "1", "3", "80"));
     assert_eq!(code, 2);
     assert!(err.contains("height = 80 is outside clamp edge 3"), "{err}");
 }
 
 #[test]
 fn bad_height_number_is_a_typed_error() {
-    let (code, _, err) = run(&[
-        "tolerance",
-        "fixture",
-        PENTAGON,
-        "--bottom-edge",
-        "1",
-        "--clamp-edge",
-        "3",
-        "--height",
-        "abc",
-    ]);
+    let (code, _, err) = run(&fixture(PENTAGON, "1", "3", "abc"));
     assert_eq!(code, 2);
     assert!(err.contains("--height"), "{err}");
 }
@@ -121,17 +96,7 @@ fn bad_height_number_is_a_typed_error() {
 #[test]
 fn clamp_edge_sharing_a_vertex_is_a_typed_error() {
     // Edge 2 of the pentagon's hull shares a vertex with v_p (§4.2 needs five distinct vertices).
-    let (code, _, err) = run(&[
-        "tolerance",
-        "fixture",
-        PENTAGON,
-        "--bottom-edge",
-        "1",
-        "--clamp-edge",
-        "2",
-        "--height",
-        "10",
-    ]);
+    let (code, _, err) = run(&fixture(PENTAGON, "1", "2", "10"));
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("clamp edge 2 shares a vertex"), "{err}");
 }
@@ -139,17 +104,7 @@ fn clamp_edge_sharing_a_vertex_is_a_typed_error() {
 #[test]
 fn non_convex_part_is_a_typed_error() {
     for args in [
-        vec![
-            "tolerance",
-            "fixture",
-            "examples/parts/l_bracket_hole.json",
-            "--bottom-edge",
-            "0",
-            "--clamp-edge",
-            "2",
-            "--height",
-            "5",
-        ],
+        fixture("examples/parts/l_bracket_hole.json", "0", "2", "5"),
         vec!["fixture-design", "examples/parts/l_bracket_hole.json"],
     ] {
         let (code, _, err) = run(&args);
