@@ -8,31 +8,14 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 
 use pushproof::exact::Rational;
-use pushproof::geom::{Part, Point, QRegion};
+use pushproof::geom::Part;
 use pushproof::tolerance::fixture_design::height_range;
 use pushproof::tolerance::fixture_model::FixtureDesign;
 use pushproof::tolerance::fixture_radius::certified_radius;
 
-/// A convex n-gon on an ellipse-like curve with rational vertices
-/// (points (x, y) = (40(1−t²)/(1+t²), 25·2t/(1+t²)), slightly skewed).
-fn ngon(n: usize) -> Part {
-    let mut pts = Vec::new();
-    for k in 0..n {
-        // t = tan(φ/2) for φ spread over the circle, as a rational.
-        let phi = std::f64::consts::TAU * (k as f64 + 0.37) / n as f64;
-        let t = Rational::from_f64((phi / 2.0).tan())
-            .unwrap()
-            .floor_dyadic(12);
-        let d = Rational::ONE + t.square();
-        let x = Rational::from_int(40) * (Rational::ONE - t.square()) / d.clone();
-        let y = Rational::from_int(50) * t / d;
-        pts.push(Point::new(
-            &x + &(&y * &Rational::from_frac(1, 7).unwrap()),
-            y,
-        ));
-    }
-    Part::new(QRegion::simple(pts), None, Some(format!("{n}-gon")), None).unwrap()
-}
+#[path = "support/fixture_ngon.rs"]
+mod fixture_ngon;
+use fixture_ngon::fixture_ngon;
 
 fn design_for(part: &Part) -> Option<FixtureDesign> {
     let n = part.hull.len();
@@ -61,7 +44,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("fixture_certified_radius");
     g.sample_size(10);
     for n in [4usize, 5, 8, 16, 32, 64] {
-        let part = ngon(n);
+        let part = fixture_ngon(n);
         let d = design_for(&part).unwrap_or(FixtureDesign {
             bottom_edge: 0,
             clamp_edge: 2,

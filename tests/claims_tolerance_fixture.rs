@@ -19,6 +19,10 @@ use pushproof::tolerance::fixture_radius::{CertifiedRadius, certified_radius, de
 use pushproof::tolerance::fixture_svg::{fig15_svg, tolerance_curve_svg};
 use pushproof::tolerance::fixture_table2::table2_cases;
 
+#[path = "../benches/support/fixture_ngon.rs"]
+mod fixture_ngon;
+use fixture_ngon::fixture_ngon;
+
 fn status(id: &str) -> (String, String) {
     let (_, ev) = run_claim(id).expect("registered");
     (ev.status().to_string(), ev.detail().to_string())
@@ -225,24 +229,6 @@ fn certified_eps_lo_is_never_below_the_interval_branch_and_bound_baseline() {
     }
 }
 
-/// The regular-ish n-gons of `benches/tolerance_fixture.rs`.
-fn ngon(n: usize) -> pushproof::geom::Part {
-    use pushproof::geom::{Part, Point, QRegion};
-    let pts = (0..n)
-        .map(|k| {
-            let phi = std::f64::consts::TAU * (k as f64 + 0.37) / n as f64;
-            let t = Rational::from_f64((phi / 2.0).tan())
-                .unwrap()
-                .floor_dyadic(12);
-            let d = Rational::ONE + t.square();
-            let x = Rational::from_int(40) * (Rational::ONE - t.square()) / d.clone();
-            let y = Rational::from_int(50) * t / d;
-            Point::new(&x + &(&y * &Rational::from_frac(1, 7).unwrap()), y)
-        })
-        .collect();
-    Part::new(QRegion::simple(pts), None, None, None).unwrap()
-}
-
 /// For n = 5 … 64 the first design with a height range certifies with a
 /// handful of leaves, the checker accepts it, random exact members at
 /// `ε_lo` are immobilised and the `ε_hi` member is not (exact tests).
@@ -251,7 +237,7 @@ fn ngon_series_certifies_with_few_leaves_and_brackets_the_radius() {
     use pushproof::tolerance::fixture_design::height_range;
     use pushproof::tolerance::fixture_frame::FixtureFrame;
     for n in [5usize, 8, 16, 32, 64] {
-        let part = ngon(n);
+        let part = fixture_ngon(n);
         let nh = part.hull.len();
         let cr = (0..nh)
             .flat_map(|b| (0..nh).map(move |c| (b, c)))
