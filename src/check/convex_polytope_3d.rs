@@ -553,6 +553,24 @@ pub(super) struct Section<'a> {
     pub(super) summary: &'a mut Vec<String>,
 }
 
+/// The section's reads and writes without the volume (the Lemma 4
+/// sections, about the centroid): the polytope, the centroid, the stated
+/// precision, the violations and the summary lines.
+pub(super) type AboutCentroid<'a> = (
+    &'a Body,
+    &'a P3,
+    u32,
+    &'a mut Vec<DocumentViolation>,
+    &'a mut Vec<String>,
+);
+
+impl<'a> Section<'a> {
+    /// See [`AboutCentroid`].
+    pub(super) fn about_centroid(self) -> AboutCentroid<'a> {
+        (self.body, self.centroid, self.bits, self.out, self.summary)
+    }
+}
+
 fn check_steiner(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
     let Section {
         body,

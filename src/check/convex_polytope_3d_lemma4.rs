@@ -81,14 +81,7 @@ fn max_chord_ratio(body: &Body, c: &P3) -> (Rational, P3) {
 }
 
 pub(super) fn check_chord(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
-    let Section {
-        body,
-        centroid: c,
-        bits,
-        out,
-        summary,
-        ..
-    } = at;
+    let (body, c, bits, out, summary) = at.about_centroid();
     let stated_max = num(&s["max_ratio"], "chord.max_ratio")?;
     let d = point(&s["direction"], "chord.direction")?;
     let rho_p = num(&s["rho_plus"], "chord.rho_plus")?;
@@ -192,14 +185,7 @@ pub(super) fn check_chord(s: &Value, at: Section<'_>) -> Result<Value, DocumentE
 }
 
 pub(super) fn check_distance(s: &Value, at: Section<'_>) -> Result<Value, DocumentError> {
-    let Section {
-        body,
-        centroid: c,
-        bits,
-        out,
-        summary,
-        ..
-    } = at;
+    let (body, c, bits, out, summary) = at.about_centroid();
     let d2 = num(&s["diameter2"], "distance.diameter2")?;
     let pair = array(&s["diameter_pair"], "distance.diameter_pair")?;
     let (i, j) = match pair.as_slice() {
