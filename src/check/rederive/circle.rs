@@ -203,13 +203,36 @@ pub(super) fn flows_ccw_before(end: Kind) -> bool {
 
 /// Derive outcomes on the full circle from the sorted critical points.
 pub(super) fn build_circle(crits: Vec<Crit>) -> Result<Circle, RederiveError> {
-    let m = crits.len();
+    let kinds: Vec<Kind> = crits.iter().map(|c| c.kind).collect();
+    let runs = build_runs(&kinds)?;
+    Ok(Circle {
+        crits,
+        breaks: runs.breaks,
+        step_runs: runs.step_runs,
+        at_break: runs.at_break,
+    })
+}
+
+/// The breaks and outcome runs of a [`Circle`], in indices of its critical
+/// points (which only their kinds, in angular order, determine).
+pub(super) struct Runs {
+    /// See [`Circle::breaks`].
+    pub(super) breaks: Vec<usize>,
+    /// See [`Circle::step_runs`].
+    pub(super) step_runs: Vec<(usize, usize)>,
+    /// See [`Circle::at_break`].
+    pub(super) at_break: Vec<Option<(usize, usize)>>,
+}
+
+/// [`build_circle`] on the kinds of the sorted critical points alone.
+pub(super) fn build_runs(kinds: &[Kind]) -> Result<Runs, RederiveError> {
+    let m = kinds.len();
     if m < 2 {
         return Err(RederiveError::Inconsistent(
             "fewer than two critical points",
         ));
     }
-    let kind = |i: usize| crits[i % m].kind;
+    let kind = |i: usize| kinds[i % m];
     // Outcome run of each elementary arc a = (crit a, crit a+1).
     let mut arc_out = Vec::with_capacity(m);
     for a in 0..m {
@@ -269,8 +292,7 @@ pub(super) fn build_circle(crits: Vec<Crit>) -> Result<Circle, RederiveError> {
             Kind::Stable => return Err(RederiveError::Inconsistent("a stable point as a break")),
         });
     }
-    Ok(Circle {
-        crits,
+    Ok(Runs {
         breaks,
         step_runs,
         at_break,

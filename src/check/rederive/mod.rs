@@ -37,6 +37,7 @@
 
 mod circle;
 mod difference_body;
+mod integer_path;
 mod push_squeeze;
 
 use std::borrow::Cow;
@@ -233,7 +234,19 @@ fn squeeze_circle(part: &Part) -> Result<(Circle, u32), RederiveError> {
 /// the radius function `r` decreases and settles at the first strict local
 /// minimum (or a semi-stable point reached from its accepting side).
 /// Reduced modulo the symmetry of the hull about the center of mass.
+///
+/// Computed on the integers first ([`integer_path`]: the same result, much
+/// cheaper); whatever that path cannot decide is derived on the rationals.
 pub fn push_steps(part: &Part) -> Result<CheckedSteps, RederiveError> {
+    match integer_path::push_steps(part) {
+        Some(cs) => Ok(cs),
+        None => push_steps_rational(part),
+    }
+}
+
+/// [`push_steps`] on the rationals alone (the reference the integer path is
+/// pinned against, and its fallback).
+fn push_steps_rational(part: &Part) -> Result<CheckedSteps, RederiveError> {
     let (circle, k) = push_circle(part)?;
     reduce(&circle, k)
 }
@@ -242,7 +255,17 @@ pub fn push_steps(part: &Part) -> Result<CheckedSteps, RederiveError> {
 /// function `d(ψ) = r(ψ) + r(ψ + π)`, the support function of the difference
 /// body `P ⊕ (−P)` about the origin. Reduced modulo the difference body's own
 /// symmetry (2 or 4).
+///
+/// Computed on the integers first ([`integer_path`]), else on the rationals.
 pub fn squeeze_steps(part: &Part) -> Result<CheckedSteps, RederiveError> {
+    match integer_path::squeeze_steps(part) {
+        Some(cs) => Ok(cs),
+        None => squeeze_steps_rational(part),
+    }
+}
+
+/// [`squeeze_steps`] on the rationals alone (reference and fallback).
+fn squeeze_steps_rational(part: &Part) -> Result<CheckedSteps, RederiveError> {
     let (circle, k) = squeeze_circle(part)?;
     reduce(&circle, k)
 }
@@ -270,3 +293,5 @@ pub fn locate(cs: &CheckedSteps, dir: &QPoint) -> Location {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_integer_path;
