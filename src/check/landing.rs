@@ -9,7 +9,8 @@ use std::cmp::Ordering;
 use crate::exact::enclosure::{RInterval, angle_of_dir, dir_enclosure};
 use crate::exact::{Dir, Interval, Rational, Sign};
 use crate::geom::{QPoint, canonical_mod, cmp_angle};
-use dashu::integer::IBig;
+use dashu::base::UnsignedAbs;
+use dashu::integer::{IBig, UBig};
 
 /// An exact enclosure of a rotated direction: the true direction lies strictly
 /// counter-clockwise of `lo` and strictly clockwise of `hi`, within a tiny arc.
@@ -307,16 +308,43 @@ pub fn angle_lower(p: &QPoint, bits: u32) -> Rational {
     // The vector is first brought to its canonical representative (largest
     // component ±1), so every caller holding the same direction — certify
     // with mech's vectors, check with its own — gets the same bound.
-    let Some(d) = to_dir(p) else {
+    let Some((nx, ny)) = normalized_parts(p) else {
         return Rational::ZERO;
     };
-    let n = d.normalized();
-    if let Some(iv) = crate::exact::enclosure::angle_interval(n.x().enclosure(), n.y().enclosure())
+    if let Some(iv) = crate::exact::enclosure::angle_interval(nx.enclosure(), ny.enclosure())
         && let Some(lo) = Rational::from_f64(iv.lo)
     {
         return Rational::max(&lo, &Rational::ZERO);
     }
-    angle_of_dir(&n, bits).lo
+    match Dir::new(nx, ny) {
+        Some(n) => angle_of_dir(&n, bits).lo,
+        None => Rational::ZERO,
+    }
+}
+
+/// The components of `Dir::normalized` of `p` (the larger one `±1`, the
+/// other divided by the larger's magnitude: the same rationals), with one
+/// reduction `Y/|X|` when both coordinates are integers (positions are);
+/// `None` for the zero vector.
+fn normalized_parts(p: &QPoint) -> Option<(Rational, Rational)> {
+    if p.x.is_zero() && p.y.is_zero() {
+        return None;
+    }
+    if !(p.x.denom().is_one() && p.y.denom().is_one()) {
+        let n = to_dir(p)?.normalized();
+        return Some((n.x().clone(), n.y().clone()));
+    }
+    let unit = |v: &Rational| Rational::from_int(if v.sign() == Sign::Negative { -1 } else { 1 });
+    let (ax, ay) = (
+        p.x.numer().clone().unsigned_abs(),
+        p.y.numer().clone().unsigned_abs(),
+    );
+    let over = |num: &IBig, den: UBig| Rational::from_big(num.clone(), IBig::from(den));
+    Some(if ax >= ay {
+        (unit(&p.x), over(p.y.numer(), ax)?)
+    } else {
+        (over(p.x.numer(), ay)?, unit(&p.y))
+    })
 }
 
 /// Certified enclosure of the angle of a direction.
@@ -373,7 +401,40 @@ mod tests {
             })
     }
 
+    /// [`angle_lower`] through `Dir::normalized` (the reference).
+    fn angle_lower_via_dir(p: &QPoint, bits: u32) -> Rational {
+        let Some(d) = to_dir(p) else {
+            return Rational::ZERO;
+        };
+        let n = d.normalized();
+        if let Some(iv) =
+            crate::exact::enclosure::angle_interval(n.x().enclosure(), n.y().enclosure())
+            && let Some(lo) = Rational::from_f64(iv.lo)
+        {
+            return Rational::max(&lo, &Rational::ZERO);
+        }
+        angle_of_dir(&n, bits).lo
+    }
+
     proptest::proptest! {
+        #[test]
+        fn angle_lower_is_the_bound_of_the_normalized_direction(
+            x in proptest::num::i64::ANY, y in proptest::num::i64::ANY, shift in 0u32..200,
+            frac in proptest::bool::ANY, bits in proptest::sample::select(vec![16u32, 64]),
+        ) {
+            let big = Rational::pow2(shift as i32);
+            let (mut px, mut py) = (&Rational::from_int(x) * &big, Rational::from_int(y));
+            if frac {
+                px = &px / &Rational::from_int(3);
+                py = &py / &Rational::from_int(7);
+            }
+            let p = QPoint::new(px, py);
+            proptest::prop_assert_eq!(angle_lower(&p, bits), angle_lower_via_dir(&p, bits));
+            let s = format!("{},{}", p.x, p.y);
+            let want = Dir::parse(&s).map(|d| QPoint::new(d.x().clone(), d.y().clone()));
+            proptest::prop_assert_eq!(crate::check::verify::parse_dir(&s), want);
+        }
+
         #[test]
         fn integer_position_is_the_rational_position(
             x in small_point(), b in small_point(), k in proptest::sample::select(vec![1u32, 2, 4]),
@@ -443,6 +504,18 @@ mod tests {
             &cached_dir_enclosure(&b, 64)
         ));
         assert!(ENCLOSURE_MEMO.with(|c| c.borrow().len()) <= ENCLOSURE_MEMO_CAPACITY);
+    }
+
+    #[test]
+    fn angle_lower_and_parse_dir_on_axes_and_odd_texts() {
+        for (x, y) in [(0, 0), (1, 0), (0, -3), (-5, 5), (7, -7), (-1, 0), (0, 1)] {
+            let p = QPoint::from_ints(x, y);
+            assert_eq!(angle_lower(&p, 64), angle_lower_via_dir(&p, 64));
+        }
+        for t in ["1,0", "0,0", " 3/7 , -1", "1", "1,2,3", "a,b", "0.5,1e2", ",1", "1/0,1", "-0,0"] {
+            let want = Dir::parse(t).map(|d| QPoint::new(d.x().clone(), d.y().clone()));
+            assert_eq!(crate::check::verify::parse_dir(t), want, "{t}");
+        }
     }
 
     #[test]

@@ -110,7 +110,10 @@ impl<'t> Ctx<'_, 't> {
         {
             return *verdict;
         }
-        let verdict = parse_dir(text).is_some_and(|d| same_direction(&d, want));
+        // The certificate writes each direction as its normalized vector, as
+        // the re-derivation holds it: equal coordinates are the same
+        // direction without the (exact, zero-cross) predicate.
+        let verdict = parse_dir(text).is_some_and(|d| d == *want || same_direction(&d, want));
         if index < memo.len() {
             memo[index] = Some((text, verdict));
         }
@@ -163,9 +166,16 @@ impl<'t> Ctx<'_, 't> {
 }
 
 /// Parse `"x,y"`.
+///
+/// Exactly what `Dir::parse` accepts (two exact numbers split at the first
+/// comma, not both zero), without building the `Dir`'s enclosures.
 pub fn parse_dir(s: &str) -> Option<QPoint> {
-    let d = Dir::parse(s)?;
-    Some(QPoint::new(d.x().clone(), d.y().clone()))
+    let (a, b) = s.split_once(',')?;
+    let (x, y) = (Rational::parse(a).ok()?, Rational::parse(b).ok()?);
+    if x.is_zero() && y.is_zero() {
+        return None;
+    }
+    Some(QPoint::new(x, y))
 }
 
 /// Exact text of a direction.

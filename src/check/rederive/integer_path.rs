@@ -105,9 +105,17 @@ fn product(a: i128, b: i128) -> (i8, (u128, u128)) {
 
 /// `a·b` compared with `c·d` (negated when `negate`), exactly, for any
 /// `i128` operands.
+#[inline]
 pub(super) fn cmp_products(a: i128, b: i128, c: i128, d: i128, negate: bool) -> Ordering {
-    let small = |v: i128| v as i64 as i128 == v;
+    // All four in `i64`: two single-instruction 64×64→128 products.
+    let small = |v: i128| v == v as i64 as i128;
     if small(a) && small(b) && small(c) && small(d) {
+        let q = (c as i64 as i128) * (d as i64 as i128);
+        return ((a as i64 as i128) * (b as i64 as i128)).cmp(&if negate { -q } else { q });
+    }
+    // Both products below 2^126 in magnitude: plain `i128` arithmetic.
+    let fits = |u: i128, v: i128| u.unsigned_abs().leading_zeros() + v.unsigned_abs().leading_zeros() >= 130;
+    if fits(a, b) && fits(c, d) {
         let q = c * d;
         return (a * b).cmp(&if negate { -q } else { q });
     }
@@ -126,16 +134,19 @@ pub(super) fn cmp_products(a: i128, b: i128, c: i128, d: i128, negate: bool) -> 
 }
 
 /// Sign of `u × v` as an ordering against 0.
+#[inline]
 fn cross_sign(u: IVec, v: IVec) -> Ordering {
     cmp_products(u.x, v.y, u.y, v.x, false)
 }
 
 /// Sign of `u · v` as an ordering against 0.
+#[inline]
 fn dot_sign(u: IVec, v: IVec) -> Ordering {
     cmp_products(u.x, v.x, u.y, v.y, true)
 }
 
 /// `0` for angles in `[0, π)`, `1` for `[π, 2π)` (as `geom::cmp_angle`).
+#[inline]
 fn half(v: IVec) -> u8 {
     match v.y.cmp(&0) {
         Ordering::Greater => 0,
@@ -145,6 +156,7 @@ fn half(v: IVec) -> u8 {
 }
 
 /// Angular order on `[0, 2π)` of nonzero vectors (as `geom::cmp_angle`).
+#[inline]
 fn cmp_angle(a: IVec, b: IVec) -> Ordering {
     let (ha, hb) = (half(a), half(b));
     if ha != hb {
@@ -181,33 +193,9 @@ fn in_fundamental(v: IVec, k: u32) -> bool {
     }
 }
 
-/// The rational `p / q` (`q > 0`), reduced.
+/// The rational `p / q` (`q > 0`), reduced (by dashu's one gcd).
 fn ratio(p: i128, q: u128) -> Rational {
-    let g = gcd(p.unsigned_abs(), q);
-    let (p, q) = (p / g as i128, q / g);
     Rational::from_big(IBig::from(p), IBig::from(q)).unwrap_or(Rational::ZERO)
-}
-
-/// Binary gcd (`gcd(0, q) = q`; `q > 0` here).
-pub(super) fn gcd(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
 }
 
 /// `v` divided by the larger absolute value of its components, as the
@@ -419,7 +407,20 @@ fn critical_points(d: &[IVec], w: &[IVec]) -> Option<(Vec<IVec>, Vec<Kind>)> {
     if crits.iter().any(|c| c.0.is_zero()) {
         return None;
     }
-    crits.sort_by(|a, b| cmp_angle(a.0, b.0));
+    // Walking a convex polygon counter-clockwise visits its critical
+    // directions counter-clockwise once round: the sorted order is then a
+    // rotation of the generated one, found by its single descent (strictly
+    // increasing everywhere else, so also distinct). Otherwise sort.
+    let m = crits.len();
+    let descents: Vec<usize> = (0..m)
+        .filter(|&i| cmp_angle(crits[i].0, crits[(i + 1) % m].0) != Ordering::Less)
+        .collect();
+    match descents[..] {
+        [i] if cmp_angle(crits[i].0, crits[(i + 1) % m].0) == Ordering::Greater => {
+            crits.rotate_left((i + 1) % m);
+        }
+        _ => crits.sort_by(|a, b| cmp_angle(a.0, b.0)),
+    }
     if crits
         .windows(2)
         .any(|p| cmp_angle(p[0].0, p[1].0) != Ordering::Less)
@@ -437,11 +438,27 @@ fn reduce(dirs: &[IVec], kinds: &[Kind], runs: &Runs, k: u32) -> Option<CheckedS
     if rest_ids.is_empty() {
         return None;
     }
+    // The critical directions of a transfer function with symmetry `k` are
+    // the images of the first `m/k` ones under the rotations by `2π/k`:
+    // the representative of direction `ci` is usually exactly direction
+    // `ci mod m/k` (tested by vector equality, else searched by angle).
+    let m = dirs.len();
+    let mut pos_in_rests = vec![usize::MAX; m];
+    for (i, &r) in rest_ids.iter().enumerate() {
+        pos_in_rests[r] = i;
+    }
+    let period = if m % k as usize == 0 { m / k as usize } else { 0 };
     let rest_index = |ci: usize| -> Option<usize> {
         if !kinds[ci].is_rest() {
             return None;
         }
         let c = canonical_mod(dirs[ci], k);
+        if period > 0 {
+            let t = ci % period;
+            if dirs[t] == c && pos_in_rests[t] != usize::MAX {
+                return Some(pos_in_rests[t]);
+            }
+        }
         rest_ids
             .binary_search_by(|&r| cmp_angle(dirs[r], c))
             .ok()

@@ -296,14 +296,6 @@ proptest! {
         prop_assert_eq!(integer_path::cmp_products(a, b, c, d, negate), lhs.cmp(&rhs));
         prop_assert_eq!(integer_path::cmp_products(a, b, a, b, false), std::cmp::Ordering::Equal);
     }
-
-    /// Binary gcd against dashu's.
-    #[test]
-    fn binary_gcd_is_the_gcd(a in any::<u128>(), b in 1u128..) {
-        use dashu::base::Gcd;
-        let want = dashu::integer::UBig::from(a).gcd(&dashu::integer::UBig::from(b));
-        prop_assert_eq!(dashu::integer::UBig::from(integer_path::gcd(a, b)), want);
-    }
 }
 
 type IVecPair = (i128, i128);
