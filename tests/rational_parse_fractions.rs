@@ -16,9 +16,9 @@ fn general(p: &str, q: &str) -> Option<Rational> {
 proptest! {
     #[test]
     fn small_fractions_parse_to_the_divided_value(
-        p in any::<i64>(), q in any::<i64>(), digits in 1u32..19, plus in any::<bool>(), pad in 0usize..3,
+        p in any::<i128>(), q in any::<i128>(), digits in 1u32..41, plus in any::<bool>(), pad in 0usize..3,
     ) {
-        let m = 10i64.pow(digits.min(18));
+        let m = 10i128.pow(digits.min(38));
         let (p, q) = (p % m, q % m);
         let ps = if plus && p >= 0 { format!("+{p}") } else { p.to_string() };
         let qs = format!("{}{}", "0".repeat(pad), q);
@@ -39,6 +39,9 @@ fn fraction_edge_cases_match_the_general_path() {
         ("0", "5"),
         ("999999999999999999", "1"),
         ("1000000000000000000", "3"),
+        ("99999999999999999999999999999999999999", "-7"),
+        ("100000000000000000000000000000000000000", "3"),
+        ("-170141183460469231731687303715884105727", "2"),
         ("-", "3"),
         ("1.5", "3"),
         ("2", "0"),

@@ -292,14 +292,14 @@ impl Rational {
             return Err(ParseRationalError::Empty);
         }
         if let Some((p, q)) = t.split_once('/') {
-            // Two integers of at most 18 digits (an f64's exact value
+            // Two integers of at most 38 digits (an f64's exact value
             // `n/2^k` is usually written so): one reduction of `p/q`
             // instead of two parses and a division (the same value).
             if let (Some(pi), Some(qi)) = (small_integer(p.trim()), small_integer(q.trim())) {
                 if qi == 0 {
                     return Err(ParseRationalError::ZeroDenominator(text.to_string()));
                 }
-                return Ok(Rational::from_frac(pi, qi).unwrap_or(Rational::ZERO));
+                return Ok(Rational::from_big(IBig::from(pi), IBig::from(qi)).unwrap_or(Rational::ZERO));
             }
             let p = parse_decimal(p.trim(), text)?;
             let q = parse_decimal(q.trim(), text)?;
@@ -317,20 +317,20 @@ impl Rational {
     }
 }
 
-/// `t` as an `i64` when it is an optional `-` or `+` and 1 to 18 decimal
+/// `t` as an `i128` when it is an optional `-` or `+` and 1 to 38 decimal
 /// digits (no other form: those take [`parse_decimal`]).
-fn small_integer(t: &str) -> Option<i64> {
+fn small_integer(t: &str) -> Option<i128> {
     let (neg, digits) = match t.as_bytes().first()? {
         b'-' => (true, &t[1..]),
         b'+' => (false, &t[1..]),
         _ => (false, t),
     };
-    if digits.is_empty() || digits.len() > 18 || !digits.bytes().all(|b| b.is_ascii_digit()) {
+    if digits.is_empty() || digits.len() > 38 || !digits.bytes().all(|b| b.is_ascii_digit()) {
         return None;
     }
-    let mut v: i64 = 0;
+    let mut v: i128 = 0;
     for b in digits.bytes() {
-        v = v * 10 + i64::from(b - b'0');
+        v = v * 10 + i128::from(b - b'0');
     }
     Some(if neg { -v } else { v })
 }
