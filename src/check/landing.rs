@@ -22,6 +22,7 @@ pub struct Enclosed {
     pub hi: QPoint,
 }
 
+#[cfg(test)]
 fn to_point(d: &Dir) -> QPoint {
     QPoint::new(d.x().clone(), d.y().clone())
 }
@@ -51,20 +52,28 @@ pub fn clear_enclosure_memo() {
     ENCLOSURE_MEMO.with(|c| c.borrow_mut().clear());
 }
 
+#[cfg(test)]
 fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
+    with_cached_dir_enclosure(delta, bits, |lo, hi| (lo.clone(), hi.clone()))
+}
+
+/// `f` applied to the (memoised) rotation enclosure of `delta` at `bits`,
+/// borrowed from the memo (no copies of its big coordinates).
+fn with_cached_dir_enclosure<R>(delta: &Rational, bits: u32, f: impl Fn(&Dir, &Dir) -> R) -> R {
     let key = (delta.clone(), bits);
-    if let Some(h) = ENCLOSURE_MEMO.with(|c| c.borrow().get(&key).cloned()) {
-        return h;
+    if let Some(r) = ENCLOSURE_MEMO.with(|c| c.borrow().get(&key).map(|(lo, hi)| f(lo, hi))) {
+        return r;
     }
     let (lo, hi) = dir_enclosure(delta, bits);
+    let r = f(&lo, &hi);
     ENCLOSURE_MEMO.with(|c| {
         let mut m = c.borrow_mut();
         if m.len() >= ENCLOSURE_MEMO_CAPACITY {
             m.clear();
         }
-        m.insert(key, (lo.clone(), hi.clone()));
+        m.insert(key, (lo, hi));
     });
-    (lo, hi)
+    r
 }
 
 /// The integer coordinates `(X, Y)` of a positive multiple of the vector
@@ -72,11 +81,16 @@ fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
 /// else cross-multiplied by the denominators (`p·dx·dy`). No gcd and no
 /// division, so the products that follow are integer products.
 fn integer_coords(p: &QPoint) -> (IBig, IBig) {
-    let (dx, dy) = (p.x.denom(), p.y.denom());
+    integer_coords_of(&p.x, &p.y)
+}
+
+/// [`integer_coords`] of the vector `(x, y)`.
+fn integer_coords_of(x: &Rational, y: &Rational) -> (IBig, IBig) {
+    let (dx, dy) = (x.denom(), y.denom());
     if dx == dy {
-        (p.x.numer().clone(), p.y.numer().clone())
+        (x.numer().clone(), y.numer().clone())
     } else {
-        (p.x.numer().clone() * dy, p.y.numer().clone() * dx)
+        (x.numer().clone() * dy, y.numer().clone() * dx)
     }
 }
 
@@ -116,12 +130,11 @@ pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Encl
             hi: dir.clone(),
         });
     }
-    let (lo, hi) = cached_dir_enclosure(delta, bits);
     let d = integer_coords(dir);
-    Some(Enclosed {
-        lo: integer_product(&d, &integer_coords(&to_point(&lo)), false),
-        hi: integer_product(&d, &integer_coords(&to_point(&hi)), false),
-    })
+    Some(with_cached_dir_enclosure(delta, bits, |lo, hi| Enclosed {
+        lo: integer_product(&d, &integer_coords_of(lo.x(), lo.y()), false),
+        hi: integer_product(&d, &integer_coords_of(hi.x(), hi.y()), false),
+    }))
 }
 
 /// Position of `x` measured counter-clockwise from `base` on `ℝ / (2π/k)`,
@@ -512,7 +525,18 @@ mod tests {
             let p = QPoint::from_ints(x, y);
             assert_eq!(angle_lower(&p, 64), angle_lower_via_dir(&p, 64));
         }
-        for t in ["1,0", "0,0", " 3/7 , -1", "1", "1,2,3", "a,b", "0.5,1e2", ",1", "1/0,1", "-0,0"] {
+        for t in [
+            "1,0",
+            "0,0",
+            " 3/7 , -1",
+            "1",
+            "1,2,3",
+            "a,b",
+            "0.5,1e2",
+            ",1",
+            "1/0,1",
+            "-0,0",
+        ] {
             let want = Dir::parse(t).map(|d| QPoint::new(d.x().clone(), d.y().clone()));
             assert_eq!(crate::check::verify::parse_dir(t), want, "{t}");
         }

@@ -99,7 +99,7 @@ struct Ctx<'a, 't> {
     named: [Vec<Option<(&'t str, bool)>>; 2],
 }
 
-impl<'t> Ctx<'_, 't> {
+impl<'a, 't> Ctx<'a, 't> {
     /// Does `text` name the direction `want` (entry `index` of the rests, or
     /// of the breaks when `is_break`)? Parsed and compared exactly once per
     /// distinct `(is_break, index, text)`.
@@ -136,7 +136,7 @@ impl<'t> Ctx<'_, 't> {
     }
 
     /// The rest a reference names, if index and direction agree.
-    fn rest(&mut self, step: usize, field: &str, r: &'t RestRef) -> Option<QPoint> {
+    fn rest(&mut self, step: usize, field: &str, r: &'t RestRef) -> Option<&'a QPoint> {
         let cs = self.cs;
         let Some(want) = cs.rests.get(r.index) else {
             self.invalid(
@@ -150,7 +150,7 @@ impl<'t> Ctx<'_, 't> {
             return None;
         };
         if self.names(false, r.index, &r.dir, want) {
-            return Some(want.clone());
+            return Some(want);
         }
         self.invalid(
             step,
@@ -286,7 +286,7 @@ pub(super) fn check_with_parsed_part(
     let mut margins = Vec::new();
     // State carried from step to step: the certificate's claim, each step
     // checked locally given the previous claim.
-    let mut prev: Option<(QPoint, QPoint, usize, usize)> = None;
+    let mut prev: Option<(&QPoint, &QPoint, usize, usize)> = None;
     for (i, st) in cert.steps.iter().enumerate() {
         let step = i + 1;
         if st.step != step {
@@ -305,7 +305,7 @@ pub(super) fn check_with_parsed_part(
                 ));
             }
         } else if let (Some((pf, pl, pfi, pli)), Some(a1), Some(a0)) =
-            (prev.clone(), angles.get(i), angles.get(i - 1))
+            (prev, angles.get(i), angles.get(i - 1))
         {
             let delta = a1 - a0;
             match &st.shift {
@@ -320,7 +320,7 @@ pub(super) fn check_with_parsed_part(
                 step,
                 "first_lands",
                 st.first_lands.as_ref(),
-                &pf,
+                pf,
                 &delta,
             );
             let got_last = landing(
@@ -328,7 +328,7 @@ pub(super) fn check_with_parsed_part(
                 step,
                 "last_lands",
                 st.last_lands.as_ref(),
-                &pl,
+                pl,
                 &delta,
             );
             let mut margin = None;
@@ -412,7 +412,7 @@ pub(super) fn check_with_parsed_part(
             ctx.rest(cert.steps.len(), "outcome.rest", &cert.outcome.rest),
             angles.last(),
         ) {
-            final_orientations = orientations(beta, &rest, k);
+            final_orientations = orientations(beta, rest, k);
             if cert.outcome.final_orientations.len() != final_orientations.len() {
                 ctx.invalid(
                     0,
@@ -445,7 +445,7 @@ pub(super) fn check_with_parsed_part(
                     ));
                 }
             }
-            final_rest = Some(rest);
+            final_rest = Some(rest.clone());
         }
     }
     Ok(CheckReport {
@@ -458,14 +458,14 @@ pub(super) fn check_with_parsed_part(
 }
 
 /// Check one landing hint; returns the step, the enclosure and the step's ends.
-fn landing<'t>(
-    ctx: &mut Ctx<'_, 't>,
+fn landing<'c, 't>(
+    ctx: &mut Ctx<'c, 't>,
     step: usize,
     field: &str,
     hint: Option<&'t Landing>,
     from: &QPoint,
     delta: &Rational,
-) -> Option<(usize, Enclosed, QPoint, QPoint)> {
+) -> Option<(usize, Enclosed, &'c QPoint, &'c QPoint)> {
     let Some(h) = hint else {
         ctx.invalid(step, format!("{field} is missing"));
         return None;
@@ -482,11 +482,11 @@ fn landing<'t>(
         );
         return None;
     }
-    let a = cs.breaks[h.step_index].clone();
-    let b = cs.breaks[(h.step_index + 1) % n].clone();
+    let a = &cs.breaks[h.step_index];
+    let b = &cs.breaks[(h.step_index + 1) % n];
     let to_index = (h.step_index + 1) % n;
-    if !ctx.names(true, h.step_index, &h.from_break, &a)
-        || !ctx.names(true, to_index, &h.to_break, &b)
+    if !ctx.names(true, h.step_index, &h.from_break, a)
+        || !ctx.names(true, to_index, &h.to_break, b)
     {
         ctx.invalid(
             step,
@@ -495,8 +495,8 @@ fn landing<'t>(
                 h.from_break,
                 h.to_break,
                 h.step_index,
-                dir_text(&a),
-                dir_text(&b)
+                dir_text(a),
+                dir_text(b)
             ),
         );
         return None;
@@ -506,7 +506,7 @@ fn landing<'t>(
         return None;
     }
     let e = rotate_enclosed(from, delta, h.bits)?;
-    match lands(&a, &b, &e, cs.symmetry) {
+    match lands(a, b, &e, cs.symmetry) {
         Verdict::Inside => Some((h.step_index, e, a, b)),
         Verdict::Straddles => {
             if delta.is_zero()

@@ -299,7 +299,9 @@ impl Rational {
                 if qi == 0 {
                     return Err(ParseRationalError::ZeroDenominator(text.to_string()));
                 }
-                return Ok(Rational::from_big(IBig::from(pi), IBig::from(qi)).unwrap_or(Rational::ZERO));
+                return Ok(
+                    Rational::from_big(IBig::from(pi), IBig::from(qi)).unwrap_or(Rational::ZERO)
+                );
             }
             let p = parse_decimal(p.trim(), text)?;
             let q = parse_decimal(q.trim(), text)?;

@@ -114,7 +114,9 @@ pub(super) fn cmp_products(a: i128, b: i128, c: i128, d: i128, negate: bool) -> 
         return ((a as i64 as i128) * (b as i64 as i128)).cmp(&if negate { -q } else { q });
     }
     // Both products below 2^126 in magnitude: plain `i128` arithmetic.
-    let fits = |u: i128, v: i128| u.unsigned_abs().leading_zeros() + v.unsigned_abs().leading_zeros() >= 130;
+    let fits = |u: i128, v: i128| {
+        u.unsigned_abs().leading_zeros() + v.unsigned_abs().leading_zeros() >= 130
+    };
     if fits(a, b) && fits(c, d) {
         let q = c * d;
         return (a * b).cmp(&if negate { -q } else { q });
@@ -401,7 +403,13 @@ fn critical_points(d: &[IVec], w: &[IVec]) -> Option<(Vec<IVec>, Vec<Kind>)> {
             _ => None,
         };
         if let Some(kind) = kind {
-            crits.push((IVec { x: d[i].y, y: -d[i].x }, kind));
+            crits.push((
+                IVec {
+                    x: d[i].y,
+                    y: -d[i].x,
+                },
+                kind,
+            ));
         }
     }
     if crits.iter().any(|c| c.0.is_zero()) {
@@ -447,7 +455,11 @@ fn reduce(dirs: &[IVec], kinds: &[Kind], runs: &Runs, k: u32) -> Option<CheckedS
     for (i, &r) in rest_ids.iter().enumerate() {
         pos_in_rests[r] = i;
     }
-    let period = if m % k as usize == 0 { m / k as usize } else { 0 };
+    let period = if m % k as usize == 0 {
+        m / k as usize
+    } else {
+        0
+    };
     let rest_index = |ci: usize| -> Option<usize> {
         if !kinds[ci].is_rest() {
             return None;
@@ -459,9 +471,7 @@ fn reduce(dirs: &[IVec], kinds: &[Kind], runs: &Runs, k: u32) -> Option<CheckedS
                 return Some(pos_in_rests[t]);
             }
         }
-        rest_ids
-            .binary_search_by(|&r| cmp_angle(dirs[r], c))
-            .ok()
+        rest_ids.binary_search_by(|&r| cmp_angle(dirs[r], c)).ok()
     };
     let map_run = |(f, l): (usize, usize)| Some((rest_index(f)?, rest_index(l)?));
     let mut breaks = Vec::new();
