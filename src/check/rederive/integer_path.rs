@@ -455,7 +455,7 @@ fn reduce(dirs: &[IVec], kinds: &[Kind], runs: &Runs, k: u32) -> Option<CheckedS
     for (i, &r) in rest_ids.iter().enumerate() {
         pos_in_rests[r] = i;
     }
-    let period = if m % k as usize == 0 {
+    let period = if m.is_multiple_of(k as usize) {
         m / k as usize
     } else {
         0
