@@ -99,7 +99,7 @@ struct Ctx<'a, 't> {
     named: [Vec<Option<(&'t str, bool)>>; 2],
 }
 
-impl<'t> Ctx<'_, 't> {
+impl<'a, 't> Ctx<'a, 't> {
     /// Does `text` name the direction `want` (entry `index` of the rests, or
     /// of the breaks when `is_break`)? Parsed and compared exactly once per
     /// distinct `(is_break, index, text)`.
@@ -110,7 +110,10 @@ impl<'t> Ctx<'_, 't> {
         {
             return *verdict;
         }
-        let verdict = parse_dir(text).is_some_and(|d| same_direction(&d, want));
+        // The certificate writes each direction as its normalized vector, as
+        // the re-derivation holds it: equal coordinates are the same
+        // direction without the (exact, zero-cross) predicate.
+        let verdict = parse_dir(text).is_some_and(|d| d == *want || same_direction(&d, want));
         if index < memo.len() {
             memo[index] = Some((text, verdict));
         }
@@ -133,7 +136,7 @@ impl<'t> Ctx<'_, 't> {
     }
 
     /// The rest a reference names, if index and direction agree.
-    fn rest(&mut self, step: usize, field: &str, r: &'t RestRef) -> Option<QPoint> {
+    fn rest(&mut self, step: usize, field: &str, r: &'t RestRef) -> Option<&'a QPoint> {
         let cs = self.cs;
         let Some(want) = cs.rests.get(r.index) else {
             self.invalid(
@@ -147,7 +150,7 @@ impl<'t> Ctx<'_, 't> {
             return None;
         };
         if self.names(false, r.index, &r.dir, want) {
-            return Some(want.clone());
+            return Some(want);
         }
         self.invalid(
             step,
@@ -163,9 +166,16 @@ impl<'t> Ctx<'_, 't> {
 }
 
 /// Parse `"x,y"`.
+///
+/// Exactly what `Dir::parse` accepts (two exact numbers split at the first
+/// comma, not both zero), without building the `Dir`'s enclosures.
 pub fn parse_dir(s: &str) -> Option<QPoint> {
-    let d = Dir::parse(s)?;
-    Some(QPoint::new(d.x().clone(), d.y().clone()))
+    let (a, b) = s.split_once(',')?;
+    let (x, y) = (Rational::parse(a).ok()?, Rational::parse(b).ok()?);
+    if x.is_zero() && y.is_zero() {
+        return None;
+    }
+    Some(QPoint::new(x, y))
 }
 
 /// Exact text of a direction.
@@ -276,7 +286,7 @@ pub(super) fn check_with_parsed_part(
     let mut margins = Vec::new();
     // State carried from step to step: the certificate's claim, each step
     // checked locally given the previous claim.
-    let mut prev: Option<(QPoint, QPoint, usize, usize)> = None;
+    let mut prev: Option<(&QPoint, &QPoint, usize, usize)> = None;
     for (i, st) in cert.steps.iter().enumerate() {
         let step = i + 1;
         if st.step != step {
@@ -295,7 +305,7 @@ pub(super) fn check_with_parsed_part(
                 ));
             }
         } else if let (Some((pf, pl, pfi, pli)), Some(a1), Some(a0)) =
-            (prev.clone(), angles.get(i), angles.get(i - 1))
+            (prev, angles.get(i), angles.get(i - 1))
         {
             let delta = a1 - a0;
             match &st.shift {
@@ -310,7 +320,7 @@ pub(super) fn check_with_parsed_part(
                 step,
                 "first_lands",
                 st.first_lands.as_ref(),
-                &pf,
+                pf,
                 &delta,
             );
             let got_last = landing(
@@ -318,7 +328,7 @@ pub(super) fn check_with_parsed_part(
                 step,
                 "last_lands",
                 st.last_lands.as_ref(),
-                &pl,
+                pl,
                 &delta,
             );
             let mut margin = None;
@@ -402,7 +412,7 @@ pub(super) fn check_with_parsed_part(
             ctx.rest(cert.steps.len(), "outcome.rest", &cert.outcome.rest),
             angles.last(),
         ) {
-            final_orientations = orientations(beta, &rest, k);
+            final_orientations = orientations(beta, rest, k);
             if cert.outcome.final_orientations.len() != final_orientations.len() {
                 ctx.invalid(
                     0,
@@ -435,7 +445,7 @@ pub(super) fn check_with_parsed_part(
                     ));
                 }
             }
-            final_rest = Some(rest);
+            final_rest = Some(rest.clone());
         }
     }
     Ok(CheckReport {
@@ -448,14 +458,14 @@ pub(super) fn check_with_parsed_part(
 }
 
 /// Check one landing hint; returns the step, the enclosure and the step's ends.
-fn landing<'t>(
-    ctx: &mut Ctx<'_, 't>,
+fn landing<'c, 't>(
+    ctx: &mut Ctx<'c, 't>,
     step: usize,
     field: &str,
     hint: Option<&'t Landing>,
     from: &QPoint,
     delta: &Rational,
-) -> Option<(usize, Enclosed, QPoint, QPoint)> {
+) -> Option<(usize, Enclosed, &'c QPoint, &'c QPoint)> {
     let Some(h) = hint else {
         ctx.invalid(step, format!("{field} is missing"));
         return None;
@@ -472,11 +482,11 @@ fn landing<'t>(
         );
         return None;
     }
-    let a = cs.breaks[h.step_index].clone();
-    let b = cs.breaks[(h.step_index + 1) % n].clone();
+    let a = &cs.breaks[h.step_index];
+    let b = &cs.breaks[(h.step_index + 1) % n];
     let to_index = (h.step_index + 1) % n;
-    if !ctx.names(true, h.step_index, &h.from_break, &a)
-        || !ctx.names(true, to_index, &h.to_break, &b)
+    if !ctx.names(true, h.step_index, &h.from_break, a)
+        || !ctx.names(true, to_index, &h.to_break, b)
     {
         ctx.invalid(
             step,
@@ -485,8 +495,8 @@ fn landing<'t>(
                 h.from_break,
                 h.to_break,
                 h.step_index,
-                dir_text(&a),
-                dir_text(&b)
+                dir_text(a),
+                dir_text(b)
             ),
         );
         return None;
@@ -496,7 +506,7 @@ fn landing<'t>(
         return None;
     }
     let e = rotate_enclosed(from, delta, h.bits)?;
-    match lands(&a, &b, &e, cs.symmetry) {
+    match lands(a, b, &e, cs.symmetry) {
         Verdict::Inside => Some((h.step_index, e, a, b)),
         Verdict::Straddles => {
             if delta.is_zero()
