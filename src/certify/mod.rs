@@ -5,26 +5,27 @@
 //! verify it locally. Every certificate written is run through `check`
 //! before it is returned.
 
+mod landings;
 pub mod toleranced;
+
+use landings::Landings;
 
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
 use thiserror::Error;
 
-use crate::check::landing::{
-    Enclosed, Verdict, lands, left_room, position, right_room, rotate_enclosed,
-};
+use crate::check::landing::{Enclosed, left_room, position, right_room};
 use crate::check::with_part::check_certificate_with_part;
 use crate::check::{CheckReport, check_certificate, dir_text, orientations};
 use crate::exact::Rational;
-use crate::geom::{Part, Point, QPoint, cmp_angle};
+use crate::geom::{Part, Point, cmp_angle};
 use crate::io::SourcedPart;
 use crate::io::certificate_file::{
     CERTIFICATE_FORMAT, CERTIFICATE_VERSION, CertOutcome, CertStep, Certificate, ExactValue,
     Landing, OrientationEnclosure, RestRef,
 };
-use crate::mech::{Action, Location, StepFunction, StepFunctionError, TransferFunction};
+use crate::mech::{Action, StepFunction, StepFunctionError, TransferFunction};
 
 /// Enclosure precisions tried, in order, before a landing is declared not robust.
 pub const PRECISIONS: [u32; 4] = [64, 128, 256, 512];
@@ -166,50 +167,6 @@ fn after_largest_gap(sf: &StepFunction<Rational>) -> usize {
     (best + 1) % n
 }
 
-/// Find the step containing both ends of the enclosure of `from` rotated by
-/// `delta`, raising the precision until decided.
-fn land(
-    sf: &StepFunction<Rational>,
-    step: usize,
-    from: &QPoint,
-    delta: &Rational,
-) -> Result<(usize, Enclosed, u32), CertifyError> {
-    let n = sf.breaks.len();
-    for bits in PRECISIONS {
-        let Some(e) = rotate_enclosed(from, delta, bits) else {
-            break;
-        };
-        let (l1, l2) = (sf.locate(&e.lo), sf.locate(&e.hi));
-        match (l1, l2) {
-            (Location::InStep(a), Location::InStep(b)) if a == b => {
-                let (from_b, to_b) = (&sf.breaks[a], &sf.breaks[(a + 1) % n]);
-                if lands(from_b, to_b, &e, sf.symmetry) == Verdict::Inside {
-                    return Ok((a, e, bits));
-                }
-            }
-            (Location::AtBreak(j), Location::AtBreak(j2)) if j == j2 && delta.is_zero() => {
-                return Err(CertifyError::OnBreak {
-                    step,
-                    reason: format!(
-                        "the set sits exactly on break {j} ({}) of the transfer function",
-                        dir_text(&sf.breaks[j])
-                    ),
-                });
-            }
-            _ => {}
-        }
-    }
-    Err(CertifyError::NotRobust {
-        step,
-        reason: format!(
-            "the jaw rotation {} rad puts rest {} within 2^-{} rad of a break of the transfer function",
-            delta.to_f64(),
-            dir_text(from),
-            PRECISIONS[PRECISIONS.len() - 1]
-        ),
-    })
-}
-
 /// Per-step records (margins not yet filled in), the landings the margins
 /// are measured at (per step: the step of the transfer function and the
 /// enclosure of each end of the shifted set; `None` for the first action),
@@ -226,7 +183,7 @@ struct Execution {
 fn execute(
     sf: &StepFunction<Rational>,
     texts: &DirTexts<'_>,
-    exact: &[Rational],
+    landings_memo: &mut Landings<'_>,
     start: usize,
 ) -> Result<Execution, CertifyError> {
     let nr = sf.rests.len();
@@ -243,14 +200,13 @@ fn execute(
         margin: None,
     }];
     let mut landings = vec![None];
-    for i in 1..exact.len() {
+    for i in 1..landings_memo.deltas.len() {
         let step = i + 1;
-        let delta = &exact[i] - &exact[i - 1];
-        let (j1, e1, bits1) = land(sf, step, &sf.rests[first], &delta)?;
+        let (j1, e1, bits1) = landings_memo.land(i, first)?;
         let (j2, e2, bits2) = if first == last {
             (j1, e1.clone(), bits1)
         } else {
-            land(sf, step, &sf.rests[last], &delta)?
+            landings_memo.land(i, last)?
         };
         let n = sf.breaks.len();
         let landing = |j: usize, bits: u32| Landing {
@@ -274,7 +230,7 @@ fn execute(
         };
         steps.push(CertStep {
             step,
-            shift: Some(ev(&delta)),
+            shift: Some(landings_memo.shifts[i].clone()),
             first_lands: Some(landing(j1, bits1)),
             last_lands: Some(landing(j2, bits2)),
             state_first: texts.rest_ref(first),
@@ -441,8 +397,9 @@ fn certify_phases(
     phases.derive = t.elapsed();
     let t = Instant::now();
     let mut outcome: Option<Result<Execution, CertifyError>> = None;
+    let mut landings_memo = Landings::new(sf, &exact);
     for start in start_order(sf) {
-        let r = execute(sf, &texts, &exact, start);
+        let r = execute(sf, &texts, &mut landings_memo, start);
         match &r {
             Ok(ex) if ex.first == ex.last => {
                 outcome = Some(r);
@@ -602,3 +559,6 @@ fn fast_note(e: &Option<String>) -> String {
         .map(|e| format!(" (fast path: {e})"))
         .unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests;

@@ -87,6 +87,7 @@ pub fn critical_points_of_first<T: Scalar>(
     let k = v.len();
     let count = count.min(k);
     let origin = poly.center_is_origin();
+    let exact = super::support_polygon::exact_arithmetic::<T>();
     let mut out = Vec::with_capacity(2 * count);
     // `d_prev` of vertex i is `d_here` of vertex i − 1 (the same difference).
     let mut d_prev = if k > 0 {
@@ -119,9 +120,10 @@ pub fn critical_points_of_first<T: Scalar>(
             _ => None,
         };
         if let Some(kind) = kind {
-            // The normal of the uncentred edge (for a centre at the origin
-            // the centred edge is the same vector).
-            let dir = if origin {
+            // The normal of the uncentred edge (for a centre at the origin,
+            // or with exact arithmetic, the centred edge is the same vector:
+            // `(b − c) − (a − c) = b − a`).
+            let dir = if origin || exact {
                 Point::new(d_here.y.clone(), -d_here.x.clone())
             } else {
                 poly.edge_normal(i)

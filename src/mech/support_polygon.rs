@@ -86,37 +86,35 @@ impl<T: Scalar> SupportPolygon<T> {
     pub fn difference_body(&self) -> SupportPolygon<T> {
         let p = &self.vertices;
         let n = p.len();
-        let neg: Vec<Point<T>> = p
-            .iter()
-            .map(|v| Point::new(-v.x.clone(), -v.y.clone()))
-            .collect();
         // Start each polygon at its lowest-then-leftmost vertex so edge angles
-        // increase from 0 through 2π.
-        let start = |q: &[Point<T>]| -> usize {
-            let mut best = 0;
-            for i in 1..q.len() {
-                let b = &q[best];
-                let c = &q[i];
-                if c.y < b.y || (c.y == b.y && c.x < b.x) {
-                    best = i;
-                }
+        // increase from 0 through 2π. For `−P` that is the vertex of `P`
+        // highest-then-rightmost (`−v` lowest-then-leftmost).
+        let mut sa = 0;
+        let mut sb = 0;
+        for i in 1..n {
+            let (a, b, c) = (&p[sa], &p[sb], &p[i]);
+            if c.y < a.y || (c.y == a.y && c.x < a.x) {
+                sa = i;
             }
-            best
-        };
-        let (sa, sb) = (start(p), start(&neg));
+            if c.y > b.y || (c.y == b.y && c.x > b.x) {
+                sb = i;
+            }
+        }
         // Edge vectors, each computed once. The edges of −P are the negated
-        // edges of P (`(−a) − (−b) = −(a − b)`, exact also in f64).
+        // edges of P (`(−a) − (−b) = −(a − b)`, exact also in f64), taken
+        // from `sb` on.
         let edges_p: Vec<Point<T>> = (0..n)
             .map(|i| &p[(sa + i + 1) % n] - &p[(sa + i) % n])
             .collect();
         let edges_neg: Vec<Point<T>> = (0..n)
             .map(|i| {
-                let e = &p[(sb + i + 1) % n] - &p[(sb + i) % n];
-                Point::new(-e.x, -e.y)
+                let e = &edges_p[(sb + n - sa + i) % n];
+                Point::new(-e.x.clone(), -e.y.clone())
             })
             .collect();
         let mut out: Vec<Point<T>> = Vec::with_capacity(2 * n);
-        let mut cur = &p[sa] + &neg[sb];
+        let mut steps: Vec<Point<T>> = Vec::with_capacity(2 * n);
+        let mut cur = &p[sa] - &p[sb];
         let (mut i, mut j) = (0usize, 0usize);
         while i < n || j < n {
             let step = if i < n && j < n {
@@ -145,11 +143,17 @@ impl<T: Scalar> SupportPolygon<T> {
             };
             let next = &cur + &step;
             out.push(cur);
+            steps.push(step);
             cur = next;
         }
-        // Merging by angle keeps the sum strictly convex; run the hull anyway
-        // to drop any vertex made collinear by the merge.
-        let vertices = convex_hull(&out);
+        // Merging by angle keeps the sum strictly convex. With exact
+        // arithmetic that is verified on the merged edges (linear) and the
+        // merged ring is returned as the hull would return it; otherwise (or
+        // if the check fails) the hull drops any vertex made collinear.
+        let vertices = exact_arithmetic::<T>()
+            .then(|| strictly_convex_ring(&out, &steps))
+            .flatten()
+            .unwrap_or_else(|| convex_hull(&out));
         SupportPolygon {
             vertices,
             center: Point::new(T::zero(), T::zero()),
@@ -166,6 +170,50 @@ impl<T: Scalar> SupportPolygon<T> {
             .map(|v| (v.x.approx() - cx) * c + (v.y.approx() - cy) * s)
             .fold(f64::NEG_INFINITY, f64::max)
     }
+}
+
+/// `true` for a scalar with exact addition (the `Rational` kernel):
+/// `(2^53 + 1) − 2^53` is `1` exactly, whereas f64 rounds `2^53 + 1` to
+/// `2^53`. The difference body's linear convexity check below is only taken
+/// with exact predicates (an f64 ring keeps the hull's own decisions), and
+/// `critical_points` reuses centred edges as uncentred ones only then.
+pub(super) fn exact_arithmetic<T: Scalar>() -> bool {
+    let big = T::from_i64(1 << 53);
+    let one = T::from_i64(1);
+    (big.clone() + one.clone()) - big == one
+}
+
+/// The ring `out` (vertex `i` to `i + 1` along `edges[i]`, closed) as
+/// [`convex_hull`] returns it — the same points, counter-clockwise from the
+/// lexicographically smallest — when it is verified strictly convex and
+/// simple: every turn `edges[i] → edges[i+1]` (cyclic) strictly
+/// counter-clockwise (`cross > 0`, a turn in `(0, π)`) and the edge angles
+/// strictly increasing in `[0, 2π)` from the first edge on (so the total
+/// turning is below `2π + π` and, the ring being closed, exactly `2π`: the
+/// ring goes once round a strictly convex polygon, all its points distinct
+/// and extreme). `None` when a test fails (the caller then runs the hull).
+fn strictly_convex_ring<T: Scalar>(out: &[Point<T>], edges: &[Point<T>]) -> Option<Vec<Point<T>>> {
+    let m = out.len();
+    if m < 3 || edges.len() != m {
+        return None;
+    }
+    for i in 0..m {
+        let (a, b) = (&edges[i], &edges[(i + 1) % m]);
+        if T::cross_sign(a, b) != crate::exact::Sign::Positive {
+            return None;
+        }
+        if i + 1 < m && cmp_angle(a, b) != std::cmp::Ordering::Less {
+            return None;
+        }
+    }
+    let mut start = 0;
+    for i in 1..m {
+        let (b, c) = (&out[start], &out[i]);
+        if c.x < b.x || (c.x == b.x && c.y < b.y) {
+            start = i;
+        }
+    }
+    Some((0..m).map(|i| out[(start + i) % m].clone()).collect())
 }
 
 #[cfg(test)]
@@ -229,5 +277,69 @@ mod tests {
                 .collect(),
         };
         assert_eq!(shifted.symmetry_order(), 1);
+    }
+
+    /// The difference body as the hull of all pairwise differences (brute
+    /// force), the reference of the merge and its linear convexity check.
+    fn brute_body(v: &[QPoint]) -> Vec<QPoint> {
+        let mut all = Vec::new();
+        for a in v {
+            for b in v {
+                all.push(a - b);
+            }
+        }
+        convex_hull(&all)
+    }
+
+    fn ring(
+        pts: &[(i64, i64)],
+        scale: &crate::exact::Rational,
+    ) -> SupportPolygon<crate::exact::Rational> {
+        let hull = convex_hull(
+            &pts.iter()
+                .map(|&(x, y)| {
+                    let p = QPoint::from_ints(x, y);
+                    QPoint::new(&p.x * scale, &p.y * scale)
+                })
+                .collect::<Vec<_>>(),
+        );
+        SupportPolygon {
+            vertices: hull,
+            center: QPoint::from_ints(0, 0),
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(120))]
+
+        /// The merged ring returned without the hull is the brute-force hull,
+        /// point for point and in the same order, also with parallel edges
+        /// (symmetric input) and coordinates scaled by `2^-70`.
+        #[test]
+        fn merged_difference_body_is_the_hull_of_all_differences(
+            pts in proptest::collection::vec((-50i64..50, -50i64..50), 3..20),
+            symmetric in proptest::prelude::any::<bool>(),
+            tiny in proptest::prelude::any::<bool>(),
+        ) {
+            let mut all = pts.clone();
+            if symmetric {
+                all.extend(pts.iter().map(|&(x, y)| (-x, -y)));
+            }
+            let s = if tiny {
+                crate::exact::Rational::pow2(-70)
+            } else {
+                crate::exact::Rational::ONE
+            };
+            let p = ring(&all, &s);
+            proptest::prop_assume!(p.vertices.len() >= 3);
+            let body = p.difference_body();
+            proptest::prop_assert_eq!(body.vertices, brute_body(&p.vertices));
+        }
+    }
+
+    #[test]
+    fn exact_arithmetic_is_told_apart_from_f64() {
+        assert!(exact_arithmetic::<crate::exact::Rational>());
+        assert!(!exact_arithmetic::<f64>());
     }
 }

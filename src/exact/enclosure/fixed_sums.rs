@@ -31,16 +31,16 @@ fn from_limbs(a: &[u64]) -> UBig {
     UBig::from_le_bytes(&bytes)
 }
 
-/// `acc += t` (`acc` has one limb more than `t` needs).
-fn add_into(acc: &mut [u64; LIMBS + 1], t: &Limbs, nl: usize) {
+/// `acc += t` (`acc` has limbs to spare above `t`'s `NL`).
+fn add_into<const NL: usize>(acc: &mut [u64; LIMBS + 1], t: &[u64; NL]) {
     let mut carry = 0u64;
-    for i in 0..nl {
+    for i in 0..NL {
         let (s1, c1) = acc[i].overflowing_add(t[i]);
         let (s2, c2) = s1.overflowing_add(carry);
         acc[i] = s2;
         carry = u64::from(c1) + u64::from(c2);
     }
-    let mut i = nl;
+    let mut i = NL;
     while carry != 0 && i <= LIMBS {
         let (s, c) = acc[i].overflowing_add(carry);
         acc[i] = s;
@@ -49,20 +49,20 @@ fn add_into(acc: &mut [u64; LIMBS + 1], t: &Limbs, nl: usize) {
     }
 }
 
-/// `⌊t·m / 2^w⌋` for `t, m ≤ 2^w` (the result is `≤ 2^w`, `nl` limbs).
-fn mul_shift(t: &Limbs, m: &Limbs, nl: usize, w: usize) -> Limbs {
+/// `⌊t·m / 2^w⌋` for `t, m ≤ 2^w < 2^(64·NL)` (the result is `≤ 2^w`).
+fn mul_shift<const NL: usize>(t: &[u64; NL], m: &[u64; NL], w: usize) -> [u64; NL] {
     let mut prod = [0u64; 2 * LIMBS];
-    for i in 0..nl {
+    for i in 0..NL {
         if t[i] == 0 {
             continue;
         }
         let mut carry = 0u128;
-        for j in 0..nl {
+        for j in 0..NL {
             let cur = u128::from(prod[i + j]) + u128::from(t[i]) * u128::from(m[j]) + carry;
             prod[i + j] = cur as u64;
             carry = cur >> 64;
         }
-        let mut k = i + nl;
+        let mut k = i + NL;
         while carry != 0 && k < 2 * LIMBS {
             let cur = u128::from(prod[k]) + carry;
             prod[k] = cur as u64;
@@ -71,10 +71,10 @@ fn mul_shift(t: &Limbs, m: &Limbs, nl: usize, w: usize) -> Limbs {
         }
     }
     let (ws, bs) = (w / 64, (w % 64) as u32);
-    let mut out = [0u64; LIMBS];
-    for (i, o) in out.iter_mut().enumerate().take(nl) {
-        let lo = prod.get(i + ws).copied().unwrap_or(0);
-        let hi = prod.get(i + ws + 1).copied().unwrap_or(0);
+    let mut out = [0u64; NL];
+    for (i, o) in out.iter_mut().enumerate() {
+        let lo = prod[i + ws];
+        let hi = prod[i + ws + 1];
         *o = if bs == 0 {
             lo
         } else {
@@ -87,10 +87,10 @@ fn mul_shift(t: &Limbs, m: &Limbs, nl: usize, w: usize) -> Limbs {
 /// `⌊t / n⌋` in place. For `n < 2^32` (every term count in practice) the
 /// long division runs on 32-bit half limbs, so each step is a `u64`
 /// division (the remainder is below `n`, so `rem·2^32 + half < 2^64`).
-fn div_small(t: &mut Limbs, nl: usize, n: u64) {
+fn div_small<const NL: usize>(t: &mut [u64; NL], n: u64) {
     if n < 1 << 32 {
         let mut rem = 0u64;
-        for i in (0..nl).rev() {
+        for i in (0..NL).rev() {
             let hi = (rem << 32) | (t[i] >> 32);
             let (qh, rh) = (hi / n, hi % n);
             let lo = (rh << 32) | (t[i] & 0xffff_ffff);
@@ -101,15 +101,49 @@ fn div_small(t: &mut Limbs, nl: usize, n: u64) {
         return;
     }
     let mut rem = 0u128;
-    for i in (0..nl).rev() {
+    for i in (0..NL).rev() {
         let cur = (rem << 64) | u128::from(t[i]);
         t[i] = (cur / u128::from(n)) as u64;
         rem = cur % u128::from(n);
     }
 }
 
-fn at_most_one(t: &Limbs, nl: usize) -> bool {
-    t[0] <= 1 && t[1..nl].iter().all(|&w| w == 0)
+fn at_most_one<const NL: usize>(t: &[u64; NL]) -> bool {
+    t[0] <= 1 && t[1..].iter().all(|&w| w == 0)
+}
+
+/// The four non-negative partial sums `(sin⁺, sin⁻, cos⁺, cos⁻)`, the last
+/// term and the number of terms, on `NL = W/64 + 1` limbs (a length known
+/// at compile time, so the limb loops are unrolled).
+#[allow(clippy::type_complexity)]
+fn series<const NL: usize>(
+    mag: &Limbs,
+    w: usize,
+    big_w: u32,
+) -> ([[u64; LIMBS + 1]; 4], [u64; NL], u64) {
+    let mut m = [0u64; NL];
+    m.copy_from_slice(&mag[..NL]);
+    let mut t = [0u64; NL];
+    t[w / 64] = 1u64 << (w % 64);
+    // Non-negative parts: sin = sp − sn, cos = cp − cn.
+    let mut acc = [[0u64; LIMBS + 1]; 4];
+    let mut n: u64 = 0;
+    loop {
+        let slot = match n % 4 {
+            0 => 2,
+            1 => 0,
+            2 => 3,
+            _ => 1,
+        };
+        add_into(&mut acc[slot], &t);
+        n += 1;
+        t = mul_shift(&t, &m, w);
+        div_small(&mut t, n);
+        if (at_most_one(&t) && n > 2) || n > u64::from(big_w) * 4 + 64 {
+            break;
+        }
+    }
+    (acc, t, n)
 }
 
 /// The sums of [`super::sin_cos_fixed_sums`], or `None` when `W` or `|R|`
@@ -126,34 +160,31 @@ pub(super) fn sin_cos_fixed_sums_limbs(r: &IBig, big_w: u32) -> Option<(IBig, IB
         return None;
     }
     let m = to_limbs(&mag)?;
-    let mut t = [0u64; LIMBS];
-    t[w / 64] = 1u64 << (w % 64);
-    // Non-negative parts: sin = sp − sn, cos = cp − cn.
-    let (mut sp, mut sn, mut cp, mut cn) = (
-        [0u64; LIMBS + 1],
-        [0u64; LIMBS + 1],
-        [0u64; LIMBS + 1],
-        [0u64; LIMBS + 1],
-    );
-    let mut n: u64 = 0;
-    loop {
-        match n % 4 {
-            0 => add_into(&mut cp, &t, nl),
-            1 => add_into(&mut sp, &t, nl),
-            2 => add_into(&mut cn, &t, nl),
-            _ => add_into(&mut sn, &t, nl),
-        }
-        n += 1;
-        t = mul_shift(&t, &m, nl, w);
-        div_small(&mut t, nl, n);
-        if (at_most_one(&t, nl) && n > 2) || n > u64::from(big_w) * 4 + 64 {
-            break;
-        }
-    }
     let big = |a: &[u64]| IBig::from(from_limbs(a));
+    macro_rules! run {
+        ($nl:literal) => {{
+            let (acc, t, n) = series::<$nl>(&m, w, big_w);
+            (acc, big(&t), n)
+        }};
+    }
+    let (acc, last, n) = match nl {
+        1 => run!(1),
+        2 => run!(2),
+        3 => run!(3),
+        4 => run!(4),
+        5 => run!(5),
+        6 => run!(6),
+        7 => run!(7),
+        8 => run!(8),
+        9 => run!(9),
+        10 => run!(10),
+        11 => run!(11),
+        _ => return None,
+    };
+    let [sp, sn, cp, cn] = acc;
     let mut s = big(&sp) - big(&sn);
     let c = big(&cp) - big(&cn);
-    let err = IBig::from(2 * n + 2) + big(&t[..nl]);
+    let err = IBig::from(2 * n + 2) + last;
     if neg {
         s = -s;
     }
