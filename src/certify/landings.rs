@@ -129,9 +129,15 @@ impl StepGuide {
     }
 }
 
-/// The f64 angle of `p` reduced to `[0, period)` (for [`StepGuide`] only).
+/// The f64 angle of `p` reduced to `[0, period)` (for [`StepGuide`] only),
+/// from the ends of the coordinates' enclosures (read off their top bits;
+/// cheaper than correctly rounded conversions, and any value will do for a
+/// guess).
 fn approx_angle(p: &QPoint, period: f64) -> f64 {
-    p.y.to_f64().atan2(p.x.to_f64()).rem_euclid(period)
+    p.y.enclosure()
+        .lo
+        .atan2(p.x.enclosure().lo)
+        .rem_euclid(period)
 }
 
 /// The integer coordinates `(X, Y)` of a positive multiple of `p`, as
