@@ -168,11 +168,15 @@ fn product(a: &(IBig, IBig), b: &(IBig, IBig)) -> QPoint {
 /// `dir_enclosure(Δ, bits)`.
 #[derive(Default)]
 struct Rotations {
-    by_bits: Vec<(u32, Option<[(IBig, IBig); 2]>)>,
+    by_bits: Vec<(u32, Option<EnclosureCoords>)>,
 }
 
+/// The integer coordinates of the clockwise and counter-clockwise enclosure
+/// directions of one rotation.
+type EnclosureCoords = [(IBig, IBig); 2];
+
 impl Rotations {
-    fn get(&mut self, delta: &Rational, bits: u32) -> Option<&[(IBig, IBig); 2]> {
+    fn get(&mut self, delta: &Rational, bits: u32) -> Option<&EnclosureCoords> {
         let at = match self.by_bits.iter().position(|(b, _)| *b == bits) {
             Some(at) => at,
             None => {
