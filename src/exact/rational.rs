@@ -285,11 +285,7 @@ impl Rational {
         Rational(RBig::from_parts(scaled.0.ceil(), UBig::ONE)) * Rational::pow2(-(bits as i32))
     }
 
-    /// `true` when the value is a multiple of `2^-bits` (its denominator, in
-    /// lowest terms, a power of two `2^e` with `e ≤ bits`): then rounding to
-    /// `bits` bits either way is the value itself, which
-    /// [`Rational::floor_dyadic`] and [`Rational::ceil_dyadic`] return without
-    /// the scaled floor (an f64 bound taken exactly is such a value).
+    /// A multiple of `2^-bits` (denominator `2^e`, `e ≤ bits`): rounds to itself.
     fn is_multiple_of_pow2(&self, bits: u32) -> bool {
         let d = self.0.denominator();
         d.is_power_of_two() && d.trailing_zeros().is_some_and(|e| e <= bits as usize)
@@ -820,8 +816,7 @@ mod tests {
         assert_eq!(&hi - &lo, Rational::pow2(-20));
     }
 
-    /// The dyadic rounding by the scaled floor/ceiling, the reference of the
-    /// shortcut for values that are already multiples of `2^-bits`.
+    /// Dyadic rounding by the scaled floor (reference).
     fn rounded_by_scaling(v: &Rational, bits: u32, up: bool) -> Rational {
         let scaled = v * &Rational::pow2(bits as i32);
         let r = if up { scaled.0.ceil() } else { scaled.floor() };
@@ -831,12 +826,11 @@ mod tests {
     proptest::proptest! {
         #[test]
         fn dyadic_rounding_shortcut_is_the_scaled_rounding(
-            num in -1_000_000_007i64..1_000_000_007, e in -80i32..80, den in 1i64..9, bits in 0u32..90,
+            num in -(1i64 << 40)..1 << 40, e in -80i32..80, den in 1i64..9, bits in 0u32..90,
         ) {
             for v in [
                 &Rational::from_int(num) * &Rational::pow2(e),
                 Rational::from_frac(num, den).unwrap(),
-                Rational::from_f64(num as f64 * 2f64.powi(e)).unwrap(),
             ] {
                 proptest::prop_assert_eq!(v.floor_dyadic(bits), rounded_by_scaling(&v, bits, false));
                 proptest::prop_assert_eq!(v.ceil_dyadic(bits), rounded_by_scaling(&v, bits, true));
