@@ -13,10 +13,12 @@
 //! Sizes above `ORIENT_BENCH_EXACT_MAX_N` (default 4096) are skipped for
 //! the exact and certified groups (set it lower to time an old build).
 //!
-//! `ORIENT_BENCH_ONCE=<group>:<n>` (group `certified` or `exact`) runs that
-//! pipeline exactly once and exits, without criterion: for instruction
-//! counts (`perf stat -e instructions:u`, `valgrind --tool=callgrind`),
-//! which are stable on a loaded machine where wall-clock medians are not.
+//! `ORIENT_BENCH_ONCE=<group>:<n>` (group `certified`, `exact` or `f64`)
+//! runs that pipeline once (`f64`: `ORIENT_BENCH_REPEAT` times, default 1,
+//! including the exact → f64 conversion of the part) and exits, without
+//! criterion: for instruction counts (`perf stat -e instructions:u`,
+//! `valgrind --tool=callgrind`), which are stable on a loaded machine where
+//! wall-clock medians are not.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pushproof::certify::toleranced::certify_toleranced_plan;
@@ -94,6 +96,19 @@ fn bench(c: &mut Criterion) {
         let t = part(n.parse().unwrap_or(256));
         match group {
             "exact" => eprintln!("exact n = {n}: {}", black_box(exact_once(&t))),
+            "f64" => {
+                let k: usize = std::env::var("ORIENT_BENCH_REPEAT")
+                    .ok()
+                    .and_then(|s| s.parse().ok())
+                    .unwrap_or(1);
+                let mut pushes = 0;
+                for _ in 0..k {
+                    pushes = black_box(alg2(&PushBoundsF64::new(ZoneF64::new(&t))))
+                        .steps
+                        .len();
+                }
+                eprintln!("f64 n = {n} (x{k}): {pushes} pushes");
+            }
             _ => eprintln!(
                 "certified n = {n}: valid = {}",
                 black_box(certified_once(&t))

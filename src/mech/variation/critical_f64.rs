@@ -9,10 +9,18 @@
 //! classified at its midpoint from the definitions of §3 (Lemma 3.1 for
 //! unstable, the sign of `r_E′` for the rotation sense of Observation 3.2,
 //! the R/L definitions of §3.2 with `B_U`, `B_L`).
+//!
+//! Fast route ([`ZoneF64::critical_intervals`]): a ray's blocking
+//! neighbour is found before its scan (a blocked ray costs a few pieces),
+//! and the gaps are classified in one sweep in angular order with the
+//! pieces under the midpoint tracked by cursors and the `r_E` scans limited
+//! to the `r_I` hit they are compared with. It gives the per-gap route's
+//! subdivision bit for bit (`critical_intervals_per_gap`, the proptests in
+//! `f64_oracle_tests.rs`).
 
 use std::f64::consts::TAU;
 
-use super::zone_f64::{ANGLE_EPS, Func, ZoneF64, wrap};
+use super::zone_f64::{ANGLE_EPS, FULL_TURN, Func, ZoneF64, wrap};
 
 /// The five types of §3 (plus "both R and L", which Lemma 3.4 says occurs
 /// only at isolated local minima of `r_E`; a whole interval of it would be a
@@ -120,7 +128,8 @@ impl Visibility {
 /// ([`ZoneF64::first_hit`], or the linear oracle in tests).
 pub(crate) type HitFn<'a> = &'a dyn Fn(Func, f64, f64, bool) -> Option<f64>;
 
-/// Neighbouring extrema [`ZoneF64::ray_blocked`] looks at.
+/// Neighbouring extrema the blocking test of Lemma 3.5's rays looks at
+/// (`first_blocker`, `ray_blocked`).
 const BLOCK_SCAN: usize = 8;
 
 impl ZoneF64 {
@@ -166,9 +175,68 @@ impl ZoneF64 {
         }
     }
 
-    /// Every candidate endpoint of Lemma 3.5, in `[0, 2π)`, sorted, deduplicated.
+    /// Every candidate endpoint of Lemma 3.5, in `[0, 2π)`, sorted,
+    /// deduplicated, the rays provably blocked by their own function left
+    /// out (the set and the argument are on `candidate_endpoints_with`, the
+    /// per-ray route kept as the test oracle; this is the same set, bit for
+    /// bit).
+    ///
+    /// Faster route to the same values: the blocking neighbour of each ray
+    /// is found *before* its `δ_E` scan, and when there is one at angular
+    /// distance `D` the scan is limited to `D + 2·10⁻⁹` (a hit beyond it
+    /// would be pruned: `ray_blocked` drops `t` iff `D < |t − θ| − 10⁻⁹`), so
+    /// a ray stopped by its neighbour costs a walk over a few pieces instead
+    /// of a tree search. A limited scan returns the same first hit as the
+    /// full one whenever that hit is within the limit
+    /// (`ZoneF64::first_hit_within`). Only the hits are sorted (unstably:
+    /// `total_cmp`-equal values are the same bits), then merged with the
+    /// already sorted roots and edge normals.
     pub fn candidate_endpoints(&self) -> Vec<f64> {
-        self.candidate_endpoints_with(&|f, t, l, fw| self.first_hit(f, t, l, fw), true)
+        let roots = self.delta_equals_r_inner();
+        let (o, i) = (&self.outer, &self.inner);
+        let mut hits = Vec::with_capacity(2 * (o.v.len() + i.v.len()));
+        for j in 0..o.v.len() {
+            for fw in [true, false] {
+                if let Some(t) = self.unblocked_hit(Func::ROuter, j, o.normal[j], o.dist[j], fw) {
+                    hits.push(wrap(t));
+                }
+            }
+        }
+        for k in 0..i.v.len() {
+            for fw in [true, false] {
+                if let Some(t) = self.unblocked_hit(Func::RInner, k, i.vangle[k], i.vnorm[k], fw) {
+                    hits.push(wrap(t));
+                }
+            }
+        }
+        hits.sort_unstable_by(f64::total_cmp);
+        // The roots come sorted and the edge normals of `P_E` are the
+        // (sorted) piece starts of `r_E`: a merge gives the sorted union.
+        let mut c = merge_sorted(
+            &merge_sorted(&roots, self.piece_starts(Func::ROuter)),
+            &hits,
+        );
+        c.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
+        if c.len() > 1 && (c[0] + TAU - c[c.len() - 1]) < ANGLE_EPS {
+            c.pop();
+        }
+        c
+    }
+
+    /// The first `δ_E` hit of the horizontal ray of the extremum `idx` of
+    /// `f` (start `θ`, level `ℓ`), or `None` when there is none or
+    /// `ray_blocked` would prune it.
+    fn unblocked_hit(&self, f: Func, idx: usize, start: f64, level: f64, fw: bool) -> Option<f64> {
+        match self.first_blocker(f, idx, fw) {
+            None => self.first_hit(Func::DeltaOuter, start, level, fw),
+            Some(dist) => {
+                let limit = (dist + 2e-9).min(FULL_TURN);
+                let t = self.first_hit_within(Func::DeltaOuter, start, level, fw, limit, None)?;
+                // Kept iff not `dist < reach` (the test of `ray_blocked`).
+                let reach = (t - start).abs() - 1e-9;
+                (dist >= reach).then_some(t)
+            }
+        }
     }
 
     /// The candidates; with `prune`, the horizontal hits whose ray is
@@ -209,6 +277,7 @@ impl ZoneF64 {
     /// The test `lemma_3_5_first_hit_suffices_all_hits_classify_alike`
     /// (f64_oracle_tests.rs) checks this against every hit on generated,
     /// thin-zone and near-tie parts.
+    #[cfg(test)]
     fn candidate_endpoints_with(&self, hit: HitFn<'_>, prune: bool) -> Vec<f64> {
         let mut c = self.delta_equals_r_inner();
         let o = &self.outer;
@@ -255,6 +324,7 @@ impl ZoneF64 {
     ///
     /// Only the [`BLOCK_SCAN`] neighbours are looked at, with margins, so a
     /// `false` only means "not shown blocked" (the candidate is kept).
+    #[cfg(test)]
     fn ray_blocked(&self, f: Func, idx: usize, t: f64, forward: bool) -> bool {
         let (angles, levels, above) = match f {
             Func::RInner => (&self.inner.vangle, &self.inner.vnorm, true),
@@ -294,11 +364,171 @@ impl ZoneF64 {
         false
     }
 
-    /// The critical intervals (Lemma 3.5), f64: `O(n log n)` (every
-    /// visibility scan is a [`ZoneF64::first_hit`] tree query; blocked
-    /// candidates are pruned before the gaps are classified).
+    /// The angular distance from extremum `idx` of `f` to the first of its
+    /// [`BLOCK_SCAN`] neighbours (in the ray's direction, beyond `10⁻⁹`) that
+    /// blocks its horizontal ray in the sense of `ray_blocked`, if any.
+    fn first_blocker(&self, f: Func, idx: usize, forward: bool) -> Option<f64> {
+        let (angles, levels, above) = match f {
+            Func::RInner => (&self.inner.vangle, &self.inner.vnorm, true),
+            _ => (&self.outer.normal, &self.outer.dist, false),
+        };
+        let n = angles.len();
+        let (start, level) = (angles[idx], levels[idx]);
+        let margin = 1e-9 * (1.0 + level.abs());
+        let mut travelled = 0.0;
+        let mut prev = start;
+        let mut k = idx;
+        for _ in 1..=BLOCK_SCAN.min(n.saturating_sub(1)) {
+            // k = idx ± s (mod n), stepped.
+            k = if forward {
+                if k + 1 == n { 0 } else { k + 1 }
+            } else if k == 0 {
+                n - 1
+            } else {
+                k - 1
+            };
+            // `rem_euclid(2π)` of a difference of two angles in [0, 2π)
+            // (the same value: `x % 2π = x` on (−2π, 2π)).
+            let step = if forward {
+                turn_positive(angles[k] - prev)
+            } else {
+                turn_positive(prev - angles[k])
+            };
+            travelled += step;
+            prev = angles[k];
+            let blocks = if above {
+                levels[k] > level + margin
+            } else {
+                levels[k] < level - margin
+            };
+            if blocks && travelled > 1e-9 {
+                return Some(travelled);
+            }
+        }
+        None
+    }
+
+    /// The critical intervals (Lemma 3.5), f64: the candidates of
+    /// [`Self::candidate_endpoints`], then one sweep over the gaps in
+    /// angular order (`classify_sweep`). `O(n log n)` at worst
+    /// (every visibility scan is at most one [`ZoneF64::first_hit`] tree
+    /// query), the gap bookkeeping itself linear.
     pub fn critical_intervals(&self) -> CriticalF64 {
-        self.classify_gaps(&|f, t, l, fw| self.first_hit(f, t, l, fw), true)
+        let c = self.candidate_endpoints();
+        self.classify_sweep(&c)
+    }
+
+    /// The route the sweep replaced — per-ray candidates pruned after their
+    /// scan, a stable sort, each gap classified by [`Self::kind_at`]'s
+    /// definitions with four full scans — on the pre-shortcut scan
+    /// (`first_hit_reference`): the bit-for-bit oracle of
+    /// [`Self::critical_intervals`].
+    #[cfg(test)]
+    pub(crate) fn critical_intervals_per_gap(&self) -> CriticalF64 {
+        let hit: HitFn<'_> = &|f, t, l, fw| self.first_hit_reference(f, t, l, fw);
+        self.classify_gaps(hit, true)
+    }
+
+    /// The candidates by the per-ray route (scan, then prune; stable
+    /// sort) on the pre-shortcut scan: the oracle of [`Self::candidate_endpoints`].
+    #[cfg(test)]
+    pub(crate) fn candidate_endpoints_per_ray(&self) -> Vec<f64> {
+        self.candidate_endpoints_with(&|f, t, l, fw| self.first_hit_reference(f, t, l, fw), true)
+    }
+
+    /// Classify S¹ given the sorted, deduplicated candidates `c` in one
+    /// sweep: the gaps in angular order, each at its midpoint `ψ` by the
+    /// definitions (Lemma 3.1, Observation 3.2, §3.2) exactly as
+    /// [`Self::kind_at`] — the same f64 values and comparisons, so the same
+    /// type — with three savings:
+    ///
+    /// * the pieces of `r_I`, `r_E`, `δ_E` holding `ψ` and the start pieces
+    ///   of the four scans are tracked by cursors that advance with the
+    ///   sweep (the midpoints increase; a cursor that would move back
+    ///   searches), not searched per gap;
+    /// * a scan that cannot decide the type is skipped: no `B_U(ψ)` means
+    ///   not R-type whatever `r_E` does;
+    /// * the `r_E` scan only has to say whether `r_E` meets the level before
+    ///   `B_U(ψ)` (R-type iff `B_U ≤` that hit), so it is limited to
+    ///   `|B_U − ψ| + 10⁻⁹`: it returns the same hit when there is one that
+    ///   near and otherwise `None`, and both give the same comparison.
+    ///   Mirror for `B_L` and L-type.
+    ///
+    /// Why a per-gap scan is still needed (the monotonicity the sweep may
+    /// and may not rely on, Lemmas 3.1–3.5): between consecutive gaps the
+    /// level `d = δ_E(ψ)` moves up or down. If `ψ < ψ′ < B_U(ψ)` and
+    /// `d′ ≥ d` then `r_I < d ≤ d′` on `(ψ′, B_U(ψ))`, so `B_U(ψ′) ≥ B_U(ψ)`,
+    /// while the first `r_E`-hit moves the other way (`E_U(ψ′) ≤ E_U(ψ)`,
+    /// `r_E(E_U(ψ)) = d ≤ d′`); for `d′ ≤ d` both reverse. Either way one of
+    /// the two hits moves towards the other, so the type of the next gap is
+    /// not implied by the previous one and each gap is decided by its own
+    /// scans, started where the cursors say. (The only one-sided
+    /// implication — R-type stays R-type while `d` decreases — would still
+    /// need `B_U(ψ′)` for the next gap.)
+    fn classify_sweep(&self, c: &[f64]) -> CriticalF64 {
+        let mut cur = SweepCursors::default();
+        merge_gaps(c, |t| self.kind_sweep(t, &mut cur))
+    }
+
+    /// The type of `ψ` as [`Self::kind_at`], with the sweep's cursors.
+    fn kind_sweep(&self, t: f64, cur: &mut SweepCursors) -> CriticalKind {
+        let w = wrap(t);
+        let d = self.delta_outer_at(t, cur.delta.at(self.piece_starts(Func::DeltaOuter), w));
+        if self.below_r_inner_at(d, t, cur.r_inner.at(self.piece_starts(Func::RInner), w)) {
+            let k = cur.r_outer.at(self.piece_starts(Func::ROuter), w);
+            return if self.r_outer_increasing_at(t, k) {
+                CriticalKind::CwUnstable
+            } else {
+                CriticalKind::CcwUnstable
+            };
+        }
+        let (wf, wb) = (wrap(t + 1e-13), wrap(t - 1e-13));
+        let (si, so) = (
+            self.piece_starts(Func::RInner),
+            self.piece_starts(Func::ROuter),
+        );
+        let is_r = match self.first_hit_within(
+            Func::RInner,
+            t,
+            d,
+            true,
+            FULL_TURN,
+            Some(cur.ri_fw.at(si, wf)),
+        ) {
+            None => false,
+            Some(b) => {
+                let limit = ((b - t) + 1e-9).min(FULL_TURN);
+                let k = Some(cur.ro_fw.at(so, wf));
+                match self.first_hit_within(Func::ROuter, t, d, true, limit, k) {
+                    Some(e) => b <= e,
+                    None => true,
+                }
+            }
+        };
+        let is_l = match self.first_hit_within(
+            Func::RInner,
+            t,
+            d,
+            false,
+            FULL_TURN,
+            Some(cur.ri_bw.at(si, wb)),
+        ) {
+            None => false,
+            Some(b) => {
+                let limit = ((t - b) + 1e-9).min(FULL_TURN);
+                let k = Some(cur.ro_bw.at(so, wb));
+                match self.first_hit_within(Func::ROuter, t, d, false, limit, k) {
+                    Some(e) => b >= e,
+                    None => true,
+                }
+            }
+        };
+        match (is_r, is_l) {
+            (true, true) => CriticalKind::RL,
+            (true, false) => CriticalKind::R,
+            (false, true) => CriticalKind::L,
+            (false, false) => CriticalKind::N,
+        }
     }
 
     /// The unpruned classification with the visibility scans done by `hit`
@@ -308,6 +538,7 @@ impl ZoneF64 {
         self.classify_gaps(hit, false)
     }
 
+    #[cfg(test)]
     fn classify_gaps(&self, hit: HitFn<'_>, prune: bool) -> CriticalF64 {
         let c = self.candidate_endpoints_with(hit, prune);
         self.classify_candidates(&c, hit)
@@ -358,44 +589,122 @@ impl ZoneF64 {
     }
 
     /// Classify S¹ given the sorted, deduplicated candidate endpoints `c`:
-    /// each gap at its midpoint, equal neighbours merged.
+    /// each gap at its midpoint with [`Self::kind_at`]'s definitions and
+    /// the scans of `hit` (the per-gap route, kept for the test oracles).
+    #[cfg(test)]
     fn classify_candidates(&self, c: &[f64], hit: HitFn<'_>) -> CriticalF64 {
-        let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
-        if c.is_empty() {
-            let kind = self.kind_at_with(0.0, hit);
-            return CriticalF64 {
-                intervals: vec![CriticalIntervalF64 {
-                    lo: 0.0,
-                    hi: TAU,
-                    kind,
-                }],
-            };
-        }
-        let m = c.len();
-        for k in 0..m {
-            let lo = c[k];
-            let hi = if k + 1 < m { c[k + 1] } else { c[0] + TAU };
-            let kind = self.kind_at_with(0.5 * (lo + hi), hit);
-            match gaps.last_mut() {
-                Some(g) if g.kind == kind => g.hi = hi,
-                _ => gaps.push(CriticalIntervalF64 { lo, hi, kind }),
-            }
-        }
-        if gaps.len() > 1 && gaps[0].kind == gaps[gaps.len() - 1].kind {
-            let last = gaps.pop().unwrap_or(gaps[0]);
-            // Keep lo in [0, 2π): the merged interval goes last.
-            let first = gaps.remove(0);
-            gaps.push(CriticalIntervalF64 {
-                lo: last.lo,
-                hi: first.hi + TAU,
-                kind: first.kind,
-            });
-        }
-        if gaps.len() == 1 {
-            gaps[0].hi = gaps[0].lo + TAU;
-        }
-        CriticalF64 { intervals: gaps }
+        merge_gaps(c, |t| self.kind_at_with(t, hit))
     }
+}
+
+/// Partition points of the sweep's midpoints (and of the scans' probes
+/// `ψ ± 10⁻¹³`) among the piece starts of `r_I`, `r_E`, `δ_E`.
+#[derive(Default)]
+struct SweepCursors {
+    delta: StartCursor,
+    r_inner: StartCursor,
+    r_outer: StartCursor,
+    ri_fw: StartCursor,
+    ri_bw: StartCursor,
+    ro_fw: StartCursor,
+    ro_bw: StartCursor,
+}
+
+/// `starts.partition_point(|s| s ≤ w)` for a sequence of queries `w`:
+/// advanced from the last answer while `w` does not decrease (amortised
+/// `O(1)` over a sweep), searched afresh when it does.
+struct StartCursor {
+    k: usize,
+    last: f64,
+}
+
+impl Default for StartCursor {
+    fn default() -> Self {
+        StartCursor {
+            k: 0,
+            last: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl StartCursor {
+    fn at(&mut self, starts: &[f64], w: f64) -> usize {
+        if w >= self.last {
+            while self.k < starts.len() && starts[self.k] <= w {
+                self.k += 1;
+            }
+        } else {
+            self.k = starts.partition_point(|&s| s <= w);
+        }
+        self.last = w;
+        self.k
+    }
+}
+
+/// The `total_cmp`-sorted union (with repeats) of two sorted slices: the
+/// same sequence as sorting their concatenation (`total_cmp`-equal values
+/// are the same bits).
+fn merge_sorted(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        if a[i].total_cmp(&b[j]).is_le() {
+            out.push(a[i]);
+            i += 1;
+        } else {
+            out.push(b[j]);
+            j += 1;
+        }
+    }
+    out.extend_from_slice(&a[i..]);
+    out.extend_from_slice(&b[j..]);
+    out
+}
+
+/// `x.rem_euclid(2π)` for `x ∈ (−2π, 2π)` (same value, no `fmod`).
+fn turn_positive(x: f64) -> f64 {
+    if x < 0.0 { x + TAU } else { x }
+}
+
+/// The subdivision from the sorted candidates `c` and the type of each gap
+/// at its midpoint (`kind`, called in angular order): equal neighbours
+/// merged, the wrapping interval last, one interval of one type over the
+/// whole turn when there is no candidate.
+fn merge_gaps(c: &[f64], mut kind: impl FnMut(f64) -> CriticalKind) -> CriticalF64 {
+    if c.is_empty() {
+        return CriticalF64 {
+            intervals: vec![CriticalIntervalF64 {
+                lo: 0.0,
+                hi: TAU,
+                kind: kind(0.0),
+            }],
+        };
+    }
+    let mut gaps: Vec<CriticalIntervalF64> = Vec::with_capacity(c.len());
+    let m = c.len();
+    for k in 0..m {
+        let lo = c[k];
+        let hi = if k + 1 < m { c[k + 1] } else { c[0] + TAU };
+        let kd = kind(0.5 * (lo + hi));
+        match gaps.last_mut() {
+            Some(g) if g.kind == kd => g.hi = hi,
+            _ => gaps.push(CriticalIntervalF64 { lo, hi, kind: kd }),
+        }
+    }
+    if gaps.len() > 1 && gaps[0].kind == gaps[gaps.len() - 1].kind {
+        let last = gaps.pop().unwrap_or(gaps[0]);
+        // Keep lo in [0, 2π): the merged interval goes last.
+        let first = gaps.remove(0);
+        gaps.push(CriticalIntervalF64 {
+            lo: last.lo,
+            hi: first.hi + TAU,
+            kind: first.kind,
+        });
+    }
+    if gaps.len() == 1 {
+        gaps[0].hi = gaps[0].lo + TAU;
+    }
+    CriticalF64 { intervals: gaps }
 }
 
 impl CriticalF64 {

@@ -305,3 +305,185 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------------------
+// The sweep classification and the scan shortcuts against the route they
+// replaced (`ZoneF64::critical_intervals_per_gap`: per-ray candidates pruned
+// after the scan, stable sort, four full pre-shortcut scans per gap). The
+// comparison is **bit for bit** (same number of intervals, same types, the
+// same f64 endpoints): the new route computes every endpoint with the same
+// formulas on the same pieces and decides every type by the same
+// comparisons, so no tolerance is needed or allowed.
+// ---------------------------------------------------------------------------
+
+fn bits(c: &CriticalF64) -> Vec<(u64, u64, CriticalKind)> {
+    c.intervals
+        .iter()
+        .map(|i| (i.lo.to_bits(), i.hi.to_bits(), i.kind))
+        .collect()
+}
+
+fn sweep_vs_per_gap(z: &ZoneF64) -> Result<(), String> {
+    let (fast, old) = (z.critical_intervals(), z.critical_intervals_per_gap());
+    if bits(&fast) != bits(&old) {
+        let k = fast
+            .intervals
+            .iter()
+            .zip(&old.intervals)
+            .position(|(a, b)| a != b);
+        return Err(format!(
+            "{} vs {} intervals, first difference at {k:?}: {:?} vs {:?}",
+            fast.intervals.len(),
+            old.intervals.len(),
+            k.map(|k| fast.intervals[k]),
+            k.map(|k| old.intervals[k]),
+        ));
+    }
+    Ok(())
+}
+
+/// The rings of `benches/orient_variation.rs` / `benches/orient_f64_fast.rs`
+/// (n/2 + n/2 vertices, 3-lobed, origin 0.25 off centre) in f64.
+fn bench_rings(n: usize) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    let k = n / 2;
+    let q = |x: f64| (x * 16_777_216.0).round() / 16_777_216.0;
+    let ring = |scale: f64, phase: f64| -> Vec<[f64; 2]> {
+        (0..k)
+            .map(|i| {
+                let a = TAU * (i as f64 + phase) / k as f64;
+                let r = scale * (1.0 + 0.02 * (3.0 * a).cos());
+                [q(r * a.cos() + 0.05) - 0.3, q(r * a.sin())]
+            })
+            .collect()
+    };
+    let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
+    (ring(1.0, 0.0), ring(out, 0.5))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    /// `first_hit` (range pre-test, stored piece-end values, `ceil_fast`,
+    /// optional start hint) returns exactly the pre-shortcut walk's answer,
+    /// and a limited scan returns that answer when it lies within the limit
+    /// and `None` when it lies beyond (limits within `10⁻¹²` of the hit are
+    /// not drawn: the scan's own `10⁻¹⁵` slack decides those).
+    #[test]
+    fn first_hit_shortcuts_match_the_reference_walk_bit_for_bit(
+        seed: u64, ni in 3usize..40, no in 0usize..8, thin: bool,
+        queries in proptest::collection::vec(
+            (0.0f64..TAU, 0.0f64..TAU, 0u8..3, any::<bool>(), 0.0f64..7.0), 8),
+    ) {
+        let Some(part) = generate_toleranced(seed, &params(ni, no, thin)) else {
+            return Ok(());
+        };
+        let z = ZoneF64::new(&part);
+        for (theta, at, fsel, fw, lim) in queries {
+            let f = [Func::RInner, Func::ROuter, Func::DeltaOuter][usize::from(fsel)];
+            for level in [z.r_inner(at), z.r_outer(at), z.delta_outer(at), z.delta_outer(theta)] {
+                let r = z.first_hit_reference(f, theta, level, fw);
+                let a = z.first_hit(f, theta, level, fw);
+                prop_assert_eq!(a.map(f64::to_bits), r.map(f64::to_bits),
+                    "{:?} from {} level {} fw {}", f, theta, level, fw);
+                let probe = if fw { theta + 1e-13 } else { theta - 1e-13 };
+                let w = super::zone_f64::wrap(probe);
+                let k = z.piece_starts(f).partition_point(|&s| s <= w);
+                let h = z.first_hit_within(f, theta, level, fw, super::zone_f64::FULL_TURN, Some(k));
+                prop_assert_eq!(h.map(f64::to_bits), r.map(f64::to_bits));
+                let far = r.map(|s| (s - theta).abs());
+                if far.is_some_and(|d| (d - lim).abs() < 1e-12) {
+                    continue;
+                }
+                let want = r.filter(|s| (s - theta).abs() <= lim);
+                let got = z.first_hit_within(f, theta, level, fw, lim, None);
+                prop_assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits),
+                    "{:?} from {} level {} fw {} limit {}", f, theta, level, fw, lim);
+            }
+        }
+    }
+
+    /// The sweep (`critical_intervals`) and the per-gap route it replaced
+    /// give the same subdivision bit for bit, and the same candidates, on
+    /// generated, thin-zone and near-tie parts (equal extremum levels,
+    /// repeated coordinates, zones down to 2^-20 wide).
+    #[test]
+    fn sweep_classification_matches_the_per_gap_route_bit_for_bit(seed: u64, which in 0u8..2) {
+        let part = if which == 0 {
+            generate_toleranced(seed, &params(3 + (seed % 40) as usize, (seed % 8) as usize, seed % 2 == 0))
+        } else {
+            near_tie_part(seed)
+        };
+        let Some(part) = part else { return Ok(()); };
+        let z = ZoneF64::new(&part);
+        let old_c = z.candidate_endpoints_per_ray();
+        let new_c = z.candidate_endpoints();
+        prop_assert_eq!(
+            new_c.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            old_c.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            "seed {} which {}: candidates differ", seed, which
+        );
+        if let Err(m) = sweep_vs_per_gap(&z) {
+            return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
+        }
+    }
+
+    /// `coord_f64` is `Rational::to_f64` bit for bit (small and large
+    /// numerators and denominators, the `2^53` boundary, dyadic grids).
+    #[test]
+    fn coord_f64_is_the_correctly_rounded_conversion(
+        p in any::<i64>(), q in 1i64..i64::MAX, shift in 0u32..60, e in -80i32..80, x in -1e6f64..1e6,
+    ) {
+        use crate::exact::Rational;
+        use super::zone_f64::coord_f64;
+        let cases = [
+            Rational::from_frac(p, q),
+            Rational::from_frac(p >> shift, q >> shift.min(62).min(61)),
+            Rational::from_frac(p >> 10, 1i64 << (shift % 60)),
+            Some(Rational::from_dyadic(p >> 11, e)),
+            Rational::from_f64(x),
+            Rational::from_frac((1i64 << 53) + (p & 7), 1 + (q & 0xFF)),
+        ];
+        for r in cases.into_iter().flatten() {
+            prop_assert_eq!(coord_f64(&r).to_bits(), r.to_f64().to_bits(), "{}", r.to_exact_string());
+        }
+    }
+}
+
+/// The same bit-for-bit comparison on large parts, up to the benchmark's
+/// n = 4096 (its own rings, a regular 2048-gon thin zone with every level
+/// tied, and large generated parts).
+#[test]
+fn sweep_classification_matches_the_per_gap_route_up_to_n_4096() {
+    for n in [16usize, 256, 1024, 4096] {
+        let (i, o) = bench_rings(n);
+        let z = ZoneF64::from_rings(i, o);
+        sweep_vs_per_gap(&z).unwrap_or_else(|m| panic!("bench rings n = {n}: {m}"));
+        assert!(z.critical_intervals().unstable().len() >= 2, "n = {n}");
+    }
+    for k in [512usize, 2048] {
+        use crate::exact::Rational;
+        use crate::geom::QPoint;
+        let q = |x: f64| Rational::from_frac((x * 1_048_576.0).round() as i64, 1_048_576);
+        let pts: Vec<QPoint> = (0..k)
+            .map(|i| {
+                let a = TAU * i as f64 / k as f64;
+                QPoint::new(
+                    q(a.cos()).unwrap_or(Rational::ZERO),
+                    q(a.sin()).unwrap_or(Rational::ZERO),
+                )
+            })
+            .collect();
+        let eps = Rational::from_frac(1, 1 << 12).unwrap_or(Rational::ZERO);
+        let part = super::thin_zone(&pts, &eps).expect("regular thin zone");
+        sweep_vs_per_gap(&ZoneF64::new(&part)).unwrap_or_else(|m| panic!("regular {k}-gon: {m}"));
+    }
+    for seed in 0..4u64 {
+        for thin in [true, false] {
+            let Some(part) = generate_toleranced(seed, &params(1500, 300, thin)) else {
+                continue;
+            };
+            sweep_vs_per_gap(&ZoneF64::new(&part))
+                .unwrap_or_else(|m| panic!("seed {seed} thin {thin}: {m}"));
+        }
+    }
+}

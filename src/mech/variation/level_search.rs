@@ -40,13 +40,18 @@ impl LevelTree {
         let size = (4 * n).max(1).next_power_of_two();
         let mut min = vec![f64::INFINITY; 2 * size];
         let mut max = vec![f64::NEG_INFINITY; 2 * size];
-        for i in 0..4 * n {
-            min[size + i] = mins[i % n];
-            max[size + i] = maxs[i % n];
+        for t in 0..4 {
+            let at = size + t * n;
+            min[at..at + n].copy_from_slice(&mins[..n]);
+            max[at..at + n].copy_from_slice(&maxs[..n]);
         }
+        // Plain comparisons (the bounds are never NaN; any pick between
+        // equal values is the same bound).
         for v in (1..size).rev() {
-            min[v] = min[2 * v].min(min[2 * v + 1]);
-            max[v] = max[2 * v].max(max[2 * v + 1]);
+            let (a, b) = (min[2 * v], min[2 * v + 1]);
+            min[v] = if b < a { b } else { a };
+            let (a, b) = (max[2 * v], max[2 * v + 1]);
+            max[v] = if b > a { b } else { a };
         }
         LevelTree { n, size, min, max }
     }

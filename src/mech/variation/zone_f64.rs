@@ -13,10 +13,19 @@
 use std::f64::consts::TAU;
 
 use super::level_search::LevelTree;
+
+/// The pre-shortcut scans kept as test oracles.
+#[cfg(test)]
+#[path = "zone_f64_oracles.rs"]
+mod oracles;
+use crate::exact::Rational;
 use crate::io::toleranced_part::TolerancedPart;
 
 /// Angles closer than this (radians) are treated as equal by the f64 path.
 pub const ANGLE_EPS: f64 = 1e-12;
+
+/// The reach of an unrestricted visibility scan: one turn and a margin.
+pub(crate) const FULL_TURN: f64 = TAU + 1e-9;
 
 /// `x` reduced to `[0, 2π)`.
 pub fn wrap(x: f64) -> f64 {
@@ -126,6 +135,20 @@ impl ConvexF64 {
         self.dist[j] / (theta - self.normal[j]).cos()
     }
 
+    /// [`Self::support_vertex`] given the partition point `k` of
+    /// `wrap(θ)` among the sorted edge normals.
+    fn support_vertex_at(&self, k: usize) -> usize {
+        let n = self.v.len();
+        (self.by_normal[(k + n - 1) % n] + 1) % n
+    }
+
+    /// [`Self::ray_edge`] given the partition point `k` of `wrap(θ)` among
+    /// the sorted vertex directions.
+    fn ray_edge_at(&self, k: usize) -> usize {
+        let n = self.v.len();
+        self.by_vangle[(k + n - 1) % n]
+    }
+
     /// Breakpoints of the radius function (edge normals), sorted.
     pub fn radius_breaks(&self) -> Vec<f64> {
         self.by_normal.iter().map(|&e| self.normal[e]).collect()
@@ -147,7 +170,7 @@ fn cyclic_order(vals: &[f64]) -> Vec<usize> {
     let Some(s) = (0..n).min_by(|&a, &b| vals[a].total_cmp(&vals[b])) else {
         return Vec::new();
     };
-    let ord: Vec<usize> = (0..n).map(|k| (s + k) % n).collect();
+    let ord: Vec<usize> = (s..n).chain(0..s).collect();
     if ord
         .windows(2)
         .all(|w| vals[w[0]].total_cmp(&vals[w[1]]).is_lt())
@@ -157,6 +180,26 @@ fn cyclic_order(vals: &[f64]) -> Vec<usize> {
     let mut o: Vec<usize> = (0..n).collect();
     o.sort_by(|&a, &b| vals[a].total_cmp(&vals[b]));
     o
+}
+
+/// `x` rounded to the nearest f64, as [`Rational::to_f64`] (dashu's
+/// correctly rounded conversion, ties to even) — bit for bit: when the
+/// reduced numerator and denominator are both at most `2^53` in magnitude
+/// they are exact f64 values and one IEEE division rounds their exact
+/// quotient to nearest (no subnormal: the quotient is `0` or `≥ 2^-53`);
+/// anything larger goes through `to_f64`. Part coordinates on a `2^-k`
+/// grid or with small denominators (every generated and parsed part here)
+/// take the division, a few instructions instead of a big-integer
+/// conversion per coordinate.
+pub(crate) fn coord_f64(x: &Rational) -> f64 {
+    const EXACT: u64 = 1 << 53;
+    if let (Ok(n), Ok(d)) = (i64::try_from(x.numer()), u64::try_from(x.denom()))
+        && n.unsigned_abs() <= EXACT
+        && d <= EXACT
+    {
+        return n as f64 / d as f64;
+    }
+    x.to_f64()
 }
 
 /// `r_I`, `r_E`, `δ_E` of a toleranced part (f64).
@@ -181,6 +224,11 @@ struct PieceTable {
     mins: Vec<f64>,
     /// Per piece: the widened upper bound of its maximum.
     maxs: Vec<f64>,
+    /// Per piece: the closed form at its (unlifted) start and end, computed
+    /// once here; the scan reads them to pick the side of the next root
+    /// instead of a `cos` per visited piece (see [`ZoneF64::first_hit`]).
+    end_lo: Vec<f64>,
+    end_hi: Vec<f64>,
     tree: LevelTree,
 }
 
@@ -226,9 +274,31 @@ impl PieceTable {
         }
         let widen = |x: f64| 1e-9 * (1.0 + x.abs());
         let (mut mins, mut maxs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        for p in &pieces {
-            let (a, b) = (p.value(p.lo), p.value(p.hi));
-            let ph = p.phase + ((p.lo - p.phase) / TAU).ceil() * TAU;
+        let (mut end_lo, mut end_hi) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        // At a breakpoint the closed form is a per-edge / per-vertex number:
+        // `r(θ_e) = h_e` at the normal of edge `e`, `δ(∠v_i) = |v_i|` at the
+        // direction of vertex `i` (the two neighbouring pieces agree there).
+        // They stand in for `cos` evaluations when the order is the ring's
+        // own rotation (a valid convex ring): the values only feed the
+        // conservative bounds (widened by 10⁻⁹, vs ~10⁻¹⁶ between the two
+        // evaluations) and the side the scan looks on, which steer the
+        // visibility scans but never change their answer
+        // ([`ZoneF64::first_hit_within`]).
+        let cyclic = (0..n).all(|p| order[(p + 1) % n] == (order[p] + 1) % n);
+        for (k, p) in pieces.iter().enumerate() {
+            let (a, b) = if cyclic {
+                let (e0, e1) = (order[k], order[(k + 1) % n]);
+                if secant {
+                    (c.vnorm[e0], c.vnorm[e1])
+                } else {
+                    (c.dist[e0], c.dist[e1])
+                }
+            } else {
+                (p.value(p.lo), p.value(p.hi))
+            };
+            end_lo.push(a);
+            end_hi.push(b);
+            let ph = p.phase + ceil_fast((p.lo - p.phase) / TAU) * TAU;
             let inside = ph <= p.hi;
             let (mut lo, mut hi) = (a.min(b), a.max(b));
             if inside {
@@ -248,13 +318,14 @@ impl PieceTable {
             starts,
             mins,
             maxs,
+            end_lo,
+            end_hi,
         }
     }
 
-    /// The leaf predicate of the [`LevelTree`]: piece `idx mod n` may reach
-    /// `x` from above (`below`) or from below.
-    fn may_reach(&self, idx: usize, x: f64, below: bool) -> bool {
-        let k = idx % self.pieces.len();
+    /// The leaf predicate of the [`LevelTree`] on piece `k < n`: it may
+    /// reach `x` from above (`below`) or from below.
+    fn may_reach(&self, k: usize, x: f64, below: bool) -> bool {
         if below {
             self.mins[k] <= x
         } else {
@@ -263,11 +334,36 @@ impl PieceTable {
     }
 
     /// The first leaf in `[a, b]` satisfying [`Self::may_reach`] (the
-    /// [`LevelTree::first`] answer): [`NEAR_SCAN`] leaves linearly, then the tree.
-    fn first_leaf(&self, a: usize, b: usize, x: f64, below: bool) -> Option<usize> {
+    /// [`LevelTree::first`] answer): [`NEAR_SCAN`] leaves linearly (the
+    /// piece index stepped, one division per call), then the tree. With
+    /// `stop = (base, θ, limit)` the linear part gives up (`None`) at the
+    /// first leaf whose lifted start is farther than `limit` from `θ` — the
+    /// scan's own stopping test, so no later leaf could be within it either.
+    fn first_leaf(
+        &self,
+        a: usize,
+        b: usize,
+        x: f64,
+        below: bool,
+        stop: Option<(f64, f64, f64)>,
+    ) -> Option<usize> {
+        let n = self.pieces.len();
         let near = b.min(a.saturating_add(NEAR_SCAN - 1));
-        if let Some(j) = (a..=near).find(|&j| self.may_reach(j, x, below)) {
-            return Some(j);
+        let (mut turn, mut k) = (a / n, a % n);
+        for j in a..=near {
+            if let Some((base, theta, limit)) = stop
+                && self.pieces[k].lo + (base + TAU * (turn as f64 - 2.0)) - theta > limit
+            {
+                return None;
+            }
+            if self.may_reach(k, x, below) {
+                return Some(j);
+            }
+            k += 1;
+            if k == n {
+                k = 0;
+                turn += 1;
+            }
         }
         if near >= b {
             return None;
@@ -276,11 +372,34 @@ impl PieceTable {
     }
 
     /// The last leaf in `[0, b]` satisfying [`Self::may_reach`] (the
-    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first.
-    fn last_leaf(&self, b: usize, x: f64, below: bool) -> Option<usize> {
+    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first
+    /// (with `stop`, giving up at the first leaf whose lifted end is farther
+    /// than `limit` below `θ`).
+    fn last_leaf(
+        &self,
+        b: usize,
+        x: f64,
+        below: bool,
+        stop: Option<(f64, f64, f64)>,
+    ) -> Option<usize> {
+        let n = self.pieces.len();
         let near = b.saturating_sub(NEAR_SCAN - 1);
-        if let Some(j) = (near..=b).rev().find(|&j| self.may_reach(j, x, below)) {
-            return Some(j);
+        let (mut turn, mut k) = (b / n, b % n);
+        for j in (near..=b).rev() {
+            if let Some((base, theta, limit)) = stop
+                && theta - (self.pieces[k].hi + (base + TAU * (turn as f64 - 2.0))) > limit
+            {
+                return None;
+            }
+            if self.may_reach(k, x, below) {
+                return Some(j);
+            }
+            if k == 0 {
+                k = n - 1;
+                turn = turn.wrapping_sub(1);
+            } else {
+                k -= 1;
+            }
         }
         if near == 0 {
             return None;
@@ -288,14 +407,35 @@ impl PieceTable {
         self.tree.last(0, near - 1, x, below)
     }
 
-    /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`.
-    fn lifted(&self, idx: usize, base: f64) -> Piece {
+    /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`,
+    /// and `idx mod n`.
+    fn lifted(&self, idx: usize, base: f64) -> (Piece, usize) {
         let n = self.pieces.len();
-        let mut p = self.pieces[idx % n];
-        let off = base + TAU * ((idx / n) as f64 - 2.0);
+        let turn = idx / n;
+        let k = idx - turn * n;
+        let mut p = self.pieces[k];
+        let off = base + TAU * (turn as f64 - 2.0);
         p.lo += off;
         p.hi += off;
-        p
+        (p, k)
+    }
+}
+
+/// `q.ceil()` without the libm call (baseline x86-64 has no `roundsd`):
+/// the same value, signed zero included, for `|q| < 2^52`; otherwise (and
+/// for NaN) `f64::ceil` itself.
+fn ceil_fast(q: f64) -> f64 {
+    if !(q.abs() < 4.0e15) {
+        return q.ceil();
+    }
+    // Truncation toward zero is exact on this range.
+    let t = q as i64 as f64;
+    if t < q {
+        t + 1.0
+    } else if t == 0.0 && q.is_sign_negative() {
+        -0.0
+    } else {
+        t
     }
 }
 
@@ -323,6 +463,24 @@ impl Piece {
     /// The first (forward) or last (backward) solution of `f = level` in
     /// the piece strictly beyond `θ` (by [`ANGLE_EPS`]) and within `limit`.
     fn solve(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
+        self.solve_with(theta, level, forward, limit, ceil_fast)
+    }
+
+    /// [`Self::solve`] lifting with `f64::ceil` (the oracle of [`ceil_fast`]).
+    #[cfg(test)]
+    fn solve_reference(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
+        self.solve_with(theta, level, forward, limit, f64::ceil)
+    }
+
+    #[inline(always)]
+    fn solve_with<C: Fn(f64) -> f64>(
+        &self,
+        theta: f64,
+        level: f64,
+        forward: bool,
+        limit: f64,
+        ceil: C,
+    ) -> Option<f64> {
         // Solutions of amp cos(x − phase) = level or amp / cos = level.
         let c = if self.secant {
             self.amp / level
@@ -336,7 +494,7 @@ impl Piece {
         let mut sols = [self.phase - w, self.phase + w];
         for s in &mut sols {
             // Lift into the piece.
-            *s += ((self.lo - *s) / TAU).ceil() * TAU;
+            *s += ceil((self.lo - *s) / TAU) * TAU;
         }
         let mut best: Option<f64> = None;
         for s in sols {
@@ -366,7 +524,9 @@ impl ZoneF64 {
     /// From a validated toleranced part.
     pub fn new(part: &TolerancedPart) -> ZoneF64 {
         let f = |r: &[crate::geom::QPoint]| -> Vec<[f64; 2]> {
-            r.iter().map(|p| [p.x.to_f64(), p.y.to_f64()]).collect()
+            r.iter()
+                .map(|p| [coord_f64(&p.x), coord_f64(&p.y)])
+                .collect()
         };
         ZoneF64::from_rings(f(&part.inner), f(&part.outer))
     }
@@ -421,6 +581,61 @@ impl ZoneF64 {
         }
     }
 
+    /// `r_I(θ)` given the partition point `k` of `wrap(θ)` in
+    /// [`Self::piece_starts`]`(Func::RInner)` (the same value as [`Self::r_inner`]).
+    pub(crate) fn r_inner_at(&self, t: f64, k: usize) -> f64 {
+        let i = self.inner.support_vertex_at(k);
+        self.inner.vnorm[i] * (t - self.inner.vangle[i]).cos()
+    }
+
+    /// `δ_E(θ)` given the partition point `k` of `wrap(θ)` in
+    /// [`Self::piece_starts`]`(Func::DeltaOuter)` (the same value as [`Self::delta_outer`]).
+    pub(crate) fn delta_outer_at(&self, t: f64, k: usize) -> f64 {
+        let j = self.outer.ray_edge_at(k);
+        self.outer.dist[j] / (t - self.outer.normal[j]).cos()
+    }
+
+    /// `δ < r_I(θ)` given the partition point `k` of `wrap(θ)` in
+    /// [`Self::piece_starts`]`(Func::RInner)` — the same answer as comparing
+    /// with [`Self::r_inner_at`], without its `cos` when `δ` is outside the
+    /// piece's stored bounds (they enclose every value the closed form takes
+    /// on the piece, with a `10⁻⁹` margin over its rounding).
+    pub(crate) fn below_r_inner_at(&self, delta: f64, t: f64, k: usize) -> bool {
+        let tab = &self.tables[0];
+        let n = tab.pieces.len();
+        let piece = (k + n - 1) % n;
+        if delta < tab.mins[piece] {
+            return true;
+        }
+        if delta > tab.maxs[piece] {
+            return false;
+        }
+        delta < self.r_inner_at(t, k)
+    }
+
+    /// [`Self::r_outer_increasing`] given the partition point `k` of
+    /// `wrap(θ)` in [`Self::piece_starts`]`(Func::ROuter)`.
+    ///
+    /// The test is the sign of `cos θ·p_y − sin θ·p_x = |p| sin(∠p − θ)` for
+    /// the contact vertex `p`: when the stored direction `∠p` is more than
+    /// `10⁻⁹` away from `θ` and from `θ + π` the sign is that of the sine
+    /// (both sides are within ~`10⁻¹⁵|p|` of the exact value), so the
+    /// products are only evaluated — as in [`Self::r_outer_increasing`] —
+    /// near those two directions.
+    pub(crate) fn r_outer_increasing_at(&self, t: f64, k: usize) -> bool {
+        let i = self.outer.support_vertex_at(k);
+        let dl = wrap(self.outer.vangle[i] - t);
+        let half = std::f64::consts::PI;
+        if dl > 1e-9 && dl < half - 1e-9 {
+            return true;
+        }
+        if dl > half + 1e-9 && dl < TAU - 1e-9 {
+            return false;
+        }
+        let p = self.outer.v[i];
+        t.cos() * p[1] - t.sin() * p[0] > 0.0
+    }
+
     /// `true` when `r_E` is increasing at `θ` (the contact vertex of `P_E`
     /// lies counter-clockwise of the ray).
     pub fn r_outer_increasing(&self, t: f64) -> bool {
@@ -438,6 +653,37 @@ impl ZoneF64 {
     /// whose minimum drops to `level` or whose maximum rises to it, and the
     /// [`LevelTree`] finds that piece (see [`super::level_search`]).
     pub fn first_hit(&self, f: Func, theta: f64, level: f64, forward: bool) -> Option<f64> {
+        self.first_hit_within(f, theta, level, forward, FULL_TURN, None)
+    }
+
+    /// [`Self::first_hit`] restricted to hits at most `limit` from `θ`
+    /// (`None` if the first hit is farther), optionally told the
+    /// partition point `start` of `wrap(θ ± 10⁻¹³)` among the piece starts
+    /// (a sweep over increasing `θ` tracks it instead of searching).
+    ///
+    /// **The answer is the solution [`Piece::solve`] returns on the first
+    /// piece, in walk order from the piece containing `θ`, on which it
+    /// returns one** (or `None` past `limit`). Whatever route the walk takes
+    /// it never passes over such a piece: a piece holding a root of
+    /// `f = level` has `min ≤ level ≤ max`, so it satisfies both leaf tests
+    /// of the [`LevelTree`] (whichever side the piece-end sign picks) and
+    /// the range pre-test below (the stored bounds are conservative and
+    /// widened by `10⁻⁹(1 + |x|)`, far above the `10⁻¹⁵` slack of `solve`).
+    /// So the shortcuts — no `solve` (no `acos`) on a piece whose range
+    /// misses `level`, the piece-end sign read from the values computed once
+    /// in the table (not a `cos` of the lifted end), stopping before the
+    /// tree search when the next piece already starts beyond `limit` — change
+    /// the work, never the result: bit for bit the walk that solves every
+    /// visited piece (`first_hit_reference`, the test oracle).
+    pub(crate) fn first_hit_within(
+        &self,
+        f: Func,
+        theta: f64,
+        level: f64,
+        forward: bool,
+        limit: f64,
+        start: Option<usize>,
+    ) -> Option<f64> {
         let tab = self.table(f);
         let n = tab.pieces.len();
         if n == 0 {
@@ -450,31 +696,40 @@ impl ZoneF64 {
         };
         let w = wrap(probe);
         let mut base = probe - w;
-        let k = tab.starts.partition_point(|&s| s <= w);
+        let k = match start {
+            Some(k) => k,
+            None => tab.starts.partition_point(|&s| s <= w),
+        };
         let p0 = if k == 0 {
             base -= TAU;
             n - 1
         } else {
             k - 1
         };
-        let limit = TAU + 1e-9;
         let tol = 1e-9 * (1.0 + level.abs());
         let mut idx = p0 + 2 * n;
         let top = tab.tree.len() - 1;
         loop {
-            let p = tab.lifted(idx, base);
+            let (p, pk) = tab.lifted(idx, base);
             let near = if forward { p.lo - theta } else { theta - p.hi };
             if near > limit {
                 return None;
             }
-            if let Some(s) = p.solve(theta, level, forward, limit) {
+            if tab.mins[pk] <= level
+                && level <= tab.maxs[pk]
+                && let Some(s) = p.solve(theta, level, forward, limit)
+            {
                 return Some(s);
             }
             let end = if forward { p.hi } else { p.lo };
             if (end - theta).abs() > limit {
                 return None;
             }
-            let v = p.value(end) - level;
+            let v = if forward {
+                tab.end_hi[pk]
+            } else {
+                tab.end_lo[pk]
+            } - level;
             let next = if v.abs() <= tol {
                 if forward {
                     Some(idx + 1)
@@ -484,12 +739,13 @@ impl ZoneF64 {
             } else {
                 let below = v > 0.0;
                 let x = if below { level + tol } else { level - tol };
+                let stop = (limit < FULL_TURN).then_some((base, theta, limit));
                 if forward {
-                    tab.first_leaf(idx + 1, top, x, below)
+                    tab.first_leaf(idx + 1, top, x, below, stop)
                 } else if idx == 0 {
                     None
                 } else {
-                    tab.last_leaf(idx - 1, x, below)
+                    tab.last_leaf(idx - 1, x, below, stop)
                 }
             };
             match next {
@@ -499,73 +755,11 @@ impl ZoneF64 {
         }
     }
 
-    #[cfg(test)]
-    fn piece_at(&self, f: Func, t: f64, forward: bool) -> Piece {
-        // The piece containing t (for forward scans the one starting at or
-        // before t; for backward the one ending at or after t).
-        let probe = if forward { t + 1e-13 } else { t - 1e-13 };
-        let base = probe - wrap(probe);
-        match f {
-            Func::RInner | Func::ROuter => {
-                let c = if f == Func::RInner {
-                    &self.inner
-                } else {
-                    &self.outer
-                };
-                let i = c.support_vertex(probe);
-                let n = c.v.len();
-                let (a, b) = (c.normal[(i + n - 1) % n], c.normal[i]);
-                let (lo, hi) = lift_range(a, b, wrap(probe));
-                Piece {
-                    lo: lo + base,
-                    hi: hi + base,
-                    amp: c.vnorm[i],
-                    phase: c.vangle[i],
-                    secant: false,
-                }
-            }
-            Func::DeltaOuter => {
-                let c = &self.outer;
-                let j = c.ray_edge(probe);
-                let n = c.v.len();
-                let (a, b) = (c.vangle[j], c.vangle[(j + 1) % n]);
-                let (lo, hi) = lift_range(a, b, wrap(probe));
-                Piece {
-                    lo: lo + base,
-                    hi: hi + base,
-                    amp: c.dist[j],
-                    phase: c.normal[j],
-                    secant: true,
-                }
-            }
-        }
-    }
-
-    /// The pre-tree scan (walks every piece from `θ`; `O(n)` per query),
-    /// kept as the test oracle of [`Self::first_hit`].
-    #[cfg(test)]
-    pub(crate) fn first_hit_linear(
-        &self,
-        f: Func,
-        theta: f64,
-        level: f64,
-        forward: bool,
-    ) -> Option<f64> {
-        let mut t = theta;
-        let limit = TAU + 1e-9;
-        for _ in 0..(self.inner.v.len() + self.outer.v.len() + 4) {
-            let p = self.piece_at(f, t, forward);
-            // The same per-piece solver as the tree scan: the oracle checks
-            // the walk over pieces, not the closed form.
-            if let Some(s) = p.solve(theta, level, forward, limit) {
-                return Some(s);
-            }
-            t = if forward { p.hi } else { p.lo };
-            if (t - theta).abs() > limit {
-                return None;
-            }
-        }
-        None
+    /// The starts of `f`'s pieces, ascending: the partition point of
+    /// `wrap(θ ± 10⁻¹³)` in them is the `start` of [`Self::first_hit_within`]
+    /// (a sweep advances a cursor over them instead of searching).
+    pub(crate) fn piece_starts(&self, f: Func) -> &[f64] {
+        &self.table(f).starts
     }
 
     /// Every angle in `[0, 2π)` where `δ_E = r_I` (the unstable-interval
@@ -642,24 +836,4 @@ impl ZoneF64 {
         out.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
         out
     }
-}
-
-/// Lift the cyclic range `[a, b]` (ccw from `a` to `b`) so that it contains
-/// `t ∈ [0, 2π)`: returns `(lo, hi)` with `lo ≤ t ≤ hi`.
-#[cfg(test)]
-fn lift_range(a: f64, b: f64, t: f64) -> (f64, f64) {
-    let mut lo = a;
-    let mut hi = b;
-    if hi <= lo {
-        hi += TAU;
-    }
-    if t < lo {
-        lo -= TAU;
-        hi -= TAU;
-    }
-    if t > hi {
-        lo += TAU;
-        hi += TAU;
-    }
-    (lo, hi)
 }
