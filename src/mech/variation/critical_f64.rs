@@ -195,16 +195,19 @@ impl ZoneF64 {
         let roots = self.delta_equals_r_inner();
         let (o, i) = (&self.outer, &self.inner);
         let mut hits = Vec::with_capacity(2 * (o.v.len() + i.v.len()));
-        for j in 0..o.v.len() {
-            for fw in [true, false] {
-                if let Some(t) = self.unblocked_hit(Func::ROuter, j, o.normal[j], o.dist[j], fw) {
-                    hits.push(wrap(t));
-                }
-            }
-        }
-        for k in 0..i.v.len() {
-            for fw in [true, false] {
-                if let Some(t) = self.unblocked_hit(Func::RInner, k, i.vangle[k], i.vnorm[k], fw) {
+        // The rays start at the edge normals of P_E, then at the vertex
+        // directions of P_I, each in ring order (cyclically increasing): a
+        // cursor per direction gives each scan its start piece.
+        let starts = self.piece_starts(Func::DeltaOuter);
+        let mut cursors = [StartCursor::default(), StartCursor::default()];
+        let rays = (0..o.v.len())
+            .map(|j| (Func::ROuter, j, o.normal[j], o.dist[j]))
+            .chain((0..i.v.len()).map(|k| (Func::RInner, k, i.vangle[k], i.vnorm[k])));
+        for (f, idx, start, level) in rays {
+            for (fw, cur) in [true, false].into_iter().zip(cursors.iter_mut()) {
+                let probe = if fw { start + 1e-13 } else { start - 1e-13 };
+                let hint = cur.at(starts, wrap(probe));
+                if let Some(t) = self.unblocked_hit(f, idx, start, level, fw, hint) {
                     hits.push(wrap(t));
                 }
             }
@@ -226,12 +229,24 @@ impl ZoneF64 {
     /// The first `δ_E` hit of the horizontal ray of the extremum `idx` of
     /// `f` (start `θ`, level `ℓ`), or `None` when there is none or
     /// `ray_blocked` would prune it.
-    fn unblocked_hit(&self, f: Func, idx: usize, start: f64, level: f64, fw: bool) -> Option<f64> {
+    ///
+    /// `hint`: the partition point of `wrap(θ ± 10⁻¹³)` among the `δ_E`
+    /// piece starts (the scan's start piece).
+    fn unblocked_hit(
+        &self,
+        f: Func,
+        idx: usize,
+        start: f64,
+        level: f64,
+        fw: bool,
+        hint: usize,
+    ) -> Option<f64> {
+        let d = Func::DeltaOuter;
         match self.first_blocker(f, idx, fw) {
-            None => self.first_hit(Func::DeltaOuter, start, level, fw),
+            None => self.first_hit_within(d, start, level, fw, FULL_TURN, Some(hint)),
             Some(dist) => {
                 let limit = (dist + 2e-9).min(FULL_TURN);
-                let t = self.first_hit_within(Func::DeltaOuter, start, level, fw, limit, None)?;
+                let t = self.first_hit_within(d, start, level, fw, limit, Some(hint))?;
                 // Kept iff not `dist < reach` (the test of `ray_blocked`).
                 let reach = (t - start).abs() - 1e-9;
                 (dist >= reach).then_some(t)
