@@ -425,7 +425,7 @@ impl PieceTable {
 /// the same value, signed zero included, for `|q| < 2^52`; otherwise (and
 /// for NaN) `f64::ceil` itself.
 fn ceil_fast(q: f64) -> f64 {
-    if !(q.abs() < 4.0e15) {
+    if q.is_nan() || q.abs() >= 4.0e15 {
         return q.ceil();
     }
     // Truncation toward zero is exact on this range.
