@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 
 use proptest::prelude::*;
 
-use super::critical_f64::{CriticalF64, CriticalKind};
+use super::critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind};
 use super::zone_f64::{Func, ZoneF64};
 use super::{GenParams, PushBoundsF64, generate_toleranced};
 
@@ -49,6 +49,32 @@ fn same_classification(a: &CriticalF64, b: &CriticalF64) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Below this width an f64 interval is beneath the f64 path's resolution:
+/// candidates closer than [`super::zone_f64::ANGLE_EPS`] (10⁻¹²) are one
+/// candidate, so whether a sliver between two near-tied candidates shows up
+/// depends on which candidates are in the set. Such slivers are the ties
+/// the exact path decides (see
+/// `f64_candidate_sets_differ_only_in_slivers_the_exact_path_resolves`).
+const SLIVER: f64 = 1e-9;
+
+/// [`same_classification`] after dropping intervals narrower than
+/// [`SLIVER`] and merging the same-type neighbours they separated: for
+/// comparing two f64 candidate sets (first hits only vs every hit, pruned
+/// vs unpruned), which may differ in slivers at f64 resolution.
+fn same_classification_beyond_slivers(a: &CriticalF64, b: &CriticalF64) -> Result<(), String> {
+    let coarse = |c: &CriticalF64| {
+        let mut out: Vec<CriticalIntervalF64> = Vec::new();
+        for iv in c.intervals.iter().filter(|iv| iv.hi - iv.lo >= SLIVER) {
+            match out.last_mut() {
+                Some(last) if last.kind == iv.kind => last.hi = iv.hi,
+                _ => out.push(*iv),
+            }
+        }
+        CriticalF64 { intervals: out }
+    };
+    same_classification(&coarse(a), &coarse(b))
 }
 
 /// `Φ_U*` from the definitions with the oracle scans (the pre-tree code).
@@ -254,7 +280,7 @@ proptest! {
         let z = ZoneF64::new(&part);
         let pruned = z.critical_intervals();
         let all = z.critical_intervals_with(&|f, t, l, fw| z.first_hit(f, t, l, fw));
-        if let Err(m) = same_classification(&pruned, &all) {
+        if let Err(m) = same_classification_beyond_slivers(&pruned, &all) {
             return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
         }
     }
@@ -269,7 +295,7 @@ fn pruned_candidates_classify_like_all_candidates_on_large_parts() {
             };
             let z = ZoneF64::new(&part);
             let all = z.critical_intervals_with(&|f, t, l, fw| z.first_hit(f, t, l, fw));
-            same_classification(&z.critical_intervals(), &all)
+            same_classification_beyond_slivers(&z.critical_intervals(), &all)
                 .unwrap_or_else(|m| panic!("seed {seed} thin {thin}: {m}"));
         }
     }
@@ -300,7 +326,7 @@ proptest! {
             prop_assert_eq!(first.intervals[0].kind, all.intervals[0].kind);
             return Ok(());
         }
-        if let Err(m) = same_classification(&first, &all) {
+        if let Err(m) = same_classification_beyond_slivers(&first, &all) {
             return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
         }
     }
@@ -486,4 +512,69 @@ fn sweep_classification_matches_the_per_gap_route_up_to_n_4096() {
                 .unwrap_or_else(|m| panic!("seed {seed} thin {thin}: {m}"));
         }
     }
+}
+
+/// Plucked from a proptest failure of
+/// `lemma_3_5_first_hit_suffices_all_hits_classify_alike` (near-tie part,
+/// seed 17182499366841756264: a thin zone of width 2^-k around a 9-gon on a
+/// 1/4096 grid). The exact classification has 35 intervals, among them two
+/// R slivers of width ≈ 1.0·10⁻¹² (at θ ≈ 1.9214056118) and ≈ 4.1·10⁻¹³
+/// (at θ ≈ 4.3023390211), each between two near-tied candidates. The f64
+/// path with first hits only finds neither (33 intervals); with every hit it
+/// finds the first (34). Both are right about everything wider than
+/// [`SLIVER`]; the slivers are f64-resolution ties that only the exact path
+/// decides (issue 5: "the exact path detects the ties the f64 path misses").
+#[test]
+fn f64_candidate_sets_differ_only_in_slivers_the_exact_path_resolves() {
+    let part = near_tie_part(17182499366841756264).expect("the near-tie part");
+    let z = ZoneF64::new(&part);
+    let (first, all) = (z.critical_intervals(), z.critical_intervals_all_hits());
+    assert_eq!((first.intervals.len(), all.intervals.len()), (33, 34));
+    same_classification_beyond_slivers(&first, &all).expect("alike beyond slivers");
+    let exact = super::ZoneExact::new(&part)
+        .critical_intervals()
+        .expect("exact classification");
+    assert_eq!(exact.intervals.len(), 35);
+    let slivers: Vec<(f64, CriticalKind)> = exact
+        .intervals
+        .iter()
+        .zip(exact.intervals.iter().cycle().skip(1))
+        .filter(|(a, b)| b.lo.to_f64() - a.lo.to_f64() < 1e-11 && b.lo.to_f64() > a.lo.to_f64())
+        .map(|(a, _)| (a.lo.to_f64(), a.kind))
+        .collect();
+    // Among the exact slivers (9 intervals under 10⁻¹¹ wide), the two that
+    // the f64 first-hit route lacks: R at both places.
+    for want in [1.9214056118444, 4.3023390210555] {
+        assert!(
+            slivers
+                .iter()
+                .any(|(t, k)| *k == CriticalKind::R && (t - want).abs() < 1e-12),
+            "no exact R sliver at {want}: {slivers:?}"
+        );
+        let f64_kind = first.intervals[first.locate(want + 1e-13)].kind;
+        assert_ne!(
+            f64_kind,
+            CriticalKind::R,
+            "the f64 route has the sliver at {want}"
+        );
+    }
+    // The f64 routes' intervals wider than a sliver sit where the exact
+    // ones do (the exact list with its slivers dropped).
+    let exact_f64 = CriticalF64 {
+        intervals: exact
+            .intervals
+            .iter()
+            .zip(exact.intervals.iter().cycle().skip(1))
+            .map(|(a, b)| CriticalIntervalF64 {
+                lo: a.lo.to_f64(),
+                hi: if b.lo.to_f64() > a.lo.to_f64() {
+                    b.lo.to_f64()
+                } else {
+                    b.lo.to_f64() + TAU
+                },
+                kind: a.kind,
+            })
+            .collect(),
+    };
+    same_classification_beyond_slivers(&first, &exact_f64).expect("f64 vs exact beyond slivers");
 }
