@@ -8,7 +8,7 @@
 //!    or branches is a violation, unless it is in `exact/interval.rs` (the
 //!    outward-rounded enclosure arithmetic itself, whose every result provably
 //!    contains the exact value) or carries the marker `arch: f64-ok (reason)`.
-//!    Items under `#[cfg(test)]` (and `tests.rs` files declared so) are not
+//!    Items under `#[cfg(test)]` (and `tests.rs` or `#[path]` files declared so) are not
 //!    scanned; the code after such an item is.
 
 use std::fs;
@@ -55,12 +55,36 @@ fn strip_literals(code: &str) -> String {
     out
 }
 
+/// Whether a sibling file declares `path` as a test-only module through
+/// `#[cfg(test)]`, `#[path = "<file name>"]`, `mod <name>;` on consecutive
+/// lines (test files split off a module file, e.g. `rational_tests.rs`).
+fn declared_test_only_by_path(path: &Path) -> bool {
+    let (Some(dir), Some(name)) = (path.parent(), path.file_name().and_then(|n| n.to_str())) else {
+        return false;
+    };
+    let attr = format!("#[path = \"{name}\"]");
+    let Ok(entries) = fs::read_dir(dir) else {
+        return false;
+    };
+    entries.flatten().any(|e| {
+        let text = fs::read_to_string(e.path()).unwrap_or_default();
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        lines.windows(3).any(|w| {
+            w[0] == "#[cfg(test)]"
+                && w[1] == attr
+                && w[2].starts_with("mod ")
+                && w[2].ends_with(';')
+        })
+    })
+}
+
 /// Source lines outside `#[cfg(test)]` items, comments stripped (markers kept).
 ///
 /// Only the item that follows a `#[cfg(test)]` attribute is skipped (up to
 /// its closing brace or semicolon); code after it is scanned again. A file
 /// named `tests.rs` is skipped whole, but only if its parent `mod.rs`
-/// declares it as `#[cfg(test)] mod tests;` (asserted).
+/// declares it as `#[cfg(test)] mod tests;` (asserted); so is a file that
+/// a sibling declares as `#[cfg(test)] #[path = "…"] mod …;`.
 fn code_lines(path: &Path) -> Vec<(usize, String, String)> {
     if path.file_name().is_some_and(|n| n == "tests.rs") {
         let parent = path.with_file_name("mod.rs");
@@ -75,6 +99,9 @@ fn code_lines(path: &Path) -> Vec<(usize, String, String)> {
             path.display(),
             parent.display()
         );
+        return Vec::new();
+    }
+    if declared_test_only_by_path(path) {
         return Vec::new();
     }
     let text = fs::read_to_string(path).unwrap();
@@ -275,4 +302,12 @@ fn scanner_skips_only_the_cfg_test_item() {
     let kept: Vec<usize> = code_lines(&f).into_iter().map(|(n, _, _)| n).collect();
     fs::remove_dir_all(&dir).unwrap();
     assert_eq!(kept, vec![1, 8, 11, 16], "lines scanned");
+}
+
+#[test]
+fn only_files_declared_test_only_by_path_are_skipped() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/exact");
+    assert!(declared_test_only_by_path(&root.join("rational_tests.rs")));
+    assert!(!declared_test_only_by_path(&root.join("rational.rs")));
+    assert!(!declared_test_only_by_path(&root.join("interval.rs")));
 }
