@@ -325,9 +325,17 @@ impl Rational {
         parse_decimal(t, text)
     }
 
-    /// Exact text: `"p/q"` or an integer.
+    /// Exact text: `"p/q"` or an integer (dashu's `Display` of the reduced
+    /// fraction; numerators and denominators that fit 128 bits are written
+    /// by `core`'s integer formatting, several times faster and the same
+    /// text — `exact::rational::tests::exact_string_fast_path_is_dashus_text`).
     pub fn to_exact_string(&self) -> String {
-        self.0.to_string()
+        let (n, d) = (self.0.numerator(), self.0.denominator());
+        match (i128::try_from(n), u128::try_from(d)) {
+            (Ok(n), Ok(1)) => n.to_string(),
+            (Ok(n), Ok(d)) => format!("{n}/{d}"),
+            _ => self.0.to_string(),
+        }
     }
 }
 

@@ -264,3 +264,32 @@ proptest::proptest! {
         }
     }
 }
+
+proptest::proptest! {
+    /// The 128-bit fast path of [`Rational::to_exact_string`] writes
+    /// exactly dashu's text, on both sides of the 128-bit boundaries.
+    #[test]
+    fn exact_string_fast_path_is_dashus_text(
+        n in proptest::num::i128::ANY,
+        d in 1u128..,
+        shift in 0u32..140,
+        neg in proptest::bool::ANY,
+    ) {
+        let big_n = IBig::from(n) << (shift as usize);
+        let big_d = UBig::from(d) << (shift as usize / 2);
+        let v = Rational(RBig::from_parts(if neg { -big_n } else { big_n }, big_d));
+        proptest::prop_assert_eq!(v.to_exact_string(), v.0.to_string());
+        let int = Rational(RBig::from_parts(IBig::from(n), UBig::ONE));
+        proptest::prop_assert_eq!(int.to_exact_string(), int.0.to_string());
+    }
+}
+
+#[test]
+fn exact_string_at_the_128_bit_edges() {
+    for n in [i128::MIN, i128::MIN + 1, -1, 0, 1, i128::MAX] {
+        for d in [1u128, 2, 3, u128::MAX] {
+            let v = Rational(RBig::from_parts(IBig::from(n), UBig::from(d)));
+            assert_eq!(v.to_exact_string(), v.0.to_string(), "{n}/{d}");
+        }
+    }
+}
