@@ -226,6 +226,28 @@ fn fast_classification_matches_the_oracle_on_large_thin_zones() {
     assert!(compared >= 8);
 }
 
+/// The parts of the candidate-set proptests: for `which == 0` a generated
+/// toleranced part with `3 + seed % sizes` vertices per ring (thin zone for
+/// even seeds), else [`near_tie_part`].
+fn generated_or_near_tie(
+    seed: u64,
+    which: u8,
+    sizes: u64,
+) -> Option<crate::io::toleranced_part::TolerancedPart> {
+    if which == 0 {
+        generate_toleranced(
+            seed,
+            &params(
+                3 + (seed % sizes) as usize,
+                (seed % 8) as usize,
+                seed % 2 == 0,
+            ),
+        )
+    } else {
+        near_tie_part(seed)
+    }
+}
+
 /// Near-tie parts: thin zones (`P_E = (1 + ε) P_I`, ε down to 2^-20), regular
 /// polygons about their centre (many equal extremum levels) and generated
 /// parts snapped to a coarse grid (repeated coordinates).
@@ -271,11 +293,7 @@ proptest! {
     /// thin-zone and near-tie parts.
     #[test]
     fn pruned_candidates_classify_like_all_candidates(seed: u64, which in 0u8..2) {
-        let part = if which == 0 {
-            generate_toleranced(seed, &params(3 + (seed % 40) as usize, (seed % 8) as usize, seed % 2 == 0))
-        } else {
-            near_tie_part(seed)
-        };
+        let part = generated_or_near_tie(seed, which, 40);
         let Some(part) = part else { return Ok(()); };
         let z = ZoneF64::new(&part);
         let pruned = z.critical_intervals();
@@ -311,11 +329,7 @@ proptest! {
     /// near-tie parts (equal extremum levels included).
     #[test]
     fn lemma_3_5_first_hit_suffices_all_hits_classify_alike(seed: u64, which in 0u8..2) {
-        let part = if which == 0 {
-            generate_toleranced(seed, &params(3 + (seed % 30) as usize, (seed % 8) as usize, seed % 2 == 0))
-        } else {
-            near_tie_part(seed)
-        };
+        let part = generated_or_near_tie(seed, which, 30);
         let Some(part) = part else { return Ok(()); };
         let z = ZoneF64::new(&part);
         let (first, all) = (z.critical_intervals(), z.critical_intervals_all_hits());
@@ -434,11 +448,7 @@ proptest! {
     /// repeated coordinates, zones down to 2^-20 wide).
     #[test]
     fn sweep_classification_matches_the_per_gap_route_bit_for_bit(seed: u64, which in 0u8..2) {
-        let part = if which == 0 {
-            generate_toleranced(seed, &params(3 + (seed % 40) as usize, (seed % 8) as usize, seed % 2 == 0))
-        } else {
-            near_tie_part(seed)
-        };
+        let part = generated_or_near_tie(seed, which, 40);
         let Some(part) = part else { return Ok(()); };
         let z = ZoneF64::new(&part);
         let old_c = z.candidate_endpoints_per_ray();
