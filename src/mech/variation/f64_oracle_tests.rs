@@ -240,7 +240,7 @@ fn generated_or_near_tie(
             &params(
                 3 + (seed % sizes) as usize,
                 (seed % 8) as usize,
-                seed % 2 == 0,
+                seed.is_multiple_of(2),
             ),
         )
     } else {
