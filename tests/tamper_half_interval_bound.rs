@@ -6,7 +6,10 @@
 //! vertex disks); a tree token dropped ⇒ rejected at that tree; a leaf
 //! changed ⇒ rejected with exactly that node's path (computed here by this
 //! test's own preorder walk); a tree or a field dropped ⇒ rejected or
-//! unusable, except the labels.
+//! unusable, except the labels and the optional `printed` section; the
+//! printed side (Eqs. 2–3 at `θ₀`, evaluated by the checker) is compared
+//! with this test's own f64 evaluation of the printed `asin` form, and a
+//! `θ₀` on the near side of τ is rejected at `printed`.
 
 #[path = "support/json_tamper.rs"]
 mod json_tamper;
@@ -37,6 +40,10 @@ const ACCEPT_REASONS: &[(&str, &str)] = &[
     (
         "weaker-bound",
         "a lower τ for '≥' (a higher τ for '≤') follows from the proved bound, and the checker re-proved it on every node",
+    ),
+    (
+        "any-theta",
+        "the printed extremum is over every θ, so the printed right-hand side at any θ₀ bounds it: the checker re-evaluated it at the changed θ₀ and it is still beyond τ (this test's own f64 evaluation of the printed asin form agrees)",
     ),
     (
         "re-proved",
@@ -70,11 +77,9 @@ fn num(v: &Value) -> f64 {
         .to_f64()
 }
 
-/// Independent oracle (f64, a different code path): the left half-interval
-/// φ of the certificate's edge over sampled placements of its disk
-/// vertices (boundaries and interiors); `true` if some sample violates the
-/// stated bound.
-fn sampler_finds_violation(cert: &Value) -> bool {
+/// The certificate's part hull about its centre of mass (f64), in the
+/// certificate's hull order.
+fn centred_hull(cert: &Value) -> Vec<(f64, f64)> {
     let outline: Vec<(f64, f64)> = cert["part"]["outline"]
         .as_array()
         .expect("outline")
@@ -114,13 +119,22 @@ fn sampler_finds_violation(cert: &Value) -> bool {
                 .expect("outline")
         })
         .collect();
+    hull.iter().map(|h| (h.0 - com.0, h.1 - com.1)).collect()
+}
+
+/// Independent oracle (f64, a different code path): the left half-interval
+/// φ of the certificate's edge over sampled placements of its disk
+/// vertices (boundaries and interiors); `true` if some sample violates the
+/// stated bound.
+fn sampler_finds_violation(cert: &Value) -> bool {
+    let hull = centred_hull(cert);
     let n = hull.len();
     let k = cert["half_interval"]["edge"].as_u64().expect("edge") as usize;
     let j = cert["half_interval"]["vertex"].as_u64().expect("vertex") as usize;
     let eps = num(&cert["disks"]["eps"]);
     let tau = num(&cert["bound"]["value"]);
     let at_least = cert["bound"]["direction"] == "≥";
-    let w = |i: usize| (hull[i].0 - com.0, hull[i].1 - com.1);
+    let w = |i: usize| hull[i];
     let offsets: Vec<(f64, f64)> = {
         let mut o = vec![(0.0, 0.0)];
         for r in [0.5, 1.0] {
@@ -174,6 +188,40 @@ fn sampler_finds_violation(cert: &Value) -> bool {
     }
 }
 
+/// Independent f64 evaluation of the printed right-hand side of Eq. 2
+/// (`sign = −1`) or Eq. 3 (`+1`) at `θ`, in the paper's own `asin` form
+/// (§3.5, Lemmas 1–2; `β = π/2 − |l(e_k)|`).
+fn printed_f64(w: &[(f64, f64)], k: usize, eps: f64, th: f64, sign: f64) -> f64 {
+    let n = w.len();
+    let (a, b) = (w[k], w[(k + 1) % n]);
+    let nk = (b.1 - a.1, -(b.0 - a.0));
+    let l = (nk.1.atan2(nk.0) - a.1.atan2(a.0)).rem_euclid(std::f64::consts::TAU);
+    let t = std::f64::consts::FRAC_PI_2 - l - th;
+    let (cv, e) = (a.0.hypot(a.1), (b.0 - a.0).hypot(b.1 - a.1));
+    let g =
+        (eps * t.sin() / ((cv - eps * t.cos()).powi(2) + (eps * t.sin()).powi(2)).sqrt()).asin();
+    let big_l = ((e - eps * th.cos()).powi(2) + (eps * th.sin()).powi(2)).sqrt();
+    l + sign * (g + (eps * (1.0 + th.sin()) / big_l).asin())
+}
+
+/// `+1` for Eq. 3 (a maximum), `−1` for Eq. 2 (a minimum).
+fn printed_sign(cert: &Value) -> Option<f64> {
+    match cert.get("printed")?["equation"].as_u64()? {
+        3 => Some(1.0),
+        2 => Some(-1.0),
+        _ => None,
+    }
+}
+
+/// The printed right-hand side at `θ` minus τ, signed so that positive is
+/// "beyond τ" (this test's own evaluation).
+fn printed_gap(cert: &Value, th: f64) -> Option<f64> {
+    let sign = printed_sign(cert)?;
+    let k = cert["half_interval"]["edge"].as_u64()? as usize;
+    let rhs = printed_f64(&centred_hull(cert), k, num(&cert["disks"]["eps"]), th, sign);
+    Some(sign * (rhs - num(&cert["bound"]["value"])))
+}
+
 fn check(doc: &Value) -> Option<Vec<String>> {
     check_document(doc)
         .ok()
@@ -188,6 +236,7 @@ const LOCATIONS: &[&str] = &[
     "bound.",
     "tree ",
     "trees[",
+    "printed",
 ];
 
 #[test]
@@ -271,6 +320,14 @@ fn any_single_number_changed_is_rejected_or_accepted_for_a_stated_reason() {
                             "smaller-disks"
                         } else if key == "bound.value" && (*dir < 0) == at_least {
                             "weaker-bound"
+                        } else if key == "printed.theta0" {
+                            let th = num(m);
+                            if printed_gap(&doc, th).is_some_and(|g| g < -1e-9) {
+                                return Err(format!(
+                                    "{id}: θ₀ = {m} accepted but this test puts the printed side on τ's side"
+                                ));
+                            }
+                            "any-theta"
                         } else if key.starts_with("part.outline")
                             || key == "disks.eps"
                             || key == "bound.value"
@@ -285,6 +342,12 @@ fn any_single_number_changed_is_rejected_or_accepted_for_a_stated_reason() {
                         if reason != "derived" && sampler_finds_violation(&doc) {
                             return Err(format!(
                                 "{id}: {key} = {m} accepted but the sampler finds a violating placement"
+                            ));
+                        }
+                        let th = doc.get("printed").map(|p| num(&p["theta0"]));
+                        if th.is_some_and(|th| printed_gap(&doc, th).is_some_and(|g| g < -1e-9)) {
+                            return Err(format!(
+                                "{id}: {key} = {m} accepted but this test puts the printed side on τ's side"
                             ));
                         }
                         *accepted_by.lock().expect("lock").entry(reason).or_default() += 1;
@@ -434,6 +497,55 @@ fn a_dropped_token_is_rejected_at_its_tree_and_a_changed_leaf_at_its_node() {
     }
 }
 
+#[test]
+fn the_checker_evaluates_the_printed_side_and_rejects_a_theta_on_the_near_side() {
+    for (id, cert) in certificates() {
+        let r = check_document(&cert).expect("usable");
+        let th = num(&cert["printed"]["theta0"]);
+        let gap = printed_gap(&cert, th).expect("printed section");
+        assert!(gap > 1e-6, "{id}: the committed θ₀ is not beyond τ ({gap})");
+        // The checker's certified enclosure holds this test's f64 value.
+        let sign = printed_sign(&cert).expect("sign");
+        let want = num(&cert["bound"]["value"]) + sign * gap;
+        let got = &r.details["printed"]["rhs_f64"];
+        let (lo, hi) = (got[0].as_f64().expect("lo"), got[1].as_f64().expect("hi"));
+        assert!(
+            lo - 1e-9 <= want && want <= hi + 1e-9,
+            "{id}: checker [{lo}, {hi}], test {want}"
+        );
+        assert!(
+            r.summary.iter().any(|l| l.contains("as printed")),
+            "{id}: {:?}",
+            r.summary
+        );
+        // A θ₀ where the printed right-hand side falls on τ's side.
+        let near = (0..720)
+            .map(|i| i as f64 * std::f64::consts::TAU / 720.0)
+            .find(|&t| printed_gap(&cert, t).is_some_and(|g| g < -1e-6))
+            .unwrap_or_else(|| panic!("{id}: no θ on the near side"));
+        let mut doc = cert.clone();
+        let dyadic = Rational::from_f64(near).expect("finite");
+        doc["printed"]["theta0"] = Value::from(dyadic.to_exact_string());
+        assert_eq!(
+            check(&doc),
+            Some(vec!["printed".to_string()]),
+            "{id}: θ₀ = {near}"
+        );
+        // Without the section the bound alone is still proved, and the
+        // report no longer states the refutation.
+        let mut doc = cert.clone();
+        doc.as_object_mut().expect("object").remove("printed");
+        let r = check_document(&doc).expect("usable");
+        assert!(r.is_valid(), "{id}: {:?}", r.violations);
+        assert!(!r.summary.iter().any(|l| l.contains("as printed")));
+    }
+}
+
+/// Optional sections: dropping one leaves a valid certificate of a weaker
+/// statement (`printed`: the bound alone, no refutation of the printed
+/// extremum — the test above checks the report says so).
+const OPTIONAL: &[&str] = &["printed"];
+
 /// Fields whose absence is accepted: labels the checker does not read.
 const LABELS: &[&str] = &[
     "claim",
@@ -468,7 +580,7 @@ fn dropping_any_field_is_rejected_or_unusable_unless_a_label() {
             obj.as_object_mut().expect("object").remove(last);
             let accepted = check_document(&doc).is_ok_and(|r| r.is_valid());
             assert!(
-                !accepted || LABELS.contains(&last.as_str()),
+                !accepted || LABELS.contains(&last.as_str()) || OPTIONAL.contains(&last.as_str()),
                 "{id}: dropping {p:?} was accepted"
             );
         }

@@ -33,8 +33,18 @@
 //! So a valid certificate proves the *strict* inequality `φ > τ` (`≥`) or
 //! `φ < τ` (`≤`) on the whole product of closed disks. Every leaf that does
 //! not hold is reported with its path (`tree half-rho e2 node
-//! root/v2.s-lo/v3.t-hi`). Fields the checker does not read (`claim`,
-//! `bound.value_f64`, `context`) are labels for people.
+//! root/v2.s-lo/v3.t-hi`).
+//!
+//! **The printed side (optional `printed`).** `{"equation": 3, "theta0":
+//! "<exact>"}` asks the checker to refute Eq. 3 (Lemma 2) or Eq. 2
+//! (Lemma 1) as printed: it evaluates the printed right-hand side at `θ₀`
+//! itself (`printed_eq23`, certified) and requires it on the far side of
+//! `τ` — Eq. 3 needs a `≤` bound and `RHS(θ₀) > τ`, Eq. 2 a `≥` bound and
+//! `RHS(θ₀) < τ`, both Case 1 (`j = k`). Since the printed extremum over θ
+//! is at least as far out as `RHS(θ₀)`, a valid certificate then proves that
+//! the printed extremum is not attained by any placement. Fields the checker
+//! does not read (`claim`, `bound.value_f64`, `context`) are labels for
+//! people.
 
 use serde_json::{Value, json};
 
@@ -46,6 +56,7 @@ use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity
 use super::half_rho_replay::{
     Cond, Kind, TreeSetting, bounding_vertex, distinct, edge_signs, replay_trees, strictly_convex,
 };
+use super::printed_eq23::{PrintedEquation, printed_rhs};
 
 /// The certificate kind.
 pub const KIND: &str = "half-interval-bound";
@@ -245,6 +256,15 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
         bad(&mut viol, &l, reason);
     }
     let (tokens, leaf_failures) = (done.tokens, done.leaf_failures);
+    let printed = if v.get("printed").is_some_and(|p| !p.is_null()) {
+        let p = check_printed(&v["printed"], &w, k, j, &eps, &tau, direction, structure_ok);
+        if let Err((l, reason)) = &p {
+            bad(&mut viol, l, reason.clone());
+        }
+        p.ok()
+    } else {
+        None
+    };
     let details = json!({
         "edge": k,
         "vertex": j,
@@ -255,6 +275,7 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
         "direction": direction,
         "tree_tokens": tokens,
         "failing_leaves": leaf_failures,
+        "printed": printed.as_ref().map(|p| p.details.clone()),
     });
     let mut rep = report(viol, details);
     if rep.is_valid() {
@@ -265,8 +286,132 @@ pub fn check_half_interval_bound(v: &Value) -> Result<DocumentReport, DocumentEr
             tau.to_exact_string(),
             tau.to_f64()
         ));
+        if let Some(p) = printed {
+            rep.summary.push(p.summary);
+        }
     }
     Ok(rep)
+}
+
+/// The checked printed side: report details and a summary line.
+struct PrintedChecked {
+    details: Value,
+    summary: String,
+}
+
+/// The optional `printed` section: `{"equation": 2 | 3, "theta0": "<exact>"}`.
+/// The checker evaluates the printed right-hand side of Eq. 2 or 3 at `θ₀`
+/// itself ([`printed_rhs`]) and requires it on the far side of `τ`: Eq. 3's
+/// right-hand side `> τ` for a `≤` bound, Eq. 2's `< τ` for a `≥` bound. With
+/// the proved bound this refutes the printed extremum (printed max ≥
+/// RHS₃(θ₀) > τ > every φ; printed min ≤ RHS₂(θ₀) < τ < every φ).
+#[allow(clippy::too_many_arguments)]
+fn check_printed(
+    p: &Value,
+    w: &[QPoint],
+    k: usize,
+    j: usize,
+    eps: &Rational,
+    tau: &Rational,
+    direction: &str,
+    structure_ok: bool,
+) -> Result<PrintedChecked, (String, String)> {
+    let fail = |field: &str, reason: String| (format!("printed{field}"), reason);
+    let equation = p["equation"]
+        .as_u64()
+        .and_then(PrintedEquation::from_number)
+        .ok_or_else(|| {
+            fail(
+                ".equation",
+                format!(
+                    "expected 2 (Eq. 2, Lemma 1) or 3 (Eq. 3, Lemma 2), found {}",
+                    p["equation"]
+                ),
+            )
+        })?;
+    let theta0 = p["theta0"]
+        .as_str()
+        .and_then(|s| Rational::parse(s).ok())
+        .ok_or_else(|| fail(".theta0", "expected an exact number string".into()))?;
+    let eq = equation.number();
+    let want = match equation {
+        PrintedEquation::Eq2Min => AT_LEAST,
+        PrintedEquation::Eq3Max => AT_MOST,
+    };
+    if direction != want {
+        return Err(fail(
+            ".equation",
+            format!(
+                "Eq. {eq} states an extremum that only a \"{want}\" bound can refute, but the bound is {direction:?}"
+            ),
+        ));
+    }
+    if j != k {
+        return Err(fail(
+            "",
+            format!(
+                "Eqs. 2–3 are Case 1 (v{k} bounds its own edge); the left half-interval of edge {k} is bounded by v{j} (Case 2)"
+            ),
+        ));
+    }
+    if !structure_ok {
+        return Err(fail(
+            "",
+            "not evaluated: the certificate's structure is invalid".into(),
+        ));
+    }
+    let side = printed_rhs(w, k, eps, &theta0, equation).map_err(|reason| {
+        fail(
+            "",
+            format!(
+                "Eq. {eq} could not be evaluated at θ₀ = {}: {reason}",
+                theta0.to_exact_string()
+            ),
+        )
+    })?;
+    let (lo, hi) = (&side.rhs.lo, &side.rhs.hi);
+    let (separated, what, rel, end) = match equation {
+        PrintedEquation::Eq3Max => (lo > tau, "maximum", ">", lo),
+        PrintedEquation::Eq2Min => (hi < tau, "minimum", "<", hi),
+    };
+    let t0 = theta0.to_exact_string();
+    if !separated {
+        return Err(fail(
+            "",
+            format!(
+                "Eq. {eq} at θ₀ = {t0} is enclosed in [{:.12}, {:.12}], not certainly {rel} τ = {:.12}: the printed {what} is not separated from the proved bound",
+                lo.to_f64(),
+                hi.to_f64(),
+                tau.to_f64()
+            ),
+        ));
+    }
+    let pair =
+        |r: &crate::exact::RInterval| json!([r.lo.to_exact_string(), r.hi.to_exact_string()]);
+    let details = json!({
+        "equation": eq,
+        "theta0": t0,
+        "rhs": pair(&side.rhs),
+        "rhs_f64": [lo.to_f64(), hi.to_f64()],
+        "nominal_half_interval": pair(&side.nominal),
+        "gamma": pair(&side.gamma),
+        "delta_plus_lambda": pair(&side.delta_lambda),
+    });
+    let ge = if equation == PrintedEquation::Eq3Max {
+        "≥"
+    } else {
+        "≤"
+    };
+    let summary = format!(
+        "Eq. {eq} as printed, evaluated here at θ₀ = {t0}, is {ge} {:.9} {rel} τ; the printed {what} over θ is at least that far out, beyond every value of φ the disks allow, so over the Case-1 placements it is not the {what} of |l(e'_{k})| (Lemma {} as printed fails on this part)",
+        end.to_f64(),
+        if equation == PrintedEquation::Eq3Max {
+            2
+        } else {
+            1
+        }
+    );
+    Ok(PrintedChecked { details, summary })
 }
 
 fn report(violations: Vec<DocumentViolation>, details: Value) -> DocumentReport {

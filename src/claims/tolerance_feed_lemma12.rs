@@ -15,9 +15,11 @@
 //! extremum it states. The certificate does not prove that Case 1 persists
 //! over the whole disks (it need not: the lemma's extremum is over Case-1
 //! members). The printed side (`printed ≤ printed_cert < τ`, or `≥ … > τ`)
-//! is certified here by rational interval arithmetic and recorded in the
-//! certificate's `context`, which `pushproof check` does not read: the
-//! checker re-verifies the τ side only.
+//! is certified here by rational interval arithmetic, and the certificate's
+//! `printed` section (`equation`, `θ₀`) has `pushproof check` evaluate the
+//! printed right-hand side at `θ₀` itself (`check::printed_eq23`, its own
+//! code) and confirm it is on the far side of τ — so the checker re-verifies
+//! both sides of the refutation.
 
 use std::sync::OnceLock;
 
@@ -171,7 +173,7 @@ fn decide(lemma2: bool) -> Result<Decided, String> {
     let instance = json!({"part": part_to_json(&p.part), "edge": k, "eps": "30", "theta0": theta0.to_exact_string(), "printed_f64": printed, "true_f64": truth, "threshold": tau.to_exact_string()});
     let evidence = Evidence::Refuted {
         detail: format!(
-            "Eq. {} is not the {what} of |l(e'_i)|: on {} (edge {k}, Case 1, ε = 30), the printed {what} over θ is {printed:.9} (f64, θ grid {}), certified {} {:.9} by evaluating the printed right-hand side at θ₀ = {} with rational interval arithmetic; branch and bound proves φ {} τ = {:.9} for every placement of v'_i, v'_(i+1) in their disks, where φ is the angle from the normal of e'_i to the ray c→v'_j, i.e. |l(e'_i)| wherever v'_j bounds it (Case 1) (the half-interval-bound certificate in proofs/ re-verifies this τ side with `pushproof check`; the printed side is certified here, not by the checker), and the true {what} found by optimisation is {truth:.9}. The printed formula is conservative by {:.2e} rad (it combines δ + λ into asin(ε(1 + sin θ)/L), and the proof's figure fixes the edge tangent to one disk) — a valid bound here, but not the value the lemma states.",
+            "Eq. {} is not the {what} of |l(e'_i)|: on {} (edge {k}, Case 1, ε = 30), the printed {what} over θ is {printed:.9} (f64, θ grid {}), certified {} {:.9} by evaluating the printed right-hand side at θ₀ = {} with rational interval arithmetic; branch and bound proves φ {} τ = {:.9} for every placement of v'_i, v'_(i+1) in their disks, where φ is the angle from the normal of e'_i to the ray c→v'_j, i.e. |l(e'_i)| wherever v'_j bounds it (Case 1) (the half-interval-bound certificate in proofs/ re-verifies both sides with `pushproof check`: the τ bound by replaying the branch and bound, and the printed right-hand side at θ₀ by its own evaluation), and the true {what} found by optimisation is {truth:.9}. The printed formula is conservative by {:.2e} rad (it combines δ + λ into asin(ε(1 + sin θ)/L), and the proof's figure fixes the edge tangent to one disk) — a valid bound here, but not the value the lemma states.",
             if lemma2 { 3 } else { 2 },
             p.class.name,
             THETA_GRID_TEXT,
@@ -197,7 +199,14 @@ fn decide(lemma2: bool) -> Result<Decided, String> {
     let cert = FamilyCertificate {
         witness: format!("{} edge {k} (Case 1, ε = 30)", p.class.name),
         producer: "tolerance::feeding_half_bound (branch and bound)".into(),
-        certificate: certificate(id, part_to_json(&p.part), &proof, context),
+        certificate: {
+            let mut c = certificate(id, part_to_json(&p.part), &proof, context);
+            c["printed"] = json!({
+                "equation": if lemma2 { 3 } else { 2 },
+                "theta0": theta0.to_exact_string(),
+            });
+            c
+        },
     };
     Ok((evidence, Some(cert)))
 }
