@@ -13,24 +13,14 @@ use pushproof::geom3::{ConvexPolytope, QPoint3};
 use pushproof::locus3d::{
     FastPair3, TolerancePair3, com_locus_3d, com_locus_3d_f64, standard_directions,
 };
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-}
+use pushproof::tolerance::fixture_class::SplitMix64;
 
 /// Points on a 1/64 grid in a thin shell (almost all extreme).
 fn shell(n: usize, seed: u64) -> Vec<QPoint3> {
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix64::new(seed);
     let mut out = Vec::new();
     while out.len() < n {
-        let c: Vec<i64> = (0..3).map(|_| (rng.next() % 513) as i64 - 256).collect();
+        let c: Vec<i64> = (0..3).map(|_| rng.int(-256, 256)).collect();
         let r2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         if (58_000..=65_536).contains(&r2) {
             let q = |v: i64| Rational::from_frac(v, 64).unwrap_or(Rational::ZERO);

@@ -11,6 +11,7 @@ use pushproof::locus3d::{
     FastPair3, Lemma1Proof3, Locus3dError, TolerancePair3, com_locus_3d, com_locus_3d_f64,
     largest_displacement3_with, standard_directions,
 };
+use pushproof::tolerance::fixture_class::SplitMix64;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::from_frac(n, d).unwrap()
@@ -28,23 +29,8 @@ fn cube(h: i64) -> Vec<QPoint3> {
     v
 }
 
-/// Deterministic pseudo-random generator (splitmix64).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next() % ((hi - lo + 1) as u64)) as i64
-    }
-}
-
 /// Random rational points near a sphere of radius `r` (coordinates k/8).
-fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
+fn blob(rng: &mut SplitMix64, n: usize, r: i64) -> Vec<QPoint3> {
     let mut out = Vec::new();
     while out.len() < n {
         let (x, y, z) = (
@@ -63,7 +49,7 @@ fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
 /// A generated pair: P_E = hull of a blob, P_I = P_E scaled by s about its
 /// centroid plus a small offset (inside by convexity).
 fn pair(seed: u64, n: usize) -> (Vec<QPoint3>, Vec<QPoint3>) {
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix64::new(seed);
     let outer = blob(&mut rng, n, 4);
     let pe = ConvexPolytope::from_points(&outer, "outer").unwrap();
     // Scale about the origin when it is inside (short numbers), else about
@@ -101,7 +87,7 @@ fn hull_of_cube_has_eight_vertices_six_faces_volume_and_centroid() {
 #[test]
 fn hull_faces_are_supporting_planes_and_contain_every_input_point() {
     for seed in 0..20 {
-        let mut rng = Rng(seed);
+        let mut rng = SplitMix64::new(seed);
         let pts = blob(&mut rng, 40, 3);
         let p = ConvexPolytope::from_points(&pts, "blob").unwrap();
         // Oracle: every face plane supports (all points on its inner side),
@@ -275,7 +261,7 @@ proptest! {
         let (inner, outer) = pair(seed, 12);
         let pair = TolerancePair3::from_points(&inner, &outer).unwrap();
         let locus = com_locus_3d(&pair, 6).unwrap();
-        let mut rng = Rng(seed ^ 0xABCD);
+        let mut rng = SplitMix64::new(seed ^ 0xABCD);
         let pe = pair.outer();
         // Convex instances.
         let mut pts = pair.inner().vertices().to_vec();

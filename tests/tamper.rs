@@ -30,6 +30,10 @@ use pushproof::io::{load_part, parse_part_json, part_to_json};
 use pushproof::mech::{Action, TransferFunction};
 use pushproof::plan::{PlanOptions, Planner, plan};
 
+#[path = "support/json_tamper.rs"]
+mod json_tamper;
+use json_tamper::{at, leaf_paths, node_paths, pointer};
+
 const ACTIONS: [Action; 3] = [Action::Push, Action::Squeeze, Action::PushSqueeze];
 
 fn example(name: &str) -> Part {
@@ -82,92 +86,21 @@ fn certificate(part: &Part, action: Action) -> Certificate {
 
 // ---------------------------------------------------------------- JSON paths
 
-#[derive(Clone, Debug, PartialEq)]
-enum Seg {
-    Key(String),
-    Idx(usize),
+/// An array index segment of a path (`json_tamper` paths hold object keys as
+/// strings and array indices as numbers).
+fn index(n: &serde_json::Number) -> usize {
+    n.as_u64().expect("an array index") as usize
 }
 
-fn path_text(p: &[Seg]) -> String {
-    let mut s = String::new();
-    for seg in p {
-        match seg {
-            Seg::Key(k) => {
-                if !s.is_empty() {
-                    s.push('.');
-                }
-                s.push_str(k);
-            }
-            Seg::Idx(i) => s.push_str(&format!("[{i}]")),
-        }
-    }
-    s
-}
-
-fn get_mut<'a>(v: &'a mut Value, p: &[Seg]) -> &'a mut Value {
-    let mut cur = v;
-    for seg in p {
-        cur = match seg {
-            Seg::Key(k) => cur.get_mut(k.as_str()).expect("path exists"),
-            Seg::Idx(i) => cur.get_mut(*i).expect("path exists"),
-        };
-    }
-    cur
-}
-
-/// Every leaf (number or string) with its path.
-fn leaves(v: &Value, path: &mut Vec<Seg>, out: &mut Vec<(Vec<Seg>, Value)>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                path.push(Seg::Key(k.clone()));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Seg::Idx(i));
-                leaves(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Number(_) | Value::String(_) => out.push((path.clone(), v.clone())),
-        Value::Bool(_) | Value::Null => {}
-    }
-}
-
-/// Every object key and array element, by path (the last segment is what to remove).
-fn removables(v: &Value, path: &mut Vec<Seg>, out: &mut Vec<Vec<Seg>>) {
-    match v {
-        Value::Object(m) => {
-            for (k, x) in m {
-                path.push(Seg::Key(k.clone()));
-                out.push(path.clone());
-                removables(x, path, out);
-                path.pop();
-            }
-        }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                path.push(Seg::Idx(i));
-                out.push(path.clone());
-                removables(x, path, out);
-                path.pop();
-            }
-        }
-        _ => {}
-    }
-}
-
-fn remove_at(v: &mut Value, p: &[Seg]) {
+/// Remove the object key or array element at `p` (its last segment).
+fn remove_at(v: &mut Value, p: &[Value]) {
     let (last, parent) = p.split_last().expect("non-empty path");
-    match (get_mut(v, parent), last) {
-        (Value::Object(m), Seg::Key(k)) => {
+    match (at(v, parent), last) {
+        (Value::Object(m), Value::String(k)) => {
             m.remove(k);
         }
-        (Value::Array(a), Seg::Idx(i)) => {
-            a.remove(*i);
+        (Value::Array(a), Value::Number(i)) => {
+            a.remove(index(i));
         }
         _ => unreachable!(),
     }
@@ -206,18 +139,8 @@ fn digit_variants(s: &str) -> Vec<String> {
 }
 
 /// Mutations of one leaf: (description, new value).
-fn leaf_mutations(path: &[Seg], leaf: &Value) -> Vec<(String, Value)> {
-    let key = path
-        .iter()
-        .rev()
-        .find_map(|s| {
-            if let Seg::Key(k) = s {
-                Some(k.as_str())
-            } else {
-                None
-            }
-        })
-        .unwrap_or("");
+fn leaf_mutations(path: &[Value], leaf: &Value) -> Vec<(String, Value)> {
+    let key = path.iter().rev().find_map(Value::as_str).unwrap_or("");
     let mut out: Vec<(String, Value)> = Vec::new();
     match leaf {
         Value::Number(n) => {
@@ -295,14 +218,17 @@ fn leaf_mutations(path: &[Seg], leaf: &Value) -> Vec<(String, Value)> {
 
 /// Steps at which a violation is expected for a mutation at `path`
 /// (`None`: anywhere, the field is not step-local).
-fn expected_steps(path: &[Seg], m: usize, removal: bool) -> Option<Vec<usize>> {
+fn expected_steps(path: &[Value], m: usize, removal: bool) -> Option<Vec<usize>> {
     match path {
-        [Seg::Key(s), Seg::Idx(i), rest @ ..] if s == "steps" && !(removal && rest.is_empty()) => {
-            Some(vec![i + 1])
+        [Value::String(s), Value::Number(i), rest @ ..]
+            if s == "steps" && !(removal && rest.is_empty()) =>
+        {
+            Some(vec![index(i) + 1])
         }
-        [Seg::Key(s), Seg::Idx(i), ..] if s == "angles" && !removal => {
+        [Value::String(s), Value::Number(i), ..] if s == "angles" && !removal => {
+            let i = index(i);
             let mut v = Vec::new();
-            if *i >= 1 {
+            if i >= 1 {
                 v.push(i + 1);
             }
             if i + 1 < m {
@@ -313,14 +239,14 @@ fn expected_steps(path: &[Seg], m: usize, removal: bool) -> Option<Vec<usize>> {
             }
             Some(v)
         }
-        [Seg::Key(s), ..] if s == "outcome" => Some(vec![0, m]),
+        [Value::String(s), ..] if s == "outcome" => Some(vec![0, m]),
         _ => None,
     }
 }
 
-fn is_unread(path: &[Seg]) -> bool {
+fn is_unread(path: &[Value]) -> bool {
     path.iter()
-        .any(|s| matches!(s, Seg::Key(k) if k == "approx" || k.ends_with("_f64")))
+        .any(|s| matches!(s, Value::String(k) if k == "approx" || k.ends_with("_f64")))
 }
 
 enum Verdict {
@@ -489,20 +415,21 @@ fn tamper(label: &str, part: &Part, tally: &mut Tally) {
             tally,
         );
 
-        let mut ls = Vec::new();
-        leaves(&orig, &mut Vec::new(), &mut ls);
-        for (path, leaf) in &ls {
+        let ls = leaf_paths(&orig);
+        for path in &ls {
+            let leaf = orig
+                .pointer(&pointer(path))
+                .expect("a leaf of the certificate");
             let unread = is_unread(path);
             let expect = expected_steps(path, m, false);
             for (desc, new) in leaf_mutations(path, leaf) {
                 let mut v = orig.clone();
-                *get_mut(&mut v, path) = new;
+                *at(&mut v, path) = new;
                 let res = judge(&v, expect.as_deref(), unread, &mut cache);
-                record(format!("{} {desc}", path_text(path)), res, unread, tally);
+                record(format!("{} {desc}", pointer(path)), res, unread, tally);
             }
         }
-        let mut rs = Vec::new();
-        removables(&orig, &mut Vec::new(), &mut rs);
+        let rs = node_paths(&orig);
         for path in &rs {
             // Removing a human-only field may be refused by the file schema
             // (exit 2); only its value is guaranteed to be ignored.
@@ -511,7 +438,7 @@ fn tamper(label: &str, part: &Part, tally: &mut Tally) {
             remove_at(&mut v, path);
             let expect = expected_steps(path, m, true);
             let res = judge(&v, expect.as_deref(), unread, &mut cache);
-            record(format!("{} removed", path_text(path)), res, unread, tally);
+            record(format!("{} removed", pointer(path)), res, unread, tally);
         }
         // Every optional hint, dropped, is rejected at its step.
         for (i, st) in orig["steps"].as_array().unwrap().iter().enumerate() {
@@ -536,7 +463,9 @@ fn tamper(label: &str, part: &Part, tally: &mut Tally) {
             }
         }
         eprintln!(
-            "{name}: {m} action(s): {} rejected, {} accepted for the right reason (claim still true), {} accepted (unread approx field)",
+            "{name}: {m} action(s), {} leaves visited, {} nodes dropped: {} rejected, {} accepted for the right reason (claim still true), {} accepted (unread approx field)",
+            ls.len(),
+            rs.len(),
             tally.rejected - r0,
             tally.accepted_right - a0,
             tally.accepted_unread - u0

@@ -5,25 +5,14 @@
 //! an integer monotone chain of its own, not the library's, so the parts do
 //! not depend on the code being measured.
 
+use pushproof::tolerance::fixture_class::SplitMix64;
+
 /// Radius of the circle the points are rounded from.
 pub const RADIUS: f64 = 1e6;
 
-/// SplitMix64: a small deterministic generator (no `rand` dependency).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// Uniform in `[0, 1)`.
+fn next_f64(rng: &mut SplitMix64) -> f64 {
+    (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
 fn cross(o: (i64, i64), a: (i64, i64), b: (i64, i64)) -> i128 {
@@ -60,10 +49,10 @@ fn integer_hull(mut pts: Vec<(i64, i64)>) -> Vec<(i64, i64)> {
 
 /// Hull of `n` random integer points on the circle of radius [`RADIUS`].
 pub fn random_convex(n: usize, seed: u64) -> Vec<(i64, i64)> {
-    let mut rng = SplitMix(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ n as u64);
+    let mut rng = SplitMix64::new(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ n as u64);
     let pts = (0..n)
         .map(|_| {
-            let t = rng.next_f64() * std::f64::consts::TAU;
+            let t = next_f64(&mut rng) * std::f64::consts::TAU;
             (
                 (RADIUS * t.cos()).round() as i64,
                 (RADIUS * t.sin()).round() as i64,

@@ -47,10 +47,10 @@
 use serde_json::{Value, json};
 
 use crate::exact::{Rational, Sign};
-use crate::io::number::read_number;
 
-use super::com_locus_3d_solid::{Flat, P3, Solid, dot, hull};
+use super::com_locus_3d_solid::{Flat, Solid, hull};
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
+use super::point3::{self, P3, Reader, dot, is_zero};
 
 /// The certificate kind this module checks.
 pub const KIND: &str = "com-locus-3d-approximation";
@@ -64,45 +64,8 @@ pub const MAX_PAIR_VERTICES_3D: usize = 20_000;
 /// Largest `bits` (precision of the brackets) a certificate may state.
 pub const MAX_BITS_3D: u64 = 1024;
 
-fn malformed(reason: impl Into<String>) -> DocumentError {
-    DocumentError::Malformed {
-        kind: KIND.into(),
-        reason: reason.into(),
-    }
-}
-
-fn num(v: &Value, path: &str) -> Result<Rational, DocumentError> {
-    read_number(v, path).map_err(|e| malformed(e.to_string()))
-}
-
-fn point(v: &Value, path: &str) -> Result<P3, DocumentError> {
-    match v.as_array().map(Vec::as_slice) {
-        Some([x, y, z]) => Ok([
-            num(x, &format!("{path}[0]"))?,
-            num(y, &format!("{path}[1]"))?,
-            num(z, &format!("{path}[2]"))?,
-        ]),
-        _ => Err(malformed(format!(
-            "field `{path}`: expected a point [x, y, z]"
-        ))),
-    }
-}
-
-fn points(v: &Value, path: &str, limit: usize) -> Result<Vec<P3>, DocumentError> {
-    let a = v
-        .as_array()
-        .ok_or_else(|| malformed(format!("field `{path}`: expected an array of [x, y, z]")))?;
-    if a.len() > limit {
-        return Err(malformed(format!(
-            "field `{path}`: {} entries exceed the limit {limit}",
-            a.len()
-        )));
-    }
-    a.iter()
-        .enumerate()
-        .map(|(i, p)| point(p, &format!("{path}[{i}]")))
-        .collect()
-}
+/// Reads this kind's exact numbers and points.
+const READ: Reader = Reader::new(KIND);
 
 /// A stated sign: `"positive"`, `"zero"` or `"negative"`.
 fn sign(v: &Value, path: &str) -> Result<Sign, DocumentError> {
@@ -110,7 +73,7 @@ fn sign(v: &Value, path: &str) -> Result<Sign, DocumentError> {
         Some("positive") => Ok(Sign::Positive),
         Some("zero") => Ok(Sign::Zero),
         Some("negative") => Ok(Sign::Negative),
-        _ => Err(malformed(format!(
+        _ => Err(READ.malformed(format!(
             "field `{path}`: expected \"positive\", \"zero\" or \"negative\""
         ))),
     }
@@ -138,12 +101,12 @@ struct ClaimedFacet {
 }
 
 fn facets(v: &Value) -> Result<Vec<ClaimedFacet>, DocumentError> {
-    let dirs = points(&v["directions"], "directions", MAX_FACETS_3D)?;
+    let dirs = READ.points(&v["directions"], "directions", MAX_FACETS_3D)?;
     let fs = v["facets"]
         .as_array()
-        .ok_or_else(|| malformed("field `facets`: expected an array of facet objects"))?;
+        .ok_or_else(|| READ.malformed("field `facets`: expected an array of facet objects"))?;
     if dirs.len() != fs.len() {
-        return Err(malformed(format!(
+        return Err(READ.malformed(format!(
             "`directions` has {} entries but `facets` has {}; give one facet per direction",
             dirs.len(),
             fs.len()
@@ -154,13 +117,13 @@ fn facets(v: &Value) -> Result<Vec<ClaimedFacet>, DocumentError> {
         let p = |k: &str| format!("facets[{j}].{k}");
         out.push(ClaimedFacet {
             u,
-            lo: num(&f["lo"], &p("lo"))?,
-            hi: num(&f["hi"], &p("hi"))?,
+            lo: READ.num(&f["lo"], &p("lo"))?,
+            hi: READ.num(&f["hi"], &p("hi"))?,
             sign_lo: sign(&f["sign_f_lo"], &p("sign_f_lo"))?,
             sign_hi: sign(&f["sign_f_hi"], &p("sign_f_hi"))?,
-            bound: num(&f["bound"], &p("bound"))?,
-            witness_x: num(&f["witness_x"], &p("witness_x"))?,
-            witness_centroid: point(&f["witness_centroid"], &p("witness_centroid"))?,
+            bound: READ.num(&f["bound"], &p("bound"))?,
+            witness_x: READ.num(&f["witness_x"], &p("witness_x"))?,
+            witness_centroid: READ.point(&f["witness_centroid"], &p("witness_centroid"))?,
         });
     }
     Ok(out)
@@ -178,7 +141,7 @@ fn flat_reason(f: &Flat) -> &'static str {
 fn minmax_mass(inner: &Solid, outer: &Solid, u: &P3, x: &Rational) -> (Rational, P3) {
     let (vi, mi) = inner.clipped_mass(u, x, true);
     let (ve, me) = outer.clipped_mass(u, x, false);
-    (vi + ve, [&mi[0] + &me[0], &mi[1] + &me[1], &mi[2] + &me[2]])
+    (vi + ve, point3::add(&mi, &me))
 }
 
 /// `24·F(x) = 24 (⟨u, ∫ p⟩ − x·V)`, exact (same sign as `F`).
@@ -191,7 +154,7 @@ fn f_value(inner: &Solid, outer: &Solid, u: &P3, x: &Rational) -> Rational {
 fn minmax_centroid(inner: &Solid, outer: &Solid, u: &P3, x: &Rational) -> Option<P3> {
     let (v6, m24) = minmax_mass(inner, outer, u, x);
     let inv = (v6 * Rational::from_int(4)).recip()?;
-    Some([&m24[0] * &inv, &m24[1] * &inv, &m24[2] * &inv])
+    Some(point3::scale(&m24, &inv))
 }
 
 fn violation(location: String, reason: String) -> DocumentViolation {
@@ -207,7 +170,7 @@ fn spanning_violations(dirs: &[P3]) -> Vec<DocumentViolation> {
     let mut out: Vec<DocumentViolation> = dirs
         .iter()
         .enumerate()
-        .filter(|(_, u)| u.iter().all(Rational::is_zero))
+        .filter(|(_, u)| is_zero(u))
         .map(|(j, _)| {
             violation(
                 format!("direction {j} (directions[{j}])"),
@@ -258,36 +221,27 @@ fn report(
     DocumentReport::new(KIND, violations, summary, details)
 }
 
-fn pstr(p: &P3) -> String {
-    format!(
-        "({}, {}, {})",
-        p[0].to_exact_string(),
-        p[1].to_exact_string(),
-        p[2].to_exact_string()
-    )
-}
-
 /// Check a `com-locus-3d-approximation` certificate (see the [module
 /// docs](self)); every violation is reported with its location.
 pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
     let pair = &v["pair"];
     if !pair.is_object() {
-        return Err(malformed(
+        return Err(READ.malformed(
             "field `pair` is missing (an object with `inner` and `outer` vertex lists)",
         ));
     }
-    let inner_pts = points(&pair["inner"], "pair.inner", MAX_PAIR_VERTICES_3D)?;
-    let outer_pts = points(&pair["outer"], "pair.outer", MAX_PAIR_VERTICES_3D)?;
+    let inner_pts = READ.points(&pair["inner"], "pair.inner", MAX_PAIR_VERTICES_3D)?;
+    let outer_pts = READ.points(&pair["outer"], "pair.outer", MAX_PAIR_VERTICES_3D)?;
     let facets = facets(v)?;
     let bits = v["bits"]
         .as_u64()
         .filter(|b| (1..=MAX_BITS_3D).contains(b))
         .ok_or_else(|| {
-            malformed(format!(
+            READ.malformed(format!(
                 "field `bits`: expected an integer in 1..={MAX_BITS_3D}"
             ))
         })?;
-    let slack = num(&v["facet_slack"], "facet_slack")?;
+    let slack = READ.num(&v["facet_slack"], "facet_slack")?;
     let mut violations = Vec::new();
     let inner = hull(&inner_pts).map_err(|f| (f, "pair.inner"));
     let outer = hull(&outer_pts).map_err(|f| (f, "pair.outer"));
@@ -309,7 +263,7 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
                 format!("pair.inner vertex {i}"),
                 format!(
                     "P_I ⊄ P_E: inner vertex {i} {} lies outside the plane of P_E's boundary triangle {t}",
-                    pstr(p)
+                    point3::text(p)
                 ),
             ));
         }
@@ -317,7 +271,7 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
     let pair_ok = violations.is_empty();
     let dirs: Vec<P3> = facets.iter().map(|f| f.u.clone()).collect();
     violations.extend(spanning_violations(&dirs));
-    if dirs.iter().any(|u| u.iter().all(Rational::is_zero)) {
+    if dirs.iter().any(is_zero) {
         return Ok(report(violations, Vec::new(), json!({})));
     }
     if slack.sign() == Sign::Negative {
@@ -345,43 +299,31 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
                 format!("the bracket [lo, hi] is wider than 2^-{bits} (the stated precision)"),
             );
         }
-        let s_lo = f_value(&inner, &outer, &f.u, &f.lo).sign();
-        if s_lo == Sign::Negative {
-            bad(
-                "lo",
-                format!(
-                    "F(lo) < 0, i.e. X_c(P*[lo]) < lo: the largest displacement m_{j} is below lo"
-                ),
-            );
-        }
-        if s_lo != f.sign_lo {
-            bad(
-                "sign_f_lo",
-                format!(
-                    "stated sign of F(lo) is {} but it is {}",
-                    sign_name(f.sign_lo),
-                    sign_name(s_lo)
-                ),
-            );
-        }
-        let s_hi = f_value(&inner, &outer, &f.u, &f.hi).sign();
-        if s_hi == Sign::Positive {
-            bad(
-                "hi",
-                format!(
-                    "F(hi) > 0, i.e. X_c(P*[hi]) > hi: the largest displacement m_{j} is above hi"
-                ),
-            );
-        }
-        if s_hi != f.sign_hi {
-            bad(
-                "sign_f_hi",
-                format!(
-                    "stated sign of F(hi) is {} but it is {}",
-                    sign_name(f.sign_hi),
-                    sign_name(s_hi)
-                ),
-            );
+        // The bracket's ends: F(lo) ≥ 0 ≥ F(hi), with the stated signs.
+        let ends = [
+            ("lo", &f.lo, f.sign_lo, Sign::Negative, "<", "below"),
+            ("hi", &f.hi, f.sign_hi, Sign::Positive, ">", "above"),
+        ];
+        for (end, x, stated, wrong, cmp, side) in ends {
+            let s = f_value(&inner, &outer, &f.u, x).sign();
+            if s == wrong {
+                bad(
+                    end,
+                    format!(
+                        "F({end}) {cmp} 0, i.e. X_c(P*[{end}]) {cmp} {end}: the largest displacement m_{j} is {side} {end}"
+                    ),
+                );
+            }
+            if s != stated {
+                bad(
+                    &format!("sign_f_{end}"),
+                    format!(
+                        "stated sign of F({end}) is {} but it is {}",
+                        sign_name(stated),
+                        sign_name(s)
+                    ),
+                );
+            }
         }
         if f.bound < f.hi {
             bad(
@@ -407,7 +349,10 @@ pub fn check_com_locus_3d(v: &Value) -> Result<DocumentReport, DocumentError> {
                 if c != f.witness_centroid {
                     bad(
                         "witness_centroid",
-                        format!("not the centroid of P*[x_{j}], which is {}", pstr(&c)),
+                        format!(
+                            "not the centroid of P*[x_{j}], which is {}",
+                            point3::text(&c)
+                        ),
                     );
                 }
                 let gap = &f.bound - &dot(&f.u, &c);

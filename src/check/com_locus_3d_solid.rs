@@ -31,29 +31,7 @@ use dashu::integer::{IBig, UBig};
 
 use crate::exact::{Rational, Sign};
 
-/// A point of ℝ³ with rational coordinates.
-pub(super) type P3 = [Rational; 3];
-
-fn sub(a: &P3, b: &P3) -> P3 {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
-}
-
-/// `⟨a, b⟩`.
-pub(super) fn dot(a: &P3, b: &P3) -> Rational {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
-}
-
-fn cross(a: &P3, b: &P3) -> P3 {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-
-fn is_zero(a: &P3) -> bool {
-    a.iter().all(Rational::is_zero)
-}
+use super::point3::{P3, add, cross, dot, is_zero, scale, sub};
 
 /// Why a point set has no hull with volume.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -271,7 +249,7 @@ impl Solid {
             return (Rational::ZERO, zero());
         };
         let k = x * &r;
-        let o = [&u[0] * &k, &u[1] * &k, &u[2] * &k];
+        let o = scale(u, &k);
         let t: Vec<Rational> = self
             .pts
             .iter()
@@ -301,11 +279,7 @@ impl Solid {
                 {
                     let l = &t[i] / &(&t[i] - &t[j]);
                     let d = sub(&self.pts[j], &self.pts[i]);
-                    let q = [
-                        &self.pts[i][0] + &(&d[0] * &l),
-                        &self.pts[i][1] + &(&d[1] * &l),
-                        &self.pts[i][2] + &(&d[2] * &l),
-                    ];
+                    let q = add(&self.pts[i], &scale(&d, &l));
                     poly.push(sub(&q, &o));
                 }
             }

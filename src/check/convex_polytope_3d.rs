@@ -64,11 +64,15 @@ use std::collections::{HashMap, VecDeque};
 use serde_json::{Value, json};
 
 use crate::exact::{RInterval, Rational, Sign, enclosure};
-use crate::io::number::{exact_json, read_number};
+use crate::io::number::exact_json;
 
 use super::convex_polytope_3d_lemma4::{check_chord, check_distance};
 use super::convex_polytope_3d_steiner::{SteinerRecomputed, recompute_steiner};
 use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity};
+use super::point3::{self, Reader};
+// The sections (`convex_polytope_3d_lemma4`, `_steiner`) take the vector
+// maths from here.
+pub(super) use super::point3::{P3, cross, dot, is_zero, neg, sub, text as pt};
 
 /// The certificate kind this module checks.
 pub const KIND: &str = "convex-polytope-3d";
@@ -96,36 +100,8 @@ pub const BITS_RANGE: (u64, u64) = (32, 512);
 /// Guard bits of the checker's own enclosures above the stated `bits`.
 pub const GUARD_BITS: u32 = 24;
 
-/// A point of ℝ³.
-pub(super) type P3 = [Rational; 3];
-
-pub(super) fn sub(a: &P3, b: &P3) -> P3 {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
-}
-
-pub(super) fn dot(a: &P3, b: &P3) -> Rational {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
-}
-
-pub(super) fn cross(a: &P3, b: &P3) -> P3 {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-
-fn scale(a: &P3, k: &Rational) -> P3 {
-    [&a[0] * k, &a[1] * k, &a[2] * k]
-}
-
-pub(super) fn neg(a: &P3) -> P3 {
-    [-a[0].clone(), -a[1].clone(), -a[2].clone()]
-}
-
-pub(super) fn is_zero(a: &P3) -> bool {
-    a.iter().all(Rational::is_zero)
-}
+/// Reads this kind's exact numbers and points.
+const READ: Reader = Reader::new(KIND);
 
 /// One face as stated.
 pub(super) struct StatedFace {
@@ -143,27 +119,15 @@ pub(super) struct Body {
 }
 
 pub(super) fn malformed(reason: impl Into<String>) -> DocumentError {
-    DocumentError::Malformed {
-        kind: KIND.into(),
-        reason: reason.into(),
-    }
+    READ.malformed(reason)
 }
 
 pub(super) fn num(v: &Value, path: &str) -> Result<Rational, DocumentError> {
-    read_number(v, path).map_err(|e| malformed(e.to_string()))
+    READ.num(v, path)
 }
 
 pub(super) fn point(v: &Value, path: &str) -> Result<P3, DocumentError> {
-    match v.as_array().map(Vec::as_slice) {
-        Some([x, y, z]) => Ok([
-            num(x, &format!("{path}[0]"))?,
-            num(y, &format!("{path}[1]"))?,
-            num(z, &format!("{path}[2]"))?,
-        ]),
-        _ => Err(malformed(format!(
-            "field `{path}`: expected a point [x, y, z]"
-        ))),
-    }
+    READ.point(v, path)
 }
 
 pub(super) fn interval(v: &Value, path: &str) -> Result<RInterval, DocumentError> {
@@ -210,15 +174,6 @@ fn not_robust(location: impl Into<String>, reason: impl Into<String>) -> Documen
         severity: Severity::NotRobust,
         reason: reason.into(),
     }
-}
-
-pub(super) fn pt(p: &P3) -> String {
-    format!(
-        "({}, {}, {})",
-        p[0].to_exact_string(),
-        p[1].to_exact_string(),
-        p[2].to_exact_string()
-    )
 }
 
 fn parse_body(v: &Value) -> Result<Body, DocumentError> {
@@ -717,8 +672,7 @@ pub fn check_convex_polytope_3d(v: &Value) -> Result<DocumentReport, DocumentErr
         .unwrap_or(Rational::ZERO);
     let c = {
         let o = &p.body.vertices[0];
-        let r = scale(&m24, &inv);
-        [&o[0] + &r[0], &o[1] + &r[1], &o[2] + &r[2]]
+        point3::add(o, &point3::scale(&m24, &inv))
     };
     if volume != p.volume {
         out.push(violation(

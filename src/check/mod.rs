@@ -21,6 +21,7 @@ mod half_rho_replay;
 pub mod landing;
 pub mod locus_facts;
 mod locus_facts_eval;
+mod point3;
 pub mod rederive;
 pub mod tolerance_claim_facts;
 mod tolerance_claim_facts_fixture;

@@ -19,6 +19,7 @@ use crate::locus3d::{
     Lemma1Proof3, TolerancePair3, certify_convex_polytope, certify_locus_3d, com_locus_3d,
     largest_displacement3_with, standard_directions,
 };
+use crate::tolerance::fixture_class::SplitMix64;
 
 use super::artifacts::FamilyCertificate;
 use super::locus_3d_thm5::check_thm5_3d;
@@ -113,24 +114,22 @@ fn pts(v: &[[i64; 3]]) -> Vec<QPoint3> {
         .collect()
 }
 
-/// splitmix64, for seeded instances.
-pub(crate) struct Rng(pub(crate) u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+/// The eight corners of the box `[lo, hi]`, `x` varying fastest, then `y`,
+/// then `z`.
+fn box_corners(lo: [i64; 3], hi: [i64; 3]) -> Vec<QPoint3> {
+    let mut out = Vec::with_capacity(8);
+    for z in [lo[2], hi[2]] {
+        for y in [lo[1], hi[1]] {
+            for x in [lo[0], hi[0]] {
+                out.push(QPoint3::from_ints(x, y, z));
+            }
+        }
     }
-    pub(crate) fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next() % ((hi - lo + 1) as u64)) as i64
-    }
+    out
 }
 
 /// Random points on a `1/8` grid in the shell `0.75 r ≤ |p| ≤ r`.
-pub(crate) fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
+pub(crate) fn blob(rng: &mut SplitMix64, n: usize, r: i64) -> Vec<QPoint3> {
     let mut out = Vec::new();
     while out.len() < n {
         let c = [
@@ -149,19 +148,7 @@ pub(crate) fn blob(rng: &mut Rng, n: usize, r: i64) -> Vec<QPoint3> {
 /// Named exact convex polytopes: fixed shapes and seeded random hulls.
 pub(crate) fn polytopes(seed: u64, random: usize) -> Vec<(String, ConvexPolytope)> {
     let mut out: Vec<(String, Vec<QPoint3>)> = vec![
-        (
-            "cube [-1,1]^3".into(),
-            pts(&[
-                [-1, -1, -1],
-                [1, -1, -1],
-                [-1, 1, -1],
-                [1, 1, -1],
-                [-1, -1, 1],
-                [1, -1, 1],
-                [-1, 1, 1],
-                [1, 1, 1],
-            ]),
-        ),
+        ("cube [-1,1]^3".into(), box_corners([-1; 3], [1; 3])),
         (
             "simplex".into(),
             pts(&[[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]),
@@ -181,21 +168,9 @@ pub(crate) fn polytopes(seed: u64, random: usize) -> Vec<(String, ConvexPolytope
                 [0, 0, -1],
             ]),
         ),
-        (
-            "box 8×1×1".into(),
-            pts(&[
-                [0, 0, 0],
-                [8, 0, 0],
-                [0, 1, 0],
-                [8, 1, 0],
-                [0, 0, 1],
-                [8, 0, 1],
-                [0, 1, 1],
-                [8, 1, 1],
-            ]),
-        ),
+        ("box 8×1×1".into(), box_corners([0; 3], [8, 1, 1])),
     ];
-    let mut rng = Rng(seed);
+    let mut rng = SplitMix64::new(seed);
     for i in 0..random {
         out.push((
             format!("random hull #{i} (seed {seed})"),
@@ -223,7 +198,7 @@ pub(crate) fn poly_json(p: &ConvexPolytope) -> serde_json::Value {
 /// Seeded pairs `P_I ⊆ P_E`: `P_I` a fixed or random hull, `P_E` the hull of
 /// `P_I` with each vertex pushed outward by a random grid offset.
 pub(crate) fn pairs(seed: u64, random: usize) -> Vec<(String, TolerancePair3)> {
-    let mut rng = Rng(seed ^ 0x3D);
+    let mut rng = SplitMix64::new(seed ^ 0x3D);
     polytopes(seed, random)
         .into_iter()
         .filter_map(|(name, pi)| {
@@ -249,26 +224,8 @@ fn pair_json(p: &TolerancePair3) -> serde_json::Value {
 /// A tolerance pair with a datum face: `P_I = [-1,1]³`, `P_E = [-1,2]×[-1,1]²`
 /// (the face `x = −1` is exact, the face `x = 1` may grow to `x = 2`).
 fn datum_pair() -> Option<TolerancePair3> {
-    let inner = pts(&[
-        [-1, -1, -1],
-        [1, -1, -1],
-        [-1, 1, -1],
-        [1, 1, -1],
-        [-1, -1, 1],
-        [1, -1, 1],
-        [-1, 1, 1],
-        [1, 1, 1],
-    ]);
-    let outer = pts(&[
-        [-1, -1, -1],
-        [2, -1, -1],
-        [-1, 1, -1],
-        [2, 1, -1],
-        [-1, -1, 1],
-        [2, -1, 1],
-        [-1, 1, 1],
-        [2, 1, 1],
-    ]);
+    let inner = box_corners([-1; 3], [1; 3]);
+    let outer = box_corners([-1; 3], [2, 1, 1]);
     TolerancePair3::from_points(&inner, &outer).ok()
 }
 

@@ -16,6 +16,7 @@ use crate::locus::hammer::{
     brute_force_max_ratio, chord_ratio_in_direction, hammer_distance, max_chord_ratio,
 };
 use crate::locus::steiner::{inscribed_disk, steiner_check};
+use crate::tolerance::fixture_class::SplitMix64;
 
 use super::artifacts::FamilyCertificate;
 use super::locus_section4_examples as ex;
@@ -224,21 +225,6 @@ pub(crate) fn pts(v: &[(i64, i64)]) -> Vec<QPoint> {
     v.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect()
 }
 
-/// SplitMix64 (deterministic instance generator).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        lo + (self.next() % ((hi - lo + 1) as u64)) as i64
-    }
-}
-
 /// Convex test polygons: named fixed shapes plus random hulls and random
 /// triangles (seeded).
 pub(crate) fn convex_instances(seed: u64, random: usize) -> Vec<(String, ConvexPolygon)> {
@@ -258,7 +244,7 @@ pub(crate) fn convex_instances(seed: u64, random: usize) -> Vec<(String, ConvexP
             out.push((name.to_string(), c));
         }
     }
-    let mut rng = Rng(seed ^ 0x10C5_5EC4);
+    let mut rng = SplitMix64::new(seed ^ 0x10C5_5EC4);
     for i in 0..random {
         let n = if i % 3 == 0 { 3 } else { 6 + (i % 7) };
         let p: Vec<QPoint> = (0..n)

@@ -246,6 +246,21 @@ impl SplitMix64 {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
     }
+
+    /// An integer in `lo..=hi`: `lo + next_u64() mod (hi − lo + 1)` (the
+    /// modulo bias is irrelevant for instance generation). Always takes
+    /// exactly one draw, also when `hi ≤ lo` (then it is `lo`), so a stream
+    /// does not depend on the ranges asked.
+    pub fn int(&mut self, lo: i64, hi: i64) -> i64 {
+        let r = self.next_u64();
+        if hi <= lo {
+            return lo;
+        }
+        match hi.abs_diff(lo).checked_add(1) {
+            Some(n) => lo.wrapping_add((r % n) as i64),
+            None => r as i64, // the range is all of i64
+        }
+    }
 }
 
 /// Rational polygon → surd points.
