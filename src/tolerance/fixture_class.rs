@@ -267,3 +267,26 @@ impl SplitMix64 {
 pub fn to_surd(v: &[Point<Rational>]) -> Vec<SPoint> {
     super::fixture_model::rational_points(v)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::SplitMix64;
+
+    #[test]
+    fn int_is_lo_plus_one_draw_modulo_the_range_size() {
+        let (mut a, mut b) = (SplitMix64::new(7), SplitMix64::new(7));
+        for (lo, hi) in [(-20, 20), (0, 7), (-256, 256), (5, 5), (3, 1)] {
+            let r = b.next_u64();
+            let want = if hi <= lo {
+                lo
+            } else {
+                lo + (r % ((hi - lo + 1) as u64)) as i64
+            };
+            assert_eq!(a.int(lo, hi), want, "int({lo}, {hi})");
+        }
+        for _ in 0..100 {
+            let x = a.int(i64::MIN, i64::MAX);
+            assert_eq!(x, b.next_u64() as i64);
+        }
+    }
+}
