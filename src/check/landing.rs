@@ -6,7 +6,7 @@
 
 use std::cmp::Ordering;
 
-use crate::exact::enclosure::{RInterval, angle_of_dir, dir_enclosure};
+use crate::exact::enclosure::{RInterval, angle_of, angle_of_dir};
 use crate::exact::{Dir, Interval, Rational, Sign};
 use crate::geom::{QPoint, canonical_mod, cmp_angle};
 use dashu::base::UnsignedAbs;
@@ -31,25 +31,20 @@ fn to_dir(p: &QPoint) -> Option<Dir> {
     Dir::new(p.x.clone(), p.y.clone())
 }
 
-/// Most rotation enclosures kept by [`cached_dir_enclosure`] (per thread).
-const ENCLOSURE_MEMO_CAPACITY: usize = 4096;
+mod memo;
 
-thread_local! {
-    /// Rotation enclosures computed on this thread, by `(Δ, bits)`. Both
-    /// ends of a set are rotated by the same `Δ` one after the other, and
-    /// `certify`'s closing self-check re-checks every landing it has just
-    /// made with the same `(Δ, bits)`, so each enclosure is computed once.
-    /// The value is a pure function of the key (a certified enclosure,
-    /// whatever the file says), so the memo cannot change a verdict. It is
-    /// emptied when full.
-    static ENCLOSURE_MEMO: std::cell::RefCell<std::collections::HashMap<(Rational, u32), (Dir, Dir)>> =
-        std::cell::RefCell::new(std::collections::HashMap::new());
-}
+/// Most rotation enclosures kept by [`cached_dir_enclosure`] (distinct `Δ`,
+/// per thread).
+#[cfg(test)]
+const ENCLOSURE_MEMO_CAPACITY: usize = memo::CAPACITY;
 
-/// Empty this thread's memo of rotation enclosures (benches use it to time
-/// a cold check).
+/// Empty this thread's memos of rotation enclosures and angle bounds
+/// (benches use it to time a cold check). Both ends of a set are rotated by
+/// the same `Δ` one after the other, and `certify`'s closing self-check
+/// re-checks every landing and margin it has just made, so each value is
+/// computed once; every memoised value is a pure function of its key.
 pub fn clear_enclosure_memo() {
-    ENCLOSURE_MEMO.with(|c| c.borrow_mut().clear());
+    memo::clear();
 }
 
 #[cfg(test)]
@@ -60,20 +55,7 @@ fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
 /// `f` applied to the (memoised) rotation enclosure of `delta` at `bits`,
 /// borrowed from the memo (no copies of its big coordinates).
 fn with_cached_dir_enclosure<R>(delta: &Rational, bits: u32, f: impl Fn(&Dir, &Dir) -> R) -> R {
-    let key = (delta.clone(), bits);
-    if let Some(r) = ENCLOSURE_MEMO.with(|c| c.borrow().get(&key).map(|(lo, hi)| f(lo, hi))) {
-        return r;
-    }
-    let (lo, hi) = dir_enclosure(delta, bits);
-    let r = f(&lo, &hi);
-    ENCLOSURE_MEMO.with(|c| {
-        let mut m = c.borrow_mut();
-        if m.len() >= ENCLOSURE_MEMO_CAPACITY {
-            m.clear();
-        }
-        m.insert(key, (lo, hi));
-    });
-    r
+    memo::with_rotation(delta, bits, f)
 }
 
 /// The integer coordinates `(X, Y)` of a positive multiple of the vector
@@ -123,7 +105,9 @@ fn integer_product(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> QPoin
 /// ([`integer_coords`]): the same directions as the rational products, with
 /// integer coordinates (positive scalings do not move a direction).
 pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Enclosed> {
-    to_dir(dir)?;
+    if dir.x.is_zero() && dir.y.is_zero() {
+        return None;
+    }
     if delta.is_zero() {
         return Some(Enclosed {
             lo: dir.clone(),
@@ -171,8 +155,18 @@ fn lower_half(p: &IvPoint) -> Option<bool> {
 /// The interval image of [`position`], or `None` when the reduction modulo
 /// `2π/k` cannot be decided on the enclosure.
 fn position_iv(x: &QPoint, base: &QPoint, k: u32) -> Option<IvPoint> {
-    let (xx, xy) = (x.x.enclosure(), x.y.enclosure());
-    let (bx, by) = (base.x.enclosure(), base.y.enclosure());
+    position_iv_of(&iv_point(x), &iv_point(base), k)
+}
+
+/// The enclosure box of a point's coordinates.
+fn iv_point(p: &QPoint) -> IvPoint {
+    (p.x.enclosure(), p.y.enclosure())
+}
+
+/// [`position_iv`] from the enclosure boxes of `x` and `base` (taken once
+/// by the caller: the same boxes, the same result).
+fn position_iv_of(x: &IvPoint, base: &IvPoint, k: u32) -> Option<IvPoint> {
+    let ((xx, xy), (bx, by)) = (*x, *base);
     let q = (xx * bx + xy * by, xy * bx - xx * by);
     match k {
         2 => {
@@ -216,7 +210,21 @@ fn cmp_angle_iv(p: &IvPoint, q: &IvPoint) -> Option<Ordering> {
 
 /// `position(x, bx, k)` against `position(y, by, k)` in angular order.
 fn cmp_positions(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Ordering {
-    if let (Some(p), Some(q)) = (position_iv(x, bx, k), position_iv(y, by, k))
+    cmp_positions_with(position_iv(x, bx, k), position_iv(y, by, k), x, bx, y, by, k)
+}
+
+/// [`cmp_positions`] given `p = position_iv(x, bx, k)` and
+/// `q = position_iv(y, by, k)`.
+fn cmp_positions_with(
+    p: Option<IvPoint>,
+    q: Option<IvPoint>,
+    x: &QPoint,
+    bx: &QPoint,
+    y: &QPoint,
+    by: &QPoint,
+    k: u32,
+) -> Ordering {
+    if let (Some(p), Some(q)) = (p, q)
         && let Some(o) = cmp_angle_iv(&p, &q)
     {
         return o;
@@ -227,7 +235,12 @@ fn cmp_positions(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Or
 /// Is `position(x, base, k)` the zero position (`x` in the direction of
 /// `base`, modulo `2π/k`)?
 fn at_zero(x: &QPoint, base: &QPoint, k: u32) -> bool {
-    if let Some(p) = position_iv(x, base, k)
+    at_zero_with(position_iv(x, base, k), x, base, k)
+}
+
+/// [`at_zero`] given `p = position_iv(x, base, k)`.
+fn at_zero_with(p: Option<IvPoint>, x: &QPoint, base: &QPoint, k: u32) -> bool {
+    if let Some(p) = p
         && matches!(p.1.sign(), Some(Sign::Positive | Sign::Negative))
     {
         return false;
@@ -247,9 +260,15 @@ fn at_zero(x: &QPoint, base: &QPoint, k: u32) -> bool {
 /// image outside the closed cone spanned by `lo` and `hi` (clockwise of
 /// `lo`, counter-clockwise of `hi`, or on the far side of `lo`), and `false`
 /// when undecided (the caller then decides exactly).
+#[cfg(test)]
 fn short_arc_misses_every_image(e: &Enclosed, a: &QPoint, k: u32) -> bool {
-    let iv = |p: &QPoint| (p.x.enclosure(), p.y.enclosure());
-    let (lo, hi, a) = (iv(&e.lo), iv(&e.hi), iv(a));
+    short_arc_misses_every_image_iv(&iv_point(&e.lo), &iv_point(&e.hi), &iv_point(a), k)
+}
+
+/// [`short_arc_misses_every_image`] on the enclosure boxes of `e.lo`,
+/// `e.hi` and `a`.
+fn short_arc_misses_every_image_iv(lo: &IvPoint, hi: &IvPoint, a: &IvPoint, k: u32) -> bool {
+    let (lo, hi, a) = (*lo, *hi, *a);
     let cross = |p: &IvPoint, q: &IvPoint| (p.0 * q.1 - p.1 * q.0).sign();
     let dot = |p: &IvPoint, q: &IvPoint| (p.0 * q.0 + p.1 * q.1).sign();
     let outside = |p: &IvPoint| {
@@ -257,12 +276,14 @@ fn short_arc_misses_every_image(e: &Enclosed, a: &QPoint, k: u32) -> bool {
             || cross(p, &hi) == Some(Sign::Negative)
             || dot(&lo, p) == Some(Sign::Negative)
     };
-    let images: Vec<IvPoint> = match k {
-        2 => vec![a, (-a.0, -a.1)],
-        4 => vec![a, (-a.1, a.0), (-a.0, -a.1), (a.1, -a.0)],
-        _ => vec![a],
-    };
-    images.iter().all(outside)
+    // The images in the same order as before (`all` stops at the first
+    // one not proved outside), without a vector.
+    let images = [a, (-a.1, a.0), (-a.0, -a.1), (a.1, -a.0)];
+    match k {
+        2 => outside(&images[0]) && outside(&images[2]),
+        4 => images.iter().all(outside),
+        _ => outside(&a),
+    }
 }
 
 /// `true` when `x` is strictly inside the open arc from `a` to `b` on
@@ -289,12 +310,35 @@ pub enum Verdict {
 }
 
 /// Is the enclosed direction strictly inside the open arc `(a, b)`?
+///
+/// The decisions of [`strictly_inside`] for both ends and of the order
+/// tests, with each point's enclosure box and each interval position taken
+/// once (every one is a pure function of its points; `tests` compares this
+/// with the composition of the separate tests).
 pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
-    let lo_in = strictly_inside(a, b, &e.lo, k);
-    let hi_in = strictly_inside(a, b, &e.hi, k);
+    let (ia, ib, ilo, ihi) = (iv_point(a), iv_point(b), iv_point(&e.lo), iv_point(&e.hi));
+    let (plo, phi, pb) = (
+        position_iv_of(&ilo, &ia, k),
+        position_iv_of(&ihi, &ia, k),
+        position_iv_of(&ib, &ia, k),
+    );
+    let b_zero = std::cell::OnceCell::new();
+    let b_at_zero = || *b_zero.get_or_init(|| at_zero_with(pb, b, a, k));
+    // strictly_inside(a, b, x, k) with p = position_iv(x, a, k).
+    let inside = |x: &QPoint, p: Option<IvPoint>| {
+        if at_zero_with(p, x, a, k) {
+            false
+        } else if b_at_zero() {
+            true
+        } else {
+            cmp_positions_with(p, pb, x, a, b, a, k) == Ordering::Less
+        }
+    };
+    let lo_in = inside(&e.lo, plo);
+    let hi_in = inside(&e.hi, phi);
     if lo_in && hi_in {
-        let ordered = short_arc_misses_every_image(e, a, k)
-            || cmp_positions(&e.lo, a, &e.hi, a, k) != Ordering::Greater;
+        let ordered = short_arc_misses_every_image_iv(&ilo, &ihi, &ia, k)
+            || cmp_positions_with(plo, phi, &e.lo, a, &e.hi, a, k) != Ordering::Greater;
         if ordered {
             Verdict::Inside
         } else {
@@ -304,7 +348,10 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
         // Both outside: outside unless the enclosure wraps over the whole arc,
         // which it cannot when it is shorter than the arc; call it straddling
         // if the arc is shorter than the enclosure.
-        if !at_zero(b, a, k) && cmp_positions(&e.hi, &e.lo, b, a, k) != Ordering::Less {
+        if !b_at_zero()
+            && cmp_positions_with(position_iv_of(&ihi, &ilo, k), pb, &e.hi, &e.lo, b, a, k)
+                != Ordering::Less
+        {
             Verdict::Straddles
         } else {
             Verdict::Outside
@@ -315,21 +362,29 @@ pub fn lands(a: &QPoint, b: &QPoint, e: &Enclosed, k: u32) -> Verdict {
 }
 
 /// Certified lower bound (radians) on the angle of a direction in `[0, 2π)`.
+///
+/// Memoised per thread on the normalized direction (see `memo`): the
+/// bound is a function of the direction alone.
 pub fn angle_lower(p: &QPoint, bits: u32) -> Rational {
-    // Fast certified path: the angle of the f64 enclosure box of the vector
-    // (rigorous interval arithmetic); exact series only when it fails.
     // The vector is first brought to its canonical representative (largest
     // component ±1), so every caller holding the same direction — certify
     // with mech's vectors, check with its own — gets the same bound.
     let Some((nx, ny)) = normalized_parts(p) else {
         return Rational::ZERO;
     };
+    memo::angle_lower(nx, ny, bits, angle_lower_normalized)
+}
+
+/// [`angle_lower`] of the normalized vector `(nx, ny)`.
+fn angle_lower_normalized(nx: &Rational, ny: &Rational, bits: u32) -> Rational {
+    // Fast certified path: the angle of the f64 enclosure box of the vector
+    // (rigorous interval arithmetic); exact series only when it fails.
     if let Some(iv) = crate::exact::enclosure::angle_interval(nx.enclosure(), ny.enclosure())
         && let Some(lo) = Rational::from_f64(iv.lo)
     {
         return Rational::max(&lo, &Rational::ZERO);
     }
-    match Dir::new(nx, ny) {
+    match Dir::new(nx.clone(), ny.clone()) {
         Some(n) => angle_of_dir(&n, bits).lo,
         None => Rational::ZERO,
     }
@@ -361,11 +416,17 @@ fn normalized_parts(p: &QPoint) -> Option<(Rational, Rational)> {
 }
 
 /// Certified enclosure of the angle of a direction.
+///
+/// `angle_of(x, y)` depends on the signs of `x`, `y` and the value `|y|/|x|`
+/// only, which the normalized vector shares: it is computed there, memoised
+/// per thread (see `memo`).
 pub fn angle_enclosure(p: &QPoint, bits: u32) -> RInterval {
-    match to_dir(p) {
-        Some(d) => angle_of_dir(&d, bits),
-        None => RInterval::point(Rational::ZERO),
-    }
+    let Some((nx, ny)) = normalized_parts(p) else {
+        return RInterval::point(Rational::ZERO);
+    };
+    memo::angle_enclosure(nx, ny, bits, |x, y, bits| {
+        angle_of(x, y, bits).unwrap_or_else(|| RInterval::point(Rational::ZERO))
+    })
 }
 
 /// Certified lower bound on the room clockwise of a landing: the angular
@@ -381,8 +442,13 @@ pub fn right_room(b: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
 }
 
 #[cfg(test)]
+#[path = "landing/fast_route_tests.rs"]
+mod fast_route_tests;
+
+#[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::enclosure::dir_enclosure;
     /// [`position`] by rational products (the reference for tests).
     fn position_rational(x: &QPoint, base: &QPoint, k: u32) -> QPoint {
         let q = QPoint::new(
@@ -516,7 +582,7 @@ mod tests {
             &cached_dir_enclosure(&a, 64),
             &cached_dir_enclosure(&b, 64)
         ));
-        assert!(ENCLOSURE_MEMO.with(|c| c.borrow().len()) <= ENCLOSURE_MEMO_CAPACITY);
+        assert!(memo::rotations_len() <= ENCLOSURE_MEMO_CAPACITY);
     }
 
     #[test]
