@@ -210,7 +210,15 @@ fn cmp_angle_iv(p: &IvPoint, q: &IvPoint) -> Option<Ordering> {
 
 /// `position(x, bx, k)` against `position(y, by, k)` in angular order.
 fn cmp_positions(x: &QPoint, bx: &QPoint, y: &QPoint, by: &QPoint, k: u32) -> Ordering {
-    cmp_positions_with(position_iv(x, bx, k), position_iv(y, by, k), x, bx, y, by, k)
+    cmp_positions_with(
+        position_iv(x, bx, k),
+        position_iv(y, by, k),
+        x,
+        bx,
+        y,
+        by,
+        k,
+    )
 }
 
 /// [`cmp_positions`] given `p = position_iv(x, bx, k)` and
