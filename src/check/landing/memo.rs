@@ -23,10 +23,13 @@ pub(super) const CAPACITY: usize = 4096;
 /// The key of an angle memo: the normalized vector `(x, y)` and the precision.
 type AngleKey = (Rational, Rational, u32);
 
+/// The rotation enclosures of one `Δ`: `(bits, lo, hi)` per precision asked.
+type RotationsOf = Vec<(u32, Dir, Dir)>;
+
 thread_local! {
     /// Rotation enclosures by `Δ`, each with its precisions: a lookup
     /// borrows `Δ` (no copy of the key on a hit).
-    static ROTATIONS: RefCell<HashMap<Rational, Vec<(u32, Dir, Dir)>>> =
+    static ROTATIONS: RefCell<HashMap<Rational, RotationsOf>> =
         RefCell::new(HashMap::new());
     /// `angle_lower` by normalized direction.
     static ANGLE_LOWER: RefCell<HashMap<AngleKey, Rational>> = RefCell::new(HashMap::new());
