@@ -138,15 +138,28 @@ impl Part {
         }
         let validated = validate_region_with_notes(&region).map_err(PartError::InvalidRegion)?;
         let region = validated.region;
-        let hull = convex_hull(&region.outline);
+        // A strictly convex outline is its own hull (validation found it so
+        // in linear time and hands it over in the hull's vertex order).
+        let hull = match validated.outline_hull {
+            Some(h) => h,
+            None => convex_hull(&region.outline),
+        };
         let (_, centroid) = validated.area_centroid;
         let (com, com_overridden) = match com_override {
             Some(c) => (c, true),
             None => (centroid, false),
         };
-        // The centroid of a region with positive area is interior to its
-        // hull; the check matters for overrides but runs for both.
-        match hull_side(&hull, &com) {
+        // The centroid of a region R with positive area lies strictly inside
+        // its hull H: for a supporting line n·x = h of H, n·x ≤ h on R, and
+        // n·centroid (the mean of n·x over R) equals h only if n·x = h almost
+        // everywhere on R, i.e. only if R has zero area. So only an override
+        // can fail the test below (pinned by `centroid_is_strictly_inside_hull`).
+        let side = if com_overridden {
+            hull_side(&hull, &com)
+        } else {
+            HullSide::Inside
+        };
+        match side {
             HullSide::Inside => {}
             HullSide::On(edge) => {
                 return Err(PartError::ComOnHullBoundary {
@@ -287,6 +300,30 @@ mod tests {
         .unwrap();
         assert_eq!(p.hull.len(), 4);
         assert_eq!(p.centroid().x, Rational::from_int(3));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+        /// The hull test `Part::new` skips for the centroid: on random valid
+        /// regions (convex or not, with holes) the centroid is strictly
+        /// inside the hull, and the hull is the hull of the outline (also
+        /// when validation handed it over from the convex path).
+        #[test]
+        fn centroid_is_strictly_inside_hull(
+            outline in proptest::collection::vec((-6i64..7, -6i64..7), 3..12),
+            hole in proptest::collection::vec((-2i64..3, -2i64..3), 0..5),
+            convex in proptest::prelude::any::<bool>(),
+        ) {
+            let mut o = pts(&outline);
+            if convex {
+                o = convex_hull(&o);
+            }
+            let holes = if hole.len() >= 3 { vec![pts(&hole)] } else { vec![] };
+            if let Ok(p) = Part::new(QRegion { outline: o, holes }, None, None, None) {
+                proptest::prop_assert!(matches!(hull_side(&p.hull, &p.com), HullSide::Inside));
+                proptest::prop_assert_eq!(&p.hull, &convex_hull(&p.region.outline));
+            }
+        }
     }
 
     #[test]

@@ -124,6 +124,21 @@ impl SmallIntFrame {
         }
         Some((a, mx, my))
     }
+
+    /// The exact [`Scalar::ring_sums`] of the ring these are the scaled
+    /// points of (the `i128` sums divided by `L²` and `L³`), or `None` on
+    /// `i128` overflow.
+    pub fn exact_ring_sums(&self) -> Option<(Rational, Point<Rational>)> {
+        let (a, mx, my) = self.ring_sums()?;
+        let l = UBig::from(self.scale);
+        let big = |v: i128| Rational::from_ibig(IBig::from(v));
+        if self.scale == 1 {
+            return Some((big(a), Point::new(big(mx), big(my))));
+        }
+        let l2 = Rational::from_ubig(&l * &l);
+        let l3 = Rational::from_ubig(&l * &l * &l);
+        Some((big(a) / l2, Point::new(big(mx) / l3.clone(), big(my) / l3)))
+    }
 }
 
 /// [`Scalar::small_integer_frame`] for exact points.
@@ -144,6 +159,11 @@ fn rational_small_integer_frame(points: &[Point<Rational>]) -> Option<SmallIntFr
     let scale = u64::try_from(&l).ok()?;
     let li = IBig::from(l);
     let int = |v: &Rational| -> Option<i64> {
+        if scale == 1 {
+            // Integers (every denominator is 1): the numerator as it is.
+            let x = i64::try_from(v.numer()).ok()?;
+            return (x > -SMALL_INT_LIMIT && x < SMALL_INT_LIMIT).then_some(x);
+        }
         let x = if v.denom().is_one() {
             if scale == 1 {
                 v.numer().clone()
@@ -231,14 +251,8 @@ impl Scalar for Rational {
     }
     fn ring_sums(ring: &[Point<Rational>]) -> (Rational, Point<Rational>) {
         // Small integer grid: machine integers, one division each at the end.
-        if let Some(f) = rational_small_integer_frame(ring)
-            && let Some((a, mx, my)) = f.ring_sums()
-        {
-            let l = UBig::from(f.scale);
-            let l2 = Rational::from_ubig(&l * &l);
-            let l3 = Rational::from_ubig(&l * &l * &l);
-            let big = |v: i128| Rational::from_ibig(IBig::from(v));
-            return (big(a) / l2, Point::new(big(mx) / l3.clone(), big(my) / l3));
+        if let Some(sums) = rational_small_integer_frame(ring).and_then(|f| f.exact_ring_sums()) {
+            return sums;
         }
         // Common denominator L of every coordinate; X = x·L is an integer.
         let mut l = UBig::ONE;

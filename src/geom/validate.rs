@@ -84,6 +84,11 @@ pub struct Validated {
     /// [`area_centroid`](super::area_centroid), computed from the sums
     /// validation already made).
     pub area_centroid: (Rational, QPoint),
+    /// The convex hull of the outline when validation found the outline
+    /// strictly convex (then the hull is the normalized outline itself,
+    /// started at its lexicographically smallest vertex: the value of
+    /// [`convex_hull`](super::convex_hull)); `None` otherwise.
+    pub outline_hull: Option<Vec<QPoint>>,
 }
 
 /// Validate and normalize a region; see the module documentation for the
@@ -129,6 +134,9 @@ struct Prepared {
     /// `pts` on a small integer grid, when they fit one (exact machine
     /// integer orientations and order; see [`Scalar::small_integer_frame`]).
     frame: Option<SmallIntFrame>,
+    /// The turn of every vertex when the ring is strictly convex (see
+    /// [`convex_turn`]); `None` otherwise or when not examined.
+    convex: Option<Orientation>,
 }
 
 impl Prepared {
@@ -176,6 +184,7 @@ fn prepare(ring: Ring, input: &[QPoint], notes: &mut Vec<RegionNote>) -> Prepare
         simple: false,
         sums: None,
         frame: None,
+        convex: None,
     }
 }
 
@@ -210,8 +219,76 @@ fn distinct_count(pts: &[QPoint]) -> usize {
     v.len()
 }
 
+/// `(0, 0)` edge vectors do not occur (repeats are removed first); `0` for
+/// angles in `[0, π)`, `1` for `[π, 2π)`.
+fn half(v: (i64, i64)) -> u8 {
+    match v.1.cmp(&0) {
+        std::cmp::Ordering::Greater => 0,
+        std::cmp::Ordering::Less => 1,
+        std::cmp::Ordering::Equal => u8::from(v.0 <= 0),
+    }
+}
+
+/// The common turn of a strictly convex ring on a small integer grid, in
+/// linear time: `Some(o)` when every vertex turns strictly the same way `o`
+/// (no zero edge, no collinear or reflex vertex) and the edge directions
+/// wind exactly once round — together the characterisation of a strictly
+/// convex polygon (a locally convex closed polygon of total turning ±2π),
+/// which is simple and has distinct vertices. `None` otherwise (the ring
+/// may still be valid; the general checks decide).
+///
+/// Exact: coordinates are below 2^62, so edge vectors fit an `i64` and
+/// their cross products an `i128`. The winding number is the count of the
+/// turns that carry the edge direction across angle 0 (each turn is less
+/// than π): from the lower half-plane `[π, 2π)` to the upper `[0, π)` when
+/// turning left, the reverse when turning right.
+fn convex_turn(c: &[(i64, i64)]) -> Option<Orientation> {
+    let n = c.len();
+    if n < 3 {
+        return None;
+    }
+    let edge = |i: usize| {
+        let (a, b) = (c[i], c[if i + 1 == n { 0 } else { i + 1 }]);
+        (b.0 - a.0, b.1 - a.1)
+    };
+    let cross = |u: (i64, i64), v: (i64, i64)| {
+        i128::from(u.0) * i128::from(v.1) - i128::from(u.1) * i128::from(v.0)
+    };
+    let mut prev = edge(n - 1);
+    let left = match cross(prev, edge(0)).cmp(&0) {
+        std::cmp::Ordering::Greater => true,
+        std::cmp::Ordering::Less => false,
+        std::cmp::Ordering::Equal => return None,
+    };
+    let mut wraps = 0usize;
+    for i in 0..n {
+        let e = edge(i);
+        let x = cross(prev, e);
+        if x == 0 || (x > 0) != left {
+            return None;
+        }
+        let (hp, he) = (half(prev), half(e));
+        if (left && hp == 1 && he == 0) || (!left && hp == 0 && he == 1) {
+            wraps += 1;
+        }
+        prev = e;
+    }
+    (wraps == 1).then_some(if left {
+        Orientation::CounterClockwise
+    } else {
+        Orientation::Clockwise
+    })
+}
+
 /// Validate and normalize a region, keeping the notes on repairs.
 pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<RegionIssue>> {
+    validate(region, true)
+}
+
+/// [`validate_region_with_notes`]; `convex_fast_path = false` runs every
+/// general check even on strictly convex rings (the reference the linear
+/// convex path is tested against).
+fn validate(region: &QRegion, convex_fast_path: bool) -> Result<Validated, Vec<RegionIssue>> {
     let mut issues = Issues {
         list: Vec::new(),
         full: false,
@@ -258,6 +335,25 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
     for p in prepared.iter_mut() {
         if !too_large {
             p.frame = Rational::small_integer_frame(&p.pts);
+            if convex_fast_path && let Some(f) = &p.frame {
+                p.convex = convex_turn(&f.coords);
+            }
+        }
+        if p.convex.is_some() {
+            // Strictly convex: distinct vertices (at least 3), not all
+            // collinear; only the sums remain of the per-ring checks.
+            let sums = p
+                .frame
+                .as_ref()
+                .and_then(SmallIntFrame::exact_ring_sums)
+                .unwrap_or_else(|| Rational::ring_sums(&p.pts));
+            if sums.0.is_zero() {
+                issues.push(RegionIssue::ZeroArea { ring: p.ring });
+            }
+            p.sums = Some(sums);
+            p.usable = true;
+            p.simple = true;
+            continue;
         }
         let distinct = if p.pts.len() < 3 {
             p.pts.len()
@@ -278,7 +374,11 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
             issues.push(RegionIssue::Collinear { ring: p.ring });
             continue;
         }
-        let sums = Rational::ring_sums(&p.pts);
+        let sums = p
+            .frame
+            .as_ref()
+            .and_then(SmallIntFrame::exact_ring_sums)
+            .unwrap_or_else(|| Rational::ring_sums(&p.pts));
         if sums.0.is_zero() {
             issues.push(RegionIssue::ZeroArea { ring: p.ring });
         }
@@ -290,8 +390,12 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
         return Err(issues.list);
     }
 
-    check_intersections(&mut prepared, &mut issues);
-    check_containment(&prepared, &mut issues);
+    // A lone strictly convex outline is simple: no edge pair to sweep, no
+    // hole to place.
+    if !(prepared.len() == 1 && prepared[0].convex.is_some()) {
+        check_intersections(&mut prepared, &mut issues);
+        check_containment(&prepared, &mut issues);
+    }
 
     if !issues.list.is_empty() {
         return Err(issues.list);
@@ -303,12 +407,29 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
         .iter_mut()
         .map(|p| p.sums.take().unwrap_or_else(|| Rational::ring_sums(&p.pts)))
         .collect();
+    // The hull of a strictly convex outline: the outline from its
+    // lexicographically smallest vertex (found on the integer grid, whose
+    // order is the rationals'), counter-clockwise.
+    let hull_start = prepared.first().and_then(|p| {
+        p.convex?;
+        let c = &p.frame.as_ref()?.coords;
+        (0..c.len()).min_by_key(|&i| c[i])
+    });
     let mut rings_out = prepared.into_iter().map(|p| p.pts).zip(&sums);
     let mut outline = Vec::new();
+    let mut outline_hull = None;
     if let Some((mut o, (a2, _))) = rings_out.next() {
+        let mut start = hull_start;
         if a2.sign() == Sign::Negative {
             o.reverse();
+            start = start.map(|i| o.len() - 1 - i);
         }
+        outline_hull = start.map(|i| {
+            let mut h = Vec::with_capacity(o.len());
+            h.extend_from_slice(&o[i..]);
+            h.extend_from_slice(&o[..i]);
+            h
+        });
         outline = o;
     }
     let holes: Vec<Vec<QPoint>> = rings_out
@@ -325,6 +446,7 @@ pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<Reg
             region,
             notes,
             area_centroid: (a, c),
+            outline_hull,
         }),
         _ => Err(vec![RegionIssue::EmptyRegion]),
     }
@@ -363,3 +485,5 @@ fn area_centroid_from_sums(sums: &[(Rational, QPoint)]) -> Option<(Rational, QPo
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_convex;
