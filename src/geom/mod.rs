@@ -26,5 +26,5 @@ pub use part::{Part, PartError};
 pub use validate::{
     ApproxPoint, Contact, EdgeRef, MAX_COORD_BITS, MAX_REPORTED_ISSUES, MAX_VERTICES, RegionIssue,
     RegionNote, Ring, RingLocation, Validated, format_issues, point_in_ring, segment_contact,
-    validate_region, validate_region_with_notes,
+    validate_owned_region_with_notes, validate_region, validate_region_with_notes,
 };

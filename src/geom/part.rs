@@ -9,7 +9,8 @@ use super::point::{Point, QPoint};
 use super::region::QRegion;
 use super::scalar::Scalar;
 use super::validate::{
-    ApproxPoint, MAX_COORD_BITS, RegionIssue, RegionNote, format_issues, validate_region_with_notes,
+    ApproxPoint, MAX_COORD_BITS, RegionIssue, RegionNote, format_issues,
+    validate_owned_region_with_notes,
 };
 
 /// A part ready for the mechanics: exact, validated, normalized.
@@ -136,7 +137,8 @@ impl Part {
                 });
             }
         }
-        let validated = validate_region_with_notes(&region).map_err(PartError::InvalidRegion)?;
+        let validated =
+            validate_owned_region_with_notes(region).map_err(PartError::InvalidRegion)?;
         let region = validated.region;
         // A strictly convex outline is its own hull (validation found it so
         // in linear time and hands it over in the hull's vertex order).

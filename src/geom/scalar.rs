@@ -176,10 +176,10 @@ fn rational_small_integer_frame(points: &[Point<Rational>]) -> Option<SmallIntFr
         let x = i64::try_from(&x).ok()?;
         (x > -SMALL_INT_LIMIT && x < SMALL_INT_LIMIT).then_some(x)
     };
-    let coords = points
-        .iter()
-        .map(|p| Some((int(&p.x)?, int(&p.y)?)))
-        .collect::<Option<Vec<_>>>()?;
+    let mut coords = Vec::with_capacity(points.len());
+    for p in points {
+        coords.push((int(&p.x)?, int(&p.y)?));
+    }
     Some(SmallIntFrame { coords, scale })
 }
 

@@ -41,6 +41,8 @@
 //! placement (`hole_containment.rs`); this file holds the entry points and the
 //! per-ring checks.
 
+use dashu::base::BitTest;
+
 use crate::exact::{Orientation, Rational, Sign};
 
 #[cfg(test)]
@@ -149,12 +151,12 @@ impl Prepared {
     }
 }
 
-fn prepare(ring: Ring, input: &[QPoint], notes: &mut Vec<RegionNote>) -> Prepared {
+fn prepare(ring: Ring, input: Vec<QPoint>, notes: &mut Vec<RegionNote>) -> Prepared {
     let mut pts: Vec<QPoint> = Vec::with_capacity(input.len());
     let mut orig: Vec<usize> = Vec::with_capacity(input.len());
-    for (i, p) in input.iter().enumerate() {
+    for (i, p) in input.into_iter().enumerate() {
         if let (Some(last), Some(&last_i)) = (pts.last(), orig.last())
-            && last == p
+            && *last == p
         {
             notes.push(RegionNote::RepeatedVertexRemoved {
                 ring,
@@ -163,7 +165,7 @@ fn prepare(ring: Ring, input: &[QPoint], notes: &mut Vec<RegionNote>) -> Prepare
             });
             continue;
         }
-        pts.push(p.clone());
+        pts.push(p);
         orig.push(i);
     }
     while pts.len() > 1 && pts.last() == pts.first() {
@@ -282,13 +284,25 @@ fn convex_turn(c: &[(i64, i64)]) -> Option<Orientation> {
 
 /// Validate and normalize a region, keeping the notes on repairs.
 pub fn validate_region_with_notes(region: &QRegion) -> Result<Validated, Vec<RegionIssue>> {
+    validate(region.clone(), true)
+}
+
+/// [`validate_region_with_notes`] of a region given by value (its points
+/// are moved into the result, not copied).
+pub fn validate_owned_region_with_notes(region: QRegion) -> Result<Validated, Vec<RegionIssue>> {
     validate(region, true)
+}
+
+/// The bits of `r` as [`Rational::bit_size`] counts them (numerator
+/// magnitude plus denominator), without copying the numerator.
+fn bit_size(r: &Rational) -> usize {
+    r.numer().bit_len() + r.denom().bit_len()
 }
 
 /// [`validate_region_with_notes`]; `convex_fast_path = false` runs every
 /// general check even on strictly convex rings (the reference the linear
 /// convex path is tested against).
-fn validate(region: &QRegion, convex_fast_path: bool) -> Result<Validated, Vec<RegionIssue>> {
+fn validate(region: QRegion, convex_fast_path: bool) -> Result<Validated, Vec<RegionIssue>> {
     let mut issues = Issues {
         list: Vec::new(),
         full: false,
@@ -313,7 +327,7 @@ fn validate(region: &QRegion, convex_fast_path: bool) -> Result<Validated, Vec<R
     let mut too_large = false;
     for (ring, pts) in &rings {
         for (vertex, p) in pts.iter().enumerate() {
-            let bits = p.x.bit_size().max(p.y.bit_size());
+            let bits = bit_size(&p.x).max(bit_size(&p.y));
             if bits > MAX_COORD_BITS {
                 too_large = true;
                 issues.push(RegionIssue::CoordinateTooLarge {
@@ -326,11 +340,13 @@ fn validate(region: &QRegion, convex_fast_path: bool) -> Result<Validated, Vec<R
         }
     }
 
+    let rings: Vec<Ring> = rings.into_iter().map(|(ring, _)| ring).collect();
     let mut notes = Vec::new();
-    let mut prepared: Vec<Prepared> = rings
-        .iter()
-        .map(|(ring, pts)| prepare(*ring, pts, &mut notes))
-        .collect();
+    let QRegion { outline, holes } = region;
+    let mut prepared: Vec<Prepared> = Vec::with_capacity(rings.len());
+    for (ring, pts) in rings.into_iter().zip(std::iter::once(outline).chain(holes)) {
+        prepared.push(prepare(ring, pts, &mut notes));
+    }
 
     for p in prepared.iter_mut() {
         if !too_large {

@@ -251,9 +251,36 @@ pub fn exact_json(r: &Rational) -> Value {
 
 /// The nearest f64 of a value, as a JSON number (`null` if it overflows).
 pub fn approx_json(r: &Rational) -> Value {
-    serde_json::Number::from_f64(r.to_f64())
+    serde_json::Number::from_f64(nearest_f64(r))
         .map(Value::Number)
         .unwrap_or(Value::Null)
+}
+
+/// Largest integer up to which every integer is an f64 (`2^53`).
+const F64_EXACT_INT: u128 = 1 << 53;
+
+/// [`Rational::to_f64`] (nearest, ties to even), without big-number
+/// arithmetic when the value is `n / d` with `n` and `d` small: an integer
+/// up to 128 bits is rounded by the integer-to-float conversion (round to
+/// nearest, ties to even), and a fraction whose numerator and denominator
+/// are at most `2^53` by one IEEE division of the two exact f64s (correctly
+/// rounded, ties to even; the quotient is at least `2^-53`, so neither
+/// overflow nor subnormals). Pinned against `Rational::to_f64` by
+/// `number::tests::nearest_f64_is_rational_to_f64`.
+pub fn nearest_f64(r: &Rational) -> f64 {
+    let (n, d) = (r.numer(), r.denom());
+    if d.is_one()
+        && let Ok(n) = i128::try_from(n)
+    {
+        return n as f64; // arch: f64-ok (output for humans)
+    }
+    if let (Ok(n), Ok(d)) = (i128::try_from(n), u128::try_from(d))
+        && n.unsigned_abs() <= F64_EXACT_INT
+        && d <= F64_EXACT_INT
+    {
+        return n as f64 / d as f64; // arch: f64-ok (output for humans)
+    }
+    r.to_f64()
 }
 
 /// `["x", "y"]` with exact strings.
@@ -336,6 +363,54 @@ impl Serialize for ExactNumber {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    /// Values around the edges of the fast paths: `2^53 ± k`, `2^63`,
+    /// `2^127`, beyond 128 bits, denominators at `2^53 ± 1`, dyadics, ties.
+    fn edge_values() -> Vec<Rational> {
+        let mut v = vec![Rational::ZERO, Rational::ONE, -Rational::ONE];
+        for e in [52, 53, 54, 63, 64, 100, 126, 127, 128, 200] {
+            for k in [-3i64, -1, 0, 1, 3] {
+                let x = &Rational::pow2(e) + &Rational::from_int(k);
+                v.push(-x.clone());
+                v.push(x);
+            }
+        }
+        for e in [1, 20, 52, 53, 54, 60, 300] {
+            for n in [1i64, 3, (1 << 53) - 1, 1 << 53, (1 << 53) + 1] {
+                v.push(&Rational::from_int(n) * &Rational::pow2(-e));
+                v.push(&Rational::from_int(-n) / &(&Rational::pow2(e) + &Rational::ONE));
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn nearest_f64_is_rational_to_f64() {
+        for r in edge_values() {
+            assert_eq!(
+                nearest_f64(&r).to_bits(),
+                r.to_f64().to_bits(),
+                "{}",
+                r.to_exact_string()
+            );
+            assert_eq!(approx_json(&r), {
+                serde_json::Number::from_f64(r.to_f64())
+                    .map(Value::Number)
+                    .unwrap_or(Value::Null)
+            });
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+        /// Random fractions of every size up to 64-bit numerators and
+        /// denominators: the fast nearest f64 is the rational's, bit for bit.
+        #[test]
+        fn nearest_f64_of_random_fractions(n in proptest::prelude::any::<i64>(), d in 1u64.., shift in 0u32..64) {
+            let r = Rational::from_big(IBig::from(n), IBig::from(d >> shift.min(63)).max(IBig::from(1u8))).unwrap();
+            proptest::prop_assert_eq!(nearest_f64(&r).to_bits(), r.to_f64().to_bits());
+        }
+    }
 
     #[test]
     fn json_numbers_are_exact_binary_values() {

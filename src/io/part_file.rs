@@ -25,7 +25,7 @@ use serde_json::{Map, Value};
 
 use crate::exact::Rational;
 use crate::geom::{
-    MAX_VERTICES, Part, PartError, QPoint, QRegion, RegionIssue, RegionNote, format_issues,
+    MAX_VERTICES, Part, area_centroid, PartError, QPoint, QRegion, RegionIssue, RegionNote, format_issues,
 };
 
 use super::dxf_import::{DxfImportError, DxfOptions, import_dxf};
@@ -182,14 +182,14 @@ fn read_ring(v: &Value, path: &str, file: &str) -> Result<Vec<QPoint>, PartFileE
             ),
         ));
     };
-    items
-        .iter()
-        .enumerate()
-        .map(|(i, p)| match plain_integer_point(p) {
-            Some(q) => Ok(q),
-            None => read_point(p, &format!("{path}[{i}]")).map_err(|e| number_err(file, e)),
-        })
-        .collect()
+    let mut ring = Vec::with_capacity(items.len());
+    for (i, p) in items.iter().enumerate() {
+        ring.push(match plain_integer_point(p) {
+            Some(q) => q,
+            None => read_point(p, &format!("{path}[{i}]")).map_err(|e| number_err(file, e))?,
+        });
+    }
+    Ok(ring)
 }
 
 /// Longest digit string [`plain_integer`] reads itself (any 18-digit
@@ -217,14 +217,22 @@ fn plain_integer(v: &Value) -> Option<Rational> {
     match v {
         Value::Number(n) => n.as_i64().map(Rational::from_int),
         Value::String(s) => {
-            let digits = s.strip_prefix('-').unwrap_or(s);
-            if digits.is_empty()
-                || digits.len() > PLAIN_INTEGER_DIGITS
-                || !digits.bytes().all(|b| b.is_ascii_digit())
-            {
+            let (negative, digits) = match s.strip_prefix('-') {
+                Some(d) => (true, d),
+                None => (false, s.as_str()),
+            };
+            if digits.is_empty() || digits.len() > PLAIN_INTEGER_DIGITS {
                 return None;
             }
-            s.parse::<i64>().ok().map(Rational::from_int)
+            // At most 18 digits: no overflow.
+            let mut m: i64 = 0;
+            for b in digits.bytes() {
+                if !b.is_ascii_digit() {
+                    return None;
+                }
+                m = m * 10 + i64::from(b - b'0');
+            }
+            Some(Rational::from_int(if negative { -m } else { m }))
         }
         _ => None,
     }
@@ -492,8 +500,9 @@ pub fn part_to_json(part: &Part) -> Value {
         );
     }
     let mut derived = Map::new();
-    let area = part.area();
-    let centroid = part.centroid();
+    // `Part::area` and `Part::centroid`, from one pass over the rings.
+    let (area, centroid) = area_centroid(&part.region)
+        .unwrap_or_else(|| (Rational::ZERO, part.com.clone()));
     insert_exact(&mut derived, "area", exact_json(&area), approx_json(&area));
     insert_exact(
         &mut derived,
@@ -562,6 +571,19 @@ mod tests {
     /// The plain-integer fast path reads exactly what the general number
     /// reader reads, and leaves everything else (signs, spaces, decimals,
     /// overlong digit strings, bad text) to it, errors included.
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1000))]
+        /// Strings of signs, digits, spaces, points and exponents: the
+        /// plain-integer reader reads what `read_point` reads, or declines.
+        #[test]
+        fn plain_integer_reads_what_read_point_reads(t in "[-+0-9 .e]{0,3}[0-9]{0,19}") {
+            let v = serde_json::json!([t, 1]);
+            if let Some(f) = plain_integer_point(&v) {
+                proptest::prop_assert_eq!(Some(f), super::read_point(&v, "p").ok());
+            }
+        }
+    }
+
     #[test]
     fn plain_integer_fast_path_agrees_with_read_point() {
         let items = [

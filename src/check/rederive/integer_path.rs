@@ -105,14 +105,22 @@ fn product(a: i128, b: i128) -> (i8, (u128, u128)) {
 
 /// `a·b` compared with `c·d` (negated when `negate`), exactly, for any
 /// `i128` operands.
-#[inline]
+#[inline(always)]
 pub(super) fn cmp_products(a: i128, b: i128, c: i128, d: i128, negate: bool) -> Ordering {
-    // All four in `i64`: two single-instruction 64×64→128 products.
+    // All four in `i64`: two single-instruction 64×64→128 products (the
+    // common case, inlined; the wide cases out of line).
     let small = |v: i128| v == v as i64 as i128;
     if small(a) && small(b) && small(c) && small(d) {
         let q = (c as i64 as i128) * (d as i64 as i128);
         return ((a as i64 as i128) * (b as i64 as i128)).cmp(&if negate { -q } else { q });
     }
+    cmp_wide_products(a, b, c, d, negate)
+}
+
+/// [`cmp_products`] beyond `i64` operands.
+#[cold]
+#[inline(never)]
+fn cmp_wide_products(a: i128, b: i128, c: i128, d: i128, negate: bool) -> Ordering {
     // Both products below 2^126 in magnitude: plain `i128` arithmetic.
     let fits = |u: i128, v: i128| {
         u.unsigned_abs().leading_zeros() + v.unsigned_abs().leading_zeros() >= 130
@@ -226,13 +234,13 @@ const ORIGIN: Centre = Centre {
 
 /// `W_i = D·H_i − C`, positive multiples of the vertices seen from the centre.
 fn from_centre(hull: &[IVec], centre: Centre) -> Option<Vec<IVec>> {
-    hull.iter()
-        .map(|h| {
-            let x = h.x.checked_mul(centre.d)?.checked_sub(centre.c.x)?;
-            let y = h.y.checked_mul(centre.d)?.checked_sub(centre.c.y)?;
-            IVec::new(x, y)
-        })
-        .collect()
+    let mut w = Vec::with_capacity(hull.len());
+    for h in hull {
+        let x = h.x.checked_mul(centre.d)?.checked_sub(centre.c.x)?;
+        let y = h.y.checked_mul(centre.d)?.checked_sub(centre.c.y)?;
+        w.push(IVec::new(x, y)?);
+    }
+    Some(w)
 }
 
 /// The integer hull `L·hull` and the centre `L·com = C/D`.
@@ -241,7 +249,7 @@ fn frame(part: &Part) -> Option<(Vec<IVec>, Centre)> {
     for p in &part.hull {
         for v in [&p.x, &p.y] {
             let d = v.denom();
-            if !(&l % d).is_zero() {
+            if !d.is_one() && !(&l % d).is_zero() {
                 let g = l.clone().gcd(d);
                 l = &l / &g * d;
                 if l.bit_len() > 126 {
@@ -251,7 +259,12 @@ fn frame(part: &Part) -> Option<(Vec<IVec>, Centre)> {
         }
     }
     let li = IBig::from(l.clone());
+    let integers = l.is_one();
     let scale = |v: &Rational| -> Option<i128> {
+        if integers {
+            // L = 1: every coordinate is its own numerator.
+            return i128::try_from(v.numer()).ok();
+        }
         let d = v.denom();
         let n = if d.is_one() {
             v.numer() * &li
@@ -260,11 +273,10 @@ fn frame(part: &Part) -> Option<(Vec<IVec>, Centre)> {
         };
         i128::try_from(n).ok()
     };
-    let hull = part
-        .hull
-        .iter()
-        .map(|p| IVec::new(scale(&p.x)?, scale(&p.y)?))
-        .collect::<Option<Vec<IVec>>>()?;
+    let mut hull = Vec::with_capacity(part.hull.len());
+    for p in &part.hull {
+        hull.push(IVec::new(scale(&p.x)?, scale(&p.y)?)?);
+    }
     let lr = Rational::from_ubig(l);
     let (cx, cy) = (&part.com.x * &lr, &part.com.y * &lr);
     let (dx, dy) = (cx.denom(), cy.denom());
@@ -281,7 +293,11 @@ fn frame(part: &Part) -> Option<(Vec<IVec>, Centre)> {
 /// Edge vectors `d_i = H_{i+1} − H_i`.
 fn edges(hull: &[IVec]) -> Option<Vec<IVec>> {
     let n = hull.len();
-    (0..n).map(|i| hull[(i + 1) % n].sub(hull[i])).collect()
+    let mut d = Vec::with_capacity(n);
+    for i in 0..n {
+        d.push(hull[if i + 1 == n { 0 } else { i + 1 }].sub(hull[i])?);
+    }
+    Some(d)
 }
 
 /// The rational path's `validate` (strictly convex, counter-clockwise, one
@@ -345,12 +361,12 @@ pub(super) fn difference_body(hull: &[IVec]) -> Option<Vec<IVec>> {
         }
     }
     let edge = |i: usize| hull[(i + 1) % n].sub(hull[i]);
-    let ep: Vec<IVec> = (0..n)
-        .map(|t| edge((start + t) % n))
-        .collect::<Option<_>>()?;
-    let en: Vec<IVec> = (0..n)
-        .map(|t| edge((top + t) % n).map(IVec::neg))
-        .collect::<Option<_>>()?;
+    let mut ep: Vec<IVec> = Vec::with_capacity(n);
+    let mut en: Vec<IVec> = Vec::with_capacity(n);
+    for t in 0..n {
+        ep.push(edge((start + t) % n)?);
+        en.push(edge((top + t) % n)?.neg());
+    }
     let mut cur = hull[start].sub(hull[top])?;
     let mut out = Vec::with_capacity(2 * n);
     let (mut i, mut j) = (0usize, 0usize);

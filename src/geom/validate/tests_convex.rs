@@ -16,8 +16,9 @@ fn ring_of(v: &[(i64, i64)], s: &Rational) -> Vec<QPoint> {
 /// order, same wording), or the same region, notes, area and centroid; and
 /// a hull handed over is the hull of the normalized outline.
 fn assert_same(region: &QRegion) -> Result<(), TestCaseError> {
-    let fast = validate(region, true);
-    let slow = validate(region, false);
+    let fast = validate(region.clone(), true);
+    let slow = validate(region.clone(), false);
+    prop_assert_eq!(&validate_region_with_notes(region), &fast);
     match (fast, slow) {
         (Ok(f), Ok(s)) => {
             prop_assert!(s.outline_hull.is_none());
