@@ -246,7 +246,36 @@ pub fn read_point(v: &Value, path: &str) -> Result<QPoint, NumberError> {
 
 /// The exact string of a value, as a JSON string (`"-3/7"`, `"12"`).
 pub fn exact_json(r: &Rational) -> Value {
+    if r.denom().is_one()
+        && let Ok(n) = i64::try_from(r.numer())
+    {
+        return Value::String(decimal_i64(n));
+    }
     Value::String(r.to_exact_string())
+}
+
+/// The decimal text of `n` (an optional `-` and its digits, no leading
+/// zeros: `Rational::to_exact_string` of an integer), written without the
+/// formatting machinery.
+fn decimal_i64(n: i64) -> String {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    let mut m = n.unsigned_abs();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (m % 10) as u8;
+        m /= 10;
+        if m == 0 {
+            break;
+        }
+    }
+    let mut s = String::with_capacity(buf.len() - i + 1);
+    if n < 0 {
+        s.push('-');
+    }
+    // Only ASCII digits were written.
+    s.extend(buf[i..].iter().map(|&b| char::from(b)));
+    s
 }
 
 /// The nearest f64 of a value, as a JSON number (`null` if it overflows).
@@ -385,6 +414,32 @@ mod tests {
     }
 
     #[test]
+    fn exact_json_of_integers_is_the_exact_string() {
+        let mut v: Vec<i64> = vec![
+            0,
+            1,
+            -1,
+            9,
+            10,
+            -10,
+            99,
+            100,
+            i64::MAX,
+            i64::MIN,
+            i64::MIN + 1,
+        ];
+        v.extend((0..19).map(|e| 10i64.pow(e)));
+        v.extend((0..19).map(|e| -(10i64.pow(e)) + 1));
+        for n in v {
+            let r = Rational::from_int(n);
+            assert_eq!(exact_json(&r), Value::String(r.to_exact_string()), "{n}");
+        }
+        for r in edge_values() {
+            assert_eq!(exact_json(&r), Value::String(r.to_exact_string()));
+        }
+    }
+
+    #[test]
     fn nearest_f64_is_rational_to_f64() {
         for r in edge_values() {
             assert_eq!(
@@ -409,6 +464,9 @@ mod tests {
         fn nearest_f64_of_random_fractions(n in proptest::prelude::any::<i64>(), d in 1u64.., shift in 0u32..64) {
             let r = Rational::from_big(IBig::from(n), IBig::from(d >> shift.min(63)).max(IBig::from(1u8))).unwrap();
             proptest::prop_assert_eq!(nearest_f64(&r).to_bits(), r.to_f64().to_bits());
+            proptest::prop_assert_eq!(exact_json(&r), Value::String(r.to_exact_string()));
+            let i = Rational::from_int(n);
+            proptest::prop_assert_eq!(exact_json(&i), Value::String(i.to_exact_string()));
         }
     }
 

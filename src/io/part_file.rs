@@ -25,7 +25,8 @@ use serde_json::{Map, Value};
 
 use crate::exact::Rational;
 use crate::geom::{
-    MAX_VERTICES, Part, area_centroid, PartError, QPoint, QRegion, RegionIssue, RegionNote, format_issues,
+    MAX_VERTICES, Part, PartError, QPoint, QRegion, RegionIssue, RegionNote, area_centroid,
+    format_issues,
 };
 
 use super::dxf_import::{DxfImportError, DxfOptions, import_dxf};
@@ -501,8 +502,8 @@ pub fn part_to_json(part: &Part) -> Value {
     }
     let mut derived = Map::new();
     // `Part::area` and `Part::centroid`, from one pass over the rings.
-    let (area, centroid) = area_centroid(&part.region)
-        .unwrap_or_else(|| (Rational::ZERO, part.com.clone()));
+    let (area, centroid) =
+        area_centroid(&part.region).unwrap_or_else(|| (Rational::ZERO, part.com.clone()));
     insert_exact(&mut derived, "area", exact_json(&area), approx_json(&area));
     insert_exact(
         &mut derived,

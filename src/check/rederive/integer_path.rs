@@ -234,10 +234,23 @@ const ORIGIN: Centre = Centre {
 
 /// `W_i = D·H_i − C`, positive multiples of the vertices seen from the centre.
 fn from_centre(hull: &[IVec], centre: Centre) -> Option<Vec<IVec>> {
+    if centre.d == 1 && centre.c.is_zero() {
+        // About the origin: `W_i = H_i`.
+        return Some(hull.to_vec());
+    }
+    let small = |v: i128| v == v as i64 as i128;
+    // `D·h` exactly: one 64×64→128 product when both fit an `i64`.
+    let times_d = |h: i128| {
+        if small(h) && small(centre.d) {
+            Some((h as i64 as i128) * (centre.d as i64 as i128))
+        } else {
+            h.checked_mul(centre.d)
+        }
+    };
     let mut w = Vec::with_capacity(hull.len());
     for h in hull {
-        let x = h.x.checked_mul(centre.d)?.checked_sub(centre.c.x)?;
-        let y = h.y.checked_mul(centre.d)?.checked_sub(centre.c.y)?;
+        let x = times_d(h.x)?.checked_sub(centre.c.x)?;
+        let y = times_d(h.y)?.checked_sub(centre.c.y)?;
         w.push(IVec::new(x, y)?);
     }
     Some(w)

@@ -42,7 +42,10 @@ fn assert_same(region: &QRegion) -> Result<(), TestCaseError> {
 /// coordinates, so edge midpoints are grid points too).
 fn convex_ring() -> impl Strategy<Value = Vec<(i64, i64)>> {
     proptest::collection::vec((-500i64..501, -500i64..501), 3..40).prop_map(|v| {
-        let q: Vec<QPoint> = v.iter().map(|&(x, y)| QPoint::from_ints(2 * x, 2 * y)).collect();
+        let q: Vec<QPoint> = v
+            .iter()
+            .map(|&(x, y)| QPoint::from_ints(2 * x, 2 * y))
+            .collect();
         convex_hull(&q)
             .iter()
             .map(|p| {
