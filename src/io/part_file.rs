@@ -569,9 +569,6 @@ mod tests {
         }
     }
 
-    /// The plain-integer fast path reads exactly what the general number
-    /// reader reads, and leaves everything else (signs, spaces, decimals,
-    /// overlong digit strings, bad text) to it, errors included.
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1000))]
         /// Strings of signs, digits, spaces, points and exponents: the
@@ -585,6 +582,9 @@ mod tests {
         }
     }
 
+    /// The plain-integer fast path reads exactly what the general number
+    /// reader reads, and leaves everything else (signs, spaces, decimals,
+    /// overlong digit strings, bad text) to it, errors included.
     #[test]
     fn plain_integer_fast_path_agrees_with_read_point() {
         let items = [
