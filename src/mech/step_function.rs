@@ -169,6 +169,17 @@ impl<T: Scalar> StepFunction<T> {
             .map(|c| (canonical_mod(&c.dir, k), c.kind))
             .collect();
         sort_dedup(&mut cr);
+        Self::from_sorted_critical(k, cr)
+    }
+
+    /// The step function of symmetry order `k` from the critical points of
+    /// one period, reduced to representatives in `[0, 2π/k)`, sorted by
+    /// angle and without repeated directions (the shared back half of the
+    /// rational and the integer derivation).
+    pub(super) fn from_sorted_critical(
+        k: u32,
+        cr: Vec<(Point<T>, CriticalKind)>,
+    ) -> Result<StepFunction<T>, StepFunctionError> {
         let m = cr.len();
         // Flow on elementary arc i (from cr[i] to cr[i+1]): clockwise (toward
         // cr[i]) or counter-clockwise (toward cr[i+1]), fixed by cr[i]'s kind.
@@ -351,7 +362,16 @@ impl<T: Scalar> StepFunction<T> {
         // run of squeeze outcomes (through semi-stable points) can cross the
         // squeeze period, so reduced representatives would need lifting; on
         // the full circle every reached rest is the actual direction.
-        let s = &StepFunction::from_radius_with_symmetry(body, Some(1))?;
+        let s = StepFunction::from_radius_with_symmetry(body, Some(1))?;
+        Self::compose_with_squeeze(p, &s)
+    }
+
+    /// The push-squeeze function from the push function `p` and the squeeze
+    /// function `s` on the full circle (symmetry order 1).
+    pub(super) fn compose_with_squeeze(
+        p: &StepFunction<T>,
+        s: &StepFunction<T>,
+    ) -> Result<StepFunction<T>, StepFunctionError> {
         let k = p.symmetry;
         let ns = s.breaks.len();
         let mut degeneracies = Vec::new();

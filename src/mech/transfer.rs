@@ -3,6 +3,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use crate::exact::Rational;
 use crate::geom::{Point, Scalar};
 
 use super::step_function::{StepFunction, StepFunctionError};
@@ -65,7 +66,36 @@ pub struct TransferFunction<T> {
     pub hull: SupportPolygon<T>,
 }
 
-impl<T: Scalar> TransferFunction<T> {
+/// The scalars a [`TransferFunction`] is built over. Each type may offer a
+/// faster route to the step function that gives exactly the result of the
+/// generic derivation; [`Rational`] does (`integer_transfer.rs`: the same
+/// decisions on machine integers, `None` when it does not apply), `f64`
+/// does not.
+pub trait TransferScalar: Scalar {
+    /// The step function of `action` for `hull` about `com` by the faster
+    /// route, or `None` to take the generic derivation.
+    fn fast_step_function(
+        _action: Action,
+        _hull: &[Point<Self>],
+        _com: &Point<Self>,
+    ) -> Option<StepFunction<Self>> {
+        None
+    }
+}
+
+impl TransferScalar for f64 {}
+
+impl TransferScalar for Rational {
+    fn fast_step_function(
+        action: Action,
+        hull: &[Point<Rational>],
+        com: &Point<Rational>,
+    ) -> Option<StepFunction<Rational>> {
+        super::integer_transfer::integer_step_function(action, hull, com)
+    }
+}
+
+impl<T: TransferScalar> TransferFunction<T> {
     /// Build the transfer function of `action` for a part with convex hull
     /// `hull` (counter-clockwise, strictly convex) and centre of mass `com`.
     pub fn new(
@@ -73,22 +103,36 @@ impl<T: Scalar> TransferFunction<T> {
         hull: Vec<Point<T>>,
         com: Point<T>,
     ) -> Result<Self, StepFunctionError> {
+        let fast = T::fast_step_function(action, &hull, &com);
         let hull = SupportPolygon {
             vertices: hull,
             center: com,
         };
-        let steps = match action {
-            Action::Push => StepFunction::from_radius(&hull)?,
-            Action::Squeeze => StepFunction::from_radius(&hull.difference_body())?,
-            Action::PushSqueeze => {
-                let p = StepFunction::from_radius(&hull)?;
-                StepFunction::compose_push_squeeze(&p, &hull.difference_body())?
-            }
+        let steps = match fast {
+            Some(steps) => steps,
+            None => generic_steps(action, &hull)?,
         };
         Ok(TransferFunction {
             action,
             steps,
             hull,
         })
+    }
+}
+
+/// The step function of `action` by the generic derivation (radius
+/// function of the hull about the centre of mass, or of the difference
+/// body) — the only route for `f64`, and the oracle of the integer route.
+pub(super) fn generic_steps<T: Scalar>(
+    action: Action,
+    hull: &SupportPolygon<T>,
+) -> Result<StepFunction<T>, StepFunctionError> {
+    match action {
+        Action::Push => StepFunction::from_radius(hull),
+        Action::Squeeze => StepFunction::from_radius(&hull.difference_body()),
+        Action::PushSqueeze => {
+            let p = StepFunction::from_radius(hull)?;
+            StepFunction::compose_push_squeeze(&p, &hull.difference_body())
+        }
     }
 }
