@@ -111,15 +111,7 @@ pub fn critical_points_of_first<T: Scalar>(
         // Edge i.
         let left = T::dot_sign(&d_here, &v[i]);
         let right = T::dot_sign(&d_here, &v[next]);
-        let kind = match (left, right) {
-            (Sign::Negative, Sign::Positive) => Some(CriticalKind::Stable),
-            (Sign::Zero, Sign::Positive) => {
-                Some(CriticalKind::SemiStable(Approach::FromCounterClockwise))
-            }
-            (Sign::Negative, Sign::Zero) => Some(CriticalKind::SemiStable(Approach::FromClockwise)),
-            _ => None,
-        };
-        if let Some(kind) = kind {
+        if let Some(kind) = edge_normal_kind(left, right) {
             // The normal of the uncentred edge (for a centre at the origin,
             // or with exact arithmetic, the centred edge is the same vector:
             // `(b − c) − (a − c) = b − a`).
@@ -137,6 +129,21 @@ pub fn critical_points_of_first<T: Scalar>(
         d_prev = d_here;
     }
     out
+}
+
+/// The kind of the critical point at the normal of an edge from the signs
+/// of the one-sided derivatives there (`⟨dᵢ, hᵢ − c⟩` on the left,
+/// `⟨dᵢ, hᵢ₊₁ − c⟩` on the right; the table in the module notes), `None`
+/// when the normal is not critical.
+pub(super) fn edge_normal_kind(left: Sign, right: Sign) -> Option<CriticalKind> {
+    match (left, right) {
+        (Sign::Negative, Sign::Positive) => Some(CriticalKind::Stable),
+        (Sign::Zero, Sign::Positive) => {
+            Some(CriticalKind::SemiStable(Approach::FromCounterClockwise))
+        }
+        (Sign::Negative, Sign::Zero) => Some(CriticalKind::SemiStable(Approach::FromClockwise)),
+        _ => None,
+    }
 }
 
 #[cfg(test)]

@@ -43,7 +43,7 @@ use dashu::integer::IBig;
 use crate::exact::{Rational, Sign};
 use crate::geom::{Point, QPoint};
 
-use super::critical_points::{Approach, CriticalKind};
+use super::critical_points::{CriticalKind, edge_normal_kind};
 use super::step_function::StepFunction;
 use super::transfer::Action;
 use super::wide_product::{cross_sign, dot_sign};
@@ -160,16 +160,22 @@ fn off_lattice(n: i128, l: u128) -> Rational {
 /// `0` on the half-turn `[0, π)`, `1` on `[π, 2π)` (the convention of
 /// `geom::cmp_angle`: the positive x axis starts the first half).
 fn half_turn(v: Lattice) -> u8 {
-    if v.1 > 0 || (v.1 == 0 && v.0 > 0) { 0 } else { 1 }
+    if v.1 > 0 || (v.1 == 0 && v.0 > 0) {
+        0
+    } else {
+        1
+    }
 }
 
 /// The order of the angles in `[0, 2π)` of two nonzero lattice vectors.
 fn angle_order(a: Lattice, b: Lattice) -> Ordering {
-    half_turn(a).cmp(&half_turn(b)).then_with(|| match cross_sign(a, b) {
-        Sign::Positive => Ordering::Less,
-        Sign::Negative => Ordering::Greater,
-        Sign::Zero => Ordering::Equal,
-    })
+    half_turn(a)
+        .cmp(&half_turn(b))
+        .then_with(|| match cross_sign(a, b) {
+            Sign::Positive => Ordering::Less,
+            Sign::Negative => Ordering::Greater,
+            Sign::Zero => Ordering::Equal,
+        })
 }
 
 /// The representative of `v` modulo a rotation by `2π/k` with angle in
@@ -292,16 +298,7 @@ fn critical_directions(v: &[Lattice], count: usize, k: u32) -> Vec<(Lattice, Cri
         if dot_sign(incoming, here) == Sign::Positive && before == Sign::Negative {
             found.push((into_period(here, k), CriticalKind::Unstable));
         }
-        let after = dot_sign(outgoing, there);
-        let kind = match (before, after) {
-            (Sign::Negative, Sign::Positive) => Some(CriticalKind::Stable),
-            (Sign::Zero, Sign::Positive) => {
-                Some(CriticalKind::SemiStable(Approach::FromCounterClockwise))
-            }
-            (Sign::Negative, Sign::Zero) => Some(CriticalKind::SemiStable(Approach::FromClockwise)),
-            _ => None,
-        };
-        if let Some(kind) = kind {
+        if let Some(kind) = edge_normal_kind(before, dot_sign(outgoing, there)) {
             found.push((into_period((outgoing.1, -outgoing.0), k), kind));
         }
         incoming = outgoing;

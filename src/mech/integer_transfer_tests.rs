@@ -231,24 +231,18 @@ fn fallback_fewer_than_three_vertices() {
 
 #[test]
 fn fallback_coordinate_beyond_the_lattice_limit() {
-    let big = Rational::pow2(125);
-    let hull = vec![
-        q(0, 0),
-        QPoint::new(big.clone(), Rational::ZERO),
-        QPoint::new(Rational::ZERO, big),
-    ];
-    for action in ACTIONS {
-        assert_eq!(agrees(action, &hull, &q(1, 1)), Ok(false));
-    }
-    // Just below the limit the route applies (with 256-bit products).
-    let near = Rational::pow2(122);
-    let hull = vec![
-        q(0, 0),
-        QPoint::new(near.clone(), Rational::ZERO),
-        QPoint::new(Rational::ZERO, near),
-    ];
-    for action in ACTIONS {
-        assert_eq!(agrees(action, &hull, &q(1, 1)), Ok(true));
+    // At 2^125 the route gives up; just below the limit it applies (with
+    // 256-bit products).
+    for (exponent, applies) in [(125, false), (122, true)] {
+        let big = Rational::pow2(exponent);
+        let hull = vec![
+            q(0, 0),
+            QPoint::new(big.clone(), Rational::ZERO),
+            QPoint::new(Rational::ZERO, big),
+        ];
+        for action in ACTIONS {
+            assert_eq!(agrees(action, &hull, &q(1, 1)), Ok(applies), "2^{exponent}");
+        }
     }
 }
 

@@ -35,6 +35,12 @@ fn cmp_limbs(l: &[u64; 4], r: &[u64; 4]) -> Ordering {
 /// The order of `a·b` against `c·d`, exactly (any `i128` values): in
 /// `i128` when both products fit, else by sign and 256-bit magnitude.
 pub(super) fn cmp_products(a: i128, b: i128, c: i128, d: i128) -> Ordering {
+    // Factors of at most 64 bits (the common case: integer hulls): their
+    // products are below 2^126 and need no overflow test.
+    let narrow = |v: i128| i128::from(v as i64) == v;
+    if narrow(a) && narrow(b) && narrow(c) && narrow(d) {
+        return (a * b).cmp(&(c * d));
+    }
     if let (Some(l), Some(r)) = (a.checked_mul(b), c.checked_mul(d)) {
         return l.cmp(&r);
     }
