@@ -111,7 +111,7 @@ fn common_multiple<'a>(points: impl Iterator<Item = &'a QPoint>) -> Option<u128>
                 continue;
             }
             let d = u128::try_from(d).ok()?;
-            if l % d != 0 {
+            if !l.is_multiple_of(d) {
                 l = (l / euclid(l, d)).checked_mul(d)?;
             }
             if l >= MAGNITUDE_LIMIT {
