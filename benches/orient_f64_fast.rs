@@ -6,32 +6,33 @@
 //! * `cargo bench --bench orient_f64_fast`: criterion medians;
 //! * `ORIENT_F64_COUNT=K target/release/deps/orient_f64_fast-*`: run the
 //!   n = 4096 pipeline `K` times and exit (for `valgrind --tool=callgrind`
-//!   instruction counts; `ORIENT_F64_N` picks another size).
+//!   instruction counts; `ORIENT_F64_N` picks another size). The scaling
+//!   measurement of issue 5 (one process per size, so each total is one
+//!   pipeline plus a fixed ~0.4 M start-up):
+//!
+//!   ```text
+//!   B=$(ls -t target/release/deps/orient_f64_fast-* | grep -v '\.d$' | head -1)
+//!   for n in 256 1024 4096 16384; do
+//!     ORIENT_F64_COUNT=1 ORIENT_F64_N=$n valgrind --tool=callgrind \
+//!       --callgrind-out-file=/dev/null $B 2>&1 | grep refs
+//!   done
+//!   ```
+//!
+//!   Measured (total instructions, ratio per 4× n): before the radix sort
+//!   of the hits 1.89 M, 5.86 M (3.10), 23.7 M (4.04), 99.4 M (4.20); after
+//!   it see the report of that change (`git log benches/orient_f64_fast.rs`).
+//!   The remaining super-linear term is the level tree's `O(log d)` finger
+//!   searches (`src/mech/variation/f64_work_tests.rs`).
 
 use criterion::{Criterion, criterion_group};
 use pushproof::mech::variation::{PushBoundsF64, ZoneF64};
 use pushproof::plan::variation::{VariationOptions, VariationPlan, plan_with_bounds};
-use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Duration;
 
-/// The rings of `orient_variation::part(n)` (same formula, translated by
-/// the origin `(0.3, 0)` in f64).
-fn rings(n: usize) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
-    let k = n / 2;
-    let q = |x: f64| (x * 16_777_216.0).round() / 16_777_216.0;
-    let ring = |scale: f64, phase: f64| -> Vec<[f64; 2]> {
-        (0..k)
-            .map(|i| {
-                let a = TAU * (i as f64 + phase) / k as f64;
-                let r = scale * (1.0 + 0.02 * (3.0 * a).cos());
-                [q(r * a.cos() + 0.05) - 0.3, q(r * a.sin())]
-            })
-            .collect()
-    };
-    let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
-    (ring(1.0, 0.0), ring(out, 0.5))
-}
+#[path = "support/orient_rings.rs"]
+mod orient_rings;
+use orient_rings::orient_rings as rings;
 
 fn pipeline(inner: &[[f64; 2]], outer: &[[f64; 2]]) -> VariationPlan {
     let pb = PushBoundsF64::new(ZoneF64::from_rings(inner.to_vec(), outer.to_vec()));

@@ -29,33 +29,27 @@ use pushproof::io::toleranced_part::TolerancedPart;
 use pushproof::mech::variation::{PushBoundsF64, ZoneExact, ZoneF64};
 use pushproof::plan::variation::{VariationOptions, VariationPlan, plan_with_bounds};
 use serde_json::json;
-use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Duration;
 
-/// A near-regular toleranced polygon pair with `n` vertices in total
-/// (`P_I`: n/2 vertices on the unit circle rounded to 2^-24; `P_E`: the same
-/// scaled up and rotated by half a step), with a 3-lobed radial bump so
-/// the radius functions are not all alike. The origin is `0.25` off the
-/// centre so that `δ_E < r_I` near `±π/2` (Lemma 3.1: `r_I − δ_E ≈
-/// e² sin²θ / 2 − zone width`): the part has unstable intervals and
-/// Algorithm 2 really pushes (with the origin at the centre, as before, it
-/// has none and Algorithm 2 stops after the first push).
+#[path = "support/orient_rings.rs"]
+mod orient_rings;
+
+/// The bench part with `n` vertices in total ([`orient_rings`]).
 fn part(n: usize) -> TolerancedPart {
-    let k = n / 2;
-    let q = |x: f64| Rational::from_f64((x * 16_777_216.0).round() / 16_777_216.0).unwrap();
-    let ring = |scale: f64, phase: f64| -> Vec<QPoint> {
-        (0..k)
-            .map(|i| {
-                let a = TAU * (i as f64 + phase) / k as f64;
-                let r = scale * (1.0 + 0.02 * (3.0 * a).cos());
-                QPoint::new(q(r * a.cos() + 0.05), q(r * a.sin()))
+    let (i, o) = orient_rings::orient_ring_coords(n);
+    let ring = |r: Vec<[f64; 2]>| -> Vec<QPoint> {
+        r.into_iter()
+            .map(|p| {
+                QPoint::new(
+                    Rational::from_f64(p[0]).unwrap(),
+                    Rational::from_f64(p[1]).unwrap(),
+                )
             })
             .collect()
     };
     let origin = QPoint::new(Rational::from_frac(3, 10).unwrap(), Rational::ZERO);
-    let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
-    TolerancedPart::new(ring(1.0, 0.0), ring(out, 0.5), origin, None, "bench").expect("bench part")
+    TolerancedPart::new(ring(i), ring(o), origin, None, "bench").expect("bench part")
 }
 
 fn alg2(pb: &PushBoundsF64) -> VariationPlan {

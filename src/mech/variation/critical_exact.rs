@@ -548,9 +548,22 @@ impl ZoneExact {
         Ok(out)
     }
 
-    /// The critical intervals with exact endpoints (Lemma 3.5):
-    /// `O(n log n)` visibility scans (each [`Self::first_hit`] examines
-    /// `O(1)` cells exactly in the typical case).
+    /// The critical intervals with exact endpoints (Lemma 3.5).
+    ///
+    /// **Complexity** (an exact algebraic operation — a sign of a rational
+    /// quadratic form at an [`ExactDir`], a comparison of two directions —
+    /// counted as `O(1)`; their bit cost grows with the coordinates'
+    /// sizes): `O(n log n)`. The `O(n)` candidates (roots of `δ_E = r_I`,
+    /// edge normals, one `δ_E` hit per ray from an extremum) are ordered by
+    /// an exact comparison sort, `O(n log n)` comparisons; each of the
+    /// `O(n)` gaps is classified at an exact probe by [`Self::kind_at`]'s
+    /// definitions with up to four [`Self::first_hit`] scans, each a cell
+    /// search plus `O(log d)` tree steps over rigorous enclosures and
+    /// `O(1)` exact cell tests in the typical case. No sweep cursors or
+    /// limited scans here (the f64 path's savings): the per-gap work is the
+    /// definitions', so the f64 path's remaining log factor
+    /// ([`super::ZoneF64::critical_intervals`]) applies here too, plus the
+    /// sort's.
     pub fn critical_intervals(&self) -> Result<CriticalExact, ExactVariationError> {
         self.critical_intervals_with(&|f, e, l, fw| self.first_hit(f, e, l, fw))
     }

@@ -20,6 +20,7 @@
 
 use std::f64::consts::TAU;
 
+use super::sort_f64::sort_total;
 use super::zone_f64::{ANGLE_EPS, FULL_TURN, Func, ZoneF64, wrap};
 
 #[cfg(test)]
@@ -216,7 +217,7 @@ impl ZoneF64 {
                 }
             }
         }
-        hits.sort_unstable_by(f64::total_cmp);
+        sort_total(&mut hits);
         // The roots come sorted and the edge normals of `P_E` are the
         // (sorted) piece starts of `r_E`: a merge gives the sorted union.
         let mut c = merge_sorted(
@@ -304,9 +305,42 @@ impl ZoneF64 {
 
     /// The critical intervals (Lemma 3.5), f64: the candidates of
     /// [`Self::candidate_endpoints`], then one sweep over the gaps in
-    /// angular order (`classify_sweep`). `O(n log n)` at worst
-    /// (every visibility scan is at most one [`ZoneF64::first_hit`] tree
-    /// query), the gap bookkeeping itself linear.
+    /// angular order (`classify_sweep`).
+    ///
+    /// **Complexity.** Everything but the level-tree searches is `O(n)`:
+    /// the roots of `δ_E = r_I` by a merge sweep, the `≤ 4n` candidate rays
+    /// and the `≤ 4` scans of each of the `m = O(n)` gaps each start on a
+    /// piece found by a cursor, solve `O(1)` pieces and step `≤ 12` leaves
+    /// linearly; the hits are ordered by an `O(n)` radix sort
+    /// (`sort_f64.rs`, was an `O(n log n)` comparison sort); merging and the
+    /// gap bookkeeping are linear. A scan whose next root is more than 12
+    /// pieces away asks the [`super::level_search::LevelTree`], a finger
+    /// search of `O(log d)` for a hit `d` pieces away — so the total is
+    /// `O(n + Σ log dᵢ)`, `O(n log n)` in the worst case, linear when the
+    /// hits are near. The work counters (`f64_work_tests.rs`) pin the
+    /// linear terms at `≤ c·n` and measure the tree term.
+    ///
+    /// **Why not an all-nearest-smaller-values stack (Lemma 3.5's "simple
+    /// walk").** A monotone stack answers "the next piece of `f` after `p`
+    /// reaching level `x`" in amortised `O(1)` when `x` is the level of the
+    /// element being pushed (the same function): every entry a query skips
+    /// is shadowed by it and popped. The scans here are across functions at
+    /// levels the stack does not hold: a gap at `ψ` asks where `r_I` and
+    /// `r_E` reach `δ_E(ψ)`, a ray from a maximum of `r_I` asks where `δ_E`
+    /// reaches `|v|`. A skipped entry is not shadowed for the next query (a
+    /// later ray from a higher maximum passes over the lower one and may
+    /// stop at an entry the lower ray skipped), and `B_U(ψ)` can move to
+    /// another `r_I` piece inside a gap without any candidate there (when
+    /// `δ_E` dips below the level in between, the gap is not R-type either
+    /// way), so each gap's `B_U` is a search of `δ_E(ψ)` among the levels of
+    /// `r_I`'s visible staircase — `Ω(log n)` comparisons per gap in the
+    /// worst case, whatever the structure. The paper's linear walk derives
+    /// the types from the candidate events instead (which ray produced
+    /// each endpoint) and never computes a per-gap `B_U`; this path keeps
+    /// the per-gap derivation from the definitions because its bit-for-bit
+    /// oracles (`critical_intervals_per_gap`) and the exact path's
+    /// agreement tests rest on it, and an event-typed route would need its
+    /// own near-tie rules (candidates closer than [`ANGLE_EPS`] merge).
     pub fn critical_intervals(&self) -> CriticalF64 {
         let c = self.candidate_endpoints();
         self.classify_sweep(&c)

@@ -382,23 +382,11 @@ fn sweep_vs_per_gap(z: &ZoneF64) -> Result<(), String> {
     Ok(())
 }
 
-/// The rings of `benches/orient_variation.rs` / `benches/orient_f64_fast.rs`
-/// (n/2 + n/2 vertices, 3-lobed, origin 0.25 off centre) in f64.
-fn bench_rings(n: usize) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
-    let k = n / 2;
-    let q = |x: f64| (x * 16_777_216.0).round() / 16_777_216.0;
-    let ring = |scale: f64, phase: f64| -> Vec<[f64; 2]> {
-        (0..k)
-            .map(|i| {
-                let a = TAU * (i as f64 + phase) / k as f64;
-                let r = scale * (1.0 + 0.02 * (3.0 * a).cos());
-                [q(r * a.cos() + 0.05) - 0.3, q(r * a.sin())]
-            })
-            .collect()
-    };
-    let out = (1.004 + 0.1 / k as f64) / (std::f64::consts::PI / k as f64).cos();
-    (ring(1.0, 0.0), ring(out, 0.5))
-}
+/// The bench part's rings (`benches/support/orient_rings.rs`, shared with
+/// `benches/orient_variation.rs` and `benches/orient_f64_fast.rs`).
+#[path = "../../../benches/support/orient_rings.rs"]
+mod orient_rings;
+use orient_rings::orient_rings as bench_rings;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1500))]

@@ -10,9 +10,11 @@
 //! first root lies in the first later piece whose minimum is `≤ ℓ` (by
 //! continuity every piece in between stays above `ℓ`); if `f < ℓ`, in the
 //! first piece whose maximum is `≥ ℓ`. [`LevelTree::first`] /
-//! [`LevelTree::last`] find that piece in `O(log n)`, so the visibility scans
-//! cost `O(log n)` each instead of a walk over `O(n)` pieces, and the whole
-//! classification is `O(n log n)`.
+//! [`LevelTree::last`] find that piece by a finger search in `O(log d)` for
+//! a piece `d` leaves away (`O(log n)` at worst), so a visibility scan costs
+//! `O(log d)` instead of a walk over `d` pieces, and the f64 classification
+//! is `O(n + Σ log dᵢ)` — `O(n log n)` at worst (why no stack sweep does
+//! better for these cross-function queries: `ZoneF64::critical_intervals`).
 //!
 //! The stored bounds only need to be *conservative* (never above the true
 //! minimum, never below the true maximum): a piece that is reported but
@@ -62,6 +64,8 @@ impl LevelTree {
     }
 
     fn sat(&self, v: usize, x: f64, below: bool) -> bool {
+        #[cfg(test)]
+        super::piece_table::work::add(super::piece_table::work::TREE_NODES, 1);
         if below {
             self.min[v] <= x
         } else {

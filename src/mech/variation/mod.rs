@@ -16,9 +16,13 @@ mod critical_instance;
 mod exact_dir;
 #[cfg(test)]
 mod f64_oracle_tests;
+#[cfg(test)]
+mod f64_work_tests;
 mod generate;
 mod level_search;
+mod piece_table;
 mod push_bounds_f64;
+mod sort_f64;
 mod zone_f64;
 
 pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationError, ZoneExact};

@@ -33,9 +33,21 @@ pub struct PushBoundsF64 {
 }
 
 impl PushBoundsF64 {
-    /// Build from the zone (computes the critical intervals; Theorem 4.8):
-    /// `O(n log n)` — one tree query per interval, nearest R/L intervals
-    /// found in two linear passes.
+    /// Build from the zone (computes the critical intervals; Theorem 4.8).
+    ///
+    /// Work beyond the classification: the nearest R-type interval ccw and
+    /// L-type interval cw of every interval in two passes over two turns
+    /// (`O(m)`, `m = O(n)` intervals, Lemma 3.5), and `B_U(θ_m)` / `B_L(θ_m)`
+    /// once per R-/L-type interval and lift (an interval before and after
+    /// the wrap sees `θ_m` one turn apart: at most two scans per R-type
+    /// interval, memoised — the value is the same f64 the per-interval scan
+    /// gave, so `Φ_U*`, `Φ_L*` are unchanged bit for bit). So `O(m)` scans,
+    /// each one [`ZoneF64::first_hit`] (`O(log d)` tree finger search for a
+    /// hit `d` pieces away: `O(n log n)` at worst, linear when the hits are
+    /// near — the remaining log factor of Theorem 4.8's `O(n)`, see
+    /// [`ZoneF64::critical_intervals`]). An evaluation [`Self::upper`] /
+    /// [`Self::lower`] is `O(log m)` (locating `θ`) plus one scan on R-/L-type
+    /// intervals.
     pub fn new(zone: ZoneF64) -> PushBoundsF64 {
         let critical = zone.critical_intervals();
         let ivs = &critical.intervals;
@@ -64,6 +76,23 @@ impl PushBoundsF64 {
         }
         let mut upper_const = vec![None; m];
         let mut lower_const = vec![None; m];
+        // B_U(θ_m) / B_L(θ_m) per (interval, lifted θ_m bits): the lifts of
+        // one θ_m differ by whole turns (at most two per interval here).
+        let mut memo_u: Vec<Vec<(u64, f64)>> = vec![Vec::new(); m];
+        let mut memo_l: Vec<Vec<(u64, f64)>> = vec![Vec::new(); m];
+        let memo = |tab: &mut Vec<Vec<(u64, f64)>>, j: usize, tm: f64, fw: bool| -> f64 {
+            if let Some(&(_, v)) = tab[j].iter().find(|e| e.0 == tm.to_bits()) {
+                return v;
+            }
+            let d = zone.delta_outer(tm);
+            let v = zone.first_hit(Func::RInner, tm, d, fw).unwrap_or(if fw {
+                tm + TAU
+            } else {
+                tm - TAU
+            });
+            tab[j].push((tm.to_bits(), v));
+            v
+        };
         for k in 0..m {
             let iv = ivs[k];
             upper_const[k] = match iv.kind {
@@ -75,9 +104,7 @@ impl PushBoundsF64 {
                         while tm < iv.hi - 1e-9 {
                             tm += TAU;
                         }
-                        let d = zone.delta_outer(tm);
-                        zone.first_hit(Func::RInner, tm, d, true)
-                            .unwrap_or(tm + TAU)
+                        memo(&mut memo_u, j, tm, true)
                     }
                     None => f64::INFINITY,
                 }),
@@ -91,9 +118,7 @@ impl PushBoundsF64 {
                         while tm > iv.lo + 1e-9 {
                             tm -= TAU;
                         }
-                        let d = zone.delta_outer(tm);
-                        zone.first_hit(Func::RInner, tm, d, false)
-                            .unwrap_or(tm - TAU)
+                        memo(&mut memo_l, j, tm, false)
                     }
                     None => f64::NEG_INFINITY,
                 }),

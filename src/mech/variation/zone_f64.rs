@@ -12,7 +12,8 @@
 
 use std::f64::consts::TAU;
 
-use super::level_search::LevelTree;
+use super::piece_table::{Piece, PieceTable};
+use super::sort_f64::sort_total;
 
 /// The pre-shortcut scans kept as test oracles.
 #[cfg(test)]
@@ -70,9 +71,9 @@ pub struct ConvexF64 {
     /// `vnorm[i]`: `|v[i]|`.
     pub vnorm: Vec<f64>,
     /// Edge indices sorted by normal angle.
-    by_normal: Vec<usize>,
+    pub(super) by_normal: Vec<usize>,
     /// Vertex indices sorted by vertex angle.
-    by_vangle: Vec<usize>,
+    pub(super) by_vangle: Vec<usize>,
 }
 
 impl ConvexF64 {
@@ -212,312 +213,6 @@ pub struct ZoneF64 {
     /// Piece tables of `r_I`, `r_E`, `δ_E` (in [`Func`] order) with their
     /// level-search trees.
     tables: [PieceTable; 3],
-}
-
-/// The pieces of one bounding function over one turn, in ccw order from the
-/// smallest breakpoint in `[0, 2π)`, and the [`LevelTree`] over them.
-#[derive(Clone, Debug)]
-struct PieceTable {
-    pieces: Vec<Piece>,
-    starts: Vec<f64>,
-    /// Per piece: the widened lower bound of its minimum (the tree's leaves).
-    mins: Vec<f64>,
-    /// Per piece: the widened upper bound of its maximum.
-    maxs: Vec<f64>,
-    /// Per piece: the closed form at its (unlifted) start and end, computed
-    /// once here; the scan reads them to pick the side of the next root
-    /// instead of a `cos` per visited piece (see [`ZoneF64::first_hit`]).
-    end_lo: Vec<f64>,
-    end_hi: Vec<f64>,
-    tree: LevelTree,
-}
-
-/// Leaves a level search scans one by one before asking the tree: most
-/// hits of the classification are a few pieces away, where the linear scan
-/// is cheaper than a root-to-leaf descent (same predicate, same answer).
-const NEAR_SCAN: usize = 12;
-
-impl PieceTable {
-    /// Radius pieces of `c` (`secant = false`) or distance pieces (`true`).
-    fn new(c: &ConvexF64, secant: bool) -> PieceTable {
-        let n = c.v.len();
-        let order = if secant { &c.by_vangle } else { &c.by_normal };
-        let brk = |k: usize| {
-            if secant {
-                c.vangle[order[k]]
-            } else {
-                c.normal[order[k]]
-            }
-        };
-        let mut pieces = Vec::with_capacity(n);
-        for (p, &e) in order.iter().enumerate() {
-            let lo = brk(p);
-            let hi = if p + 1 < n { brk(p + 1) } else { brk(0) + TAU };
-            pieces.push(if secant {
-                Piece {
-                    lo,
-                    hi,
-                    amp: c.dist[e],
-                    phase: c.normal[e],
-                    secant,
-                }
-            } else {
-                let i = (e + 1) % n;
-                Piece {
-                    lo,
-                    hi,
-                    amp: c.vnorm[i],
-                    phase: c.vangle[i],
-                    secant,
-                }
-            });
-        }
-        let widen = |x: f64| 1e-9 * (1.0 + x.abs());
-        let (mut mins, mut maxs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        let (mut end_lo, mut end_hi) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        // At a breakpoint the closed form is a per-edge / per-vertex number:
-        // `r(θ_e) = h_e` at the normal of edge `e`, `δ(∠v_i) = |v_i|` at the
-        // direction of vertex `i` (the two neighbouring pieces agree there).
-        // They stand in for `cos` evaluations when the order is the ring's
-        // own rotation (a valid convex ring): the values only feed the
-        // conservative bounds (widened by 10⁻⁹, vs ~10⁻¹⁶ between the two
-        // evaluations) and the side the scan looks on, which steer the
-        // visibility scans but never change their answer
-        // ([`ZoneF64::first_hit_within`]).
-        let cyclic = (0..n).all(|p| order[(p + 1) % n] == (order[p] + 1) % n);
-        for (k, p) in pieces.iter().enumerate() {
-            let (a, b) = if cyclic {
-                let (e0, e1) = (order[k], order[(k + 1) % n]);
-                if secant {
-                    (c.vnorm[e0], c.vnorm[e1])
-                } else {
-                    (c.dist[e0], c.dist[e1])
-                }
-            } else {
-                (p.value(p.lo), p.value(p.hi))
-            };
-            end_lo.push(a);
-            end_hi.push(b);
-            let ph = p.phase + ceil_fast((p.lo - p.phase) / TAU) * TAU;
-            let inside = ph <= p.hi;
-            let (mut lo, mut hi) = (a.min(b), a.max(b));
-            if inside {
-                if secant {
-                    lo = lo.min(p.amp);
-                } else {
-                    hi = hi.max(p.amp);
-                }
-            }
-            mins.push(lo - widen(lo));
-            maxs.push(hi + widen(hi));
-        }
-        let starts = pieces.iter().map(|p| p.lo).collect();
-        PieceTable {
-            tree: LevelTree::new(&mins, &maxs),
-            pieces,
-            starts,
-            mins,
-            maxs,
-            end_lo,
-            end_hi,
-        }
-    }
-
-    /// The leaf predicate of the [`LevelTree`] on piece `k < n`: it may
-    /// reach `x` from above (`below`) or from below.
-    fn may_reach(&self, k: usize, x: f64, below: bool) -> bool {
-        if below {
-            self.mins[k] <= x
-        } else {
-            self.maxs[k] >= x
-        }
-    }
-
-    /// The first leaf in `[a, b]` satisfying [`Self::may_reach`] (the
-    /// [`LevelTree::first`] answer): [`NEAR_SCAN`] leaves linearly (the
-    /// piece index stepped, one division per call), then the tree. With
-    /// `stop = (base, θ, limit)` the linear part gives up (`None`) at the
-    /// first leaf whose lifted start is farther than `limit` from `θ` — the
-    /// scan's own stopping test, so no later leaf could be within it either.
-    fn first_leaf(
-        &self,
-        a: usize,
-        b: usize,
-        x: f64,
-        below: bool,
-        stop: Option<(f64, f64, f64)>,
-    ) -> Option<usize> {
-        let n = self.pieces.len();
-        let near = b.min(a.saturating_add(NEAR_SCAN - 1));
-        let (mut turn, mut k) = (a / n, a % n);
-        for j in a..=near {
-            if let Some((base, theta, limit)) = stop
-                && self.pieces[k].lo + (base + TAU * (turn as f64 - 2.0)) - theta > limit
-            {
-                return None;
-            }
-            if self.may_reach(k, x, below) {
-                return Some(j);
-            }
-            k += 1;
-            if k == n {
-                k = 0;
-                turn += 1;
-            }
-        }
-        if near >= b {
-            return None;
-        }
-        self.tree.first(near + 1, b, x, below)
-    }
-
-    /// The last leaf in `[0, b]` satisfying [`Self::may_reach`] (the
-    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first
-    /// (with `stop`, giving up at the first leaf whose lifted end is farther
-    /// than `limit` below `θ`).
-    fn last_leaf(
-        &self,
-        b: usize,
-        x: f64,
-        below: bool,
-        stop: Option<(f64, f64, f64)>,
-    ) -> Option<usize> {
-        let n = self.pieces.len();
-        let near = b.saturating_sub(NEAR_SCAN - 1);
-        let (mut turn, mut k) = (b / n, b % n);
-        for j in (near..=b).rev() {
-            if let Some((base, theta, limit)) = stop
-                && theta - (self.pieces[k].hi + (base + TAU * (turn as f64 - 2.0))) > limit
-            {
-                return None;
-            }
-            if self.may_reach(k, x, below) {
-                return Some(j);
-            }
-            if k == 0 {
-                k = n - 1;
-                turn = turn.wrapping_sub(1);
-            } else {
-                k -= 1;
-            }
-        }
-        if near == 0 {
-            return None;
-        }
-        self.tree.last(0, near - 1, x, below)
-    }
-
-    /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`,
-    /// and `idx mod n`.
-    fn lifted(&self, idx: usize, base: f64) -> (Piece, usize) {
-        let n = self.pieces.len();
-        let turn = idx / n;
-        let k = idx - turn * n;
-        let mut p = self.pieces[k];
-        let off = base + TAU * (turn as f64 - 2.0);
-        p.lo += off;
-        p.hi += off;
-        (p, k)
-    }
-}
-
-/// `q.ceil()` without the libm call (baseline x86-64 has no `roundsd`):
-/// the same value, signed zero included, for `|q| < 2^52`; otherwise (and
-/// for NaN) `f64::ceil` itself.
-fn ceil_fast(q: f64) -> f64 {
-    if q.is_nan() || q.abs() >= 4.0e15 {
-        return q.ceil();
-    }
-    // Truncation toward zero is exact on this range.
-    let t = q as i64 as f64;
-    if t < q {
-        t + 1.0
-    } else if t == 0.0 && q.is_sign_negative() {
-        -0.0
-    } else {
-        t
-    }
-}
-
-/// One piece of a bounding function on `[lo, hi]` (lifted angles):
-/// `A cos(θ − α)` (radius) or `A / cos(θ − α)` (distance).
-#[derive(Clone, Copy, Debug)]
-struct Piece {
-    lo: f64,
-    hi: f64,
-    amp: f64,
-    phase: f64,
-    secant: bool,
-}
-
-impl Piece {
-    /// The closed form at `t`.
-    fn value(&self, t: f64) -> f64 {
-        if self.secant {
-            self.amp / (t - self.phase).cos()
-        } else {
-            self.amp * (t - self.phase).cos()
-        }
-    }
-
-    /// The first (forward) or last (backward) solution of `f = level` in
-    /// the piece strictly beyond `θ` (by [`ANGLE_EPS`]) and within `limit`.
-    fn solve(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
-        self.solve_with(theta, level, forward, limit, ceil_fast)
-    }
-
-    /// [`Self::solve`] lifting with `f64::ceil` (the oracle of [`ceil_fast`]).
-    #[cfg(test)]
-    fn solve_reference(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
-        self.solve_with(theta, level, forward, limit, f64::ceil)
-    }
-
-    #[inline(always)]
-    fn solve_with<C: Fn(f64) -> f64>(
-        &self,
-        theta: f64,
-        level: f64,
-        forward: bool,
-        limit: f64,
-        ceil: C,
-    ) -> Option<f64> {
-        // Solutions of amp cos(x − phase) = level or amp / cos = level.
-        let c = if self.secant {
-            self.amp / level
-        } else {
-            level / self.amp
-        };
-        if c > 1.0 {
-            return None;
-        }
-        let w = c.max(-1.0).acos();
-        let mut sols = [self.phase - w, self.phase + w];
-        for s in &mut sols {
-            // Lift into the piece.
-            *s += ceil((self.lo - *s) / TAU) * TAU;
-        }
-        let mut best: Option<f64> = None;
-        for s in sols {
-            for s in [s, s + TAU, s - TAU] {
-                if s < self.lo - 1e-15 || s > self.hi + 1e-15 {
-                    continue;
-                }
-                let ok = if forward {
-                    s > theta + ANGLE_EPS
-                } else {
-                    s < theta - ANGLE_EPS
-                };
-                if ok && (s - theta).abs() <= limit {
-                    best = Some(match best {
-                        None => s,
-                        Some(b) if forward => b.min(s),
-                        Some(b) => b.max(s),
-                    });
-                }
-            }
-        }
-        best
-    }
 }
 
 impl ZoneF64 {
@@ -684,6 +379,8 @@ impl ZoneF64 {
         limit: f64,
         start: Option<usize>,
     ) -> Option<f64> {
+        #[cfg(test)]
+        super::piece_table::work::add(super::piece_table::work::SCANS, 1);
         let tab = self.table(f);
         let n = tab.pieces.len();
         if n == 0 {
@@ -710,6 +407,8 @@ impl ZoneF64 {
         let mut idx = p0 + 2 * n;
         let top = tab.tree.len() - 1;
         loop {
+            #[cfg(test)]
+            super::piece_table::work::add(super::piece_table::work::PIECES, 1);
             let (p, pk) = tab.lifted(idx, base);
             let near = if forward { p.lo - theta } else { theta - p.hi };
             if near > limit {
@@ -832,7 +531,7 @@ impl ZoneF64 {
                 }
             }
         }
-        out.sort_by(f64::total_cmp);
+        sort_total(&mut out);
         out.dedup_by(|a, b| (*a - *b).abs() < ANGLE_EPS);
         out
     }
