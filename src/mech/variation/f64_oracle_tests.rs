@@ -385,7 +385,7 @@ fn sweep_vs_per_gap(z: &ZoneF64) -> Result<(), String> {
 /// The bench part's rings (`benches/support/orient_rings.rs`, shared with
 /// `benches/orient_variation.rs` and `benches/orient_f64_fast.rs`).
 #[path = "../../../benches/support/orient_rings.rs"]
-mod orient_rings;
+pub(super) mod orient_rings;
 use orient_rings::orient_rings as bench_rings;
 
 proptest! {

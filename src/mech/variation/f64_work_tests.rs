@@ -12,8 +12,7 @@
 use super::piece_table::work;
 use super::{GenParams, PushBoundsF64, ZoneF64, generate_toleranced};
 
-#[path = "../../../benches/support/orient_rings.rs"]
-mod orient_rings;
+use super::f64_oracle_tests::orient_rings;
 
 /// Per-vertex bound on each linear counter (solves, scans, pieces walked,
 /// linear leaf steps, tree queries) on any part: the structure gives

@@ -164,6 +164,7 @@ impl PieceTable {
 
     /// The leaf predicate of the [`LevelTree`] on piece `k < n`: it may
     /// reach `x` from above (`below`) or from below.
+    #[inline]
     fn may_reach(&self, k: usize, x: f64, below: bool) -> bool {
         if below {
             self.mins[k] <= x
@@ -178,6 +179,7 @@ impl PieceTable {
     /// `stop = (base, θ, limit)` the linear part gives up (`None`) at the
     /// first leaf whose lifted start is farther than `limit` from `θ` — the
     /// scan's own stopping test, so no later leaf could be within it either.
+    #[inline]
     pub(super) fn first_leaf(
         &self,
         a: usize,
@@ -218,6 +220,7 @@ impl PieceTable {
     /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first
     /// (with `stop`, giving up at the first leaf whose lifted end is farther
     /// than `limit` below `θ`).
+    #[inline]
     pub(super) fn last_leaf(
         &self,
         b: usize,
@@ -256,6 +259,7 @@ impl PieceTable {
 
     /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`,
     /// and `idx mod n`.
+    #[inline]
     pub(super) fn lifted(&self, idx: usize, base: f64) -> (Piece, usize) {
         let n = self.pieces.len();
         let turn = idx / n;
@@ -271,6 +275,7 @@ impl PieceTable {
 /// `q.ceil()` without the libm call (baseline x86-64 has no `roundsd`):
 /// the same value, signed zero included, for `|q| < 2^52`; otherwise (and
 /// for NaN) `f64::ceil` itself.
+#[inline]
 fn ceil_fast(q: f64) -> f64 {
     if q.is_nan() || q.abs() >= 4.0e15 {
         return q.ceil();
@@ -299,6 +304,7 @@ pub(super) struct Piece {
 
 impl Piece {
     /// The closed form at `t`.
+    #[inline]
     pub(super) fn value(&self, t: f64) -> f64 {
         if self.secant {
             self.amp / (t - self.phase).cos()
@@ -309,6 +315,7 @@ impl Piece {
 
     /// The first (forward) or last (backward) solution of `f = level` in
     /// the piece strictly beyond `θ` (by [`ANGLE_EPS`]) and within `limit`.
+    #[inline]
     pub(super) fn solve(&self, theta: f64, level: f64, forward: bool, limit: f64) -> Option<f64> {
         #[cfg(test)]
         work::add(work::SOLVES, 1);

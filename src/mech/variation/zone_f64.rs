@@ -12,7 +12,9 @@
 
 use std::f64::consts::TAU;
 
-use super::piece_table::{Piece, PieceTable};
+#[cfg(test)]
+use super::piece_table::Piece;
+use super::piece_table::PieceTable;
 use super::sort_f64::sort_total;
 
 /// The pre-shortcut scans kept as test oracles.
