@@ -18,11 +18,13 @@
 //!   done
 //!   ```
 //!
-//!   Measured (total instructions, ratio per 4× n): before the radix sort
-//!   of the hits 1.89 M, 5.86 M (3.10), 23.7 M (4.04), 99.4 M (4.20); after
-//!   it see the report of that change (`git log benches/orient_f64_fast.rs`).
-//!   The remaining super-linear term is the level tree's `O(log d)` finger
-//!   searches (`src/mech/variation/f64_work_tests.rs`).
+//!   Measured (total instructions for n = 256, 1024, 4096, 16384, ratio per
+//!   4× n): with the comparison sort of the hits 1.89 M, 5.86 M (3.10),
+//!   23.7 M (4.04), 99.4 M (4.20); with the radix sort 1.91 M, 5.87 M
+//!   (3.07), 23.5 M (4.01), 98.4 M (4.18) — the sort fell from 12.5 M to
+//!   2.7 M at n = 16384, and the rest stayed super-linear: the level
+//!   tree's `O(log d)` finger searches (hits a fixed angle, so `Θ(n)`
+//!   pieces, away; `src/mech/variation/f64_work_tests.rs`).
 
 use criterion::{Criterion, criterion_group};
 use pushproof::mech::variation::{PushBoundsF64, ZoneF64};
