@@ -151,6 +151,23 @@ impl Prepared {
     }
 }
 
+/// The last per-ring step of a ring that passed the vertex checks: its
+/// exact area and moment sums (zero area reported), and the ring marked
+/// usable and simple.
+fn finish_ring_sums(p: &mut Prepared, issues: &mut Issues) {
+    let sums = p
+        .frame
+        .as_ref()
+        .and_then(SmallIntFrame::exact_ring_sums)
+        .unwrap_or_else(|| Rational::ring_sums(&p.pts));
+    if sums.0.is_zero() {
+        issues.push(RegionIssue::ZeroArea { ring: p.ring });
+    }
+    p.sums = Some(sums);
+    p.usable = true;
+    p.simple = true;
+}
+
 fn prepare(ring: Ring, input: Vec<QPoint>, notes: &mut Vec<RegionNote>) -> Prepared {
     let mut pts: Vec<QPoint> = Vec::with_capacity(input.len());
     let mut orig: Vec<usize> = Vec::with_capacity(input.len());
@@ -358,17 +375,7 @@ fn validate(region: QRegion, convex_fast_path: bool) -> Result<Validated, Vec<Re
         if p.convex.is_some() {
             // Strictly convex: distinct vertices (at least 3), not all
             // collinear; only the sums remain of the per-ring checks.
-            let sums = p
-                .frame
-                .as_ref()
-                .and_then(SmallIntFrame::exact_ring_sums)
-                .unwrap_or_else(|| Rational::ring_sums(&p.pts));
-            if sums.0.is_zero() {
-                issues.push(RegionIssue::ZeroArea { ring: p.ring });
-            }
-            p.sums = Some(sums);
-            p.usable = true;
-            p.simple = true;
+            finish_ring_sums(p, &mut issues);
             continue;
         }
         let distinct = if p.pts.len() < 3 {
@@ -390,17 +397,7 @@ fn validate(region: QRegion, convex_fast_path: bool) -> Result<Validated, Vec<Re
             issues.push(RegionIssue::Collinear { ring: p.ring });
             continue;
         }
-        let sums = p
-            .frame
-            .as_ref()
-            .and_then(SmallIntFrame::exact_ring_sums)
-            .unwrap_or_else(|| Rational::ring_sums(&p.pts));
-        if sums.0.is_zero() {
-            issues.push(RegionIssue::ZeroArea { ring: p.ring });
-        }
-        p.sums = Some(sums);
-        p.usable = true;
-        p.simple = true;
+        finish_ring_sums(p, &mut issues);
     }
     if too_large {
         return Err(issues.list);

@@ -92,23 +92,20 @@ impl PieceTable {
         for (p, &e) in order.iter().enumerate() {
             let lo = brk(p);
             let hi = if p + 1 < n { brk(p + 1) } else { brk(0) + TAU };
-            pieces.push(if secant {
-                Piece {
-                    lo,
-                    hi,
-                    amp: c.dist[e],
-                    phase: c.normal[e],
-                    secant,
-                }
+            // A distance piece is edge `e`'s secant; a radius piece is the
+            // vertex after edge `e` in the normal order.
+            let (amp, phase) = if secant {
+                (c.dist[e], c.normal[e])
             } else {
                 let i = (e + 1) % n;
-                Piece {
-                    lo,
-                    hi,
-                    amp: c.vnorm[i],
-                    phase: c.vangle[i],
-                    secant,
-                }
+                (c.vnorm[i], c.vangle[i])
+            };
+            pieces.push(Piece {
+                lo,
+                hi,
+                amp,
+                phase,
+                secant,
             });
         }
         let widen = |x: f64| 1e-9 * (1.0 + x.abs());
