@@ -70,6 +70,48 @@ pub(crate) fn sort_total(v: &mut [f64]) {
     }
 }
 
+/// The indices of `v` in ascending `f64::total_cmp` order of their values,
+/// equal values in index order (a stable sort), in `O(n)`: the same LSD
+/// radix passes as [`sort_total`] on `(key, index)` pairs. Used by the
+/// offline level searches (`level_batch.rs`) to order pieces and queries
+/// by level.
+pub(crate) fn order_total(v: &[f64]) -> Vec<u32> {
+    let n = v.len();
+    let mut idx: Vec<u32> = (0..n as u32).collect();
+    if n <= SMALL {
+        idx.sort_by(|&a, &b| v[a as usize].total_cmp(&v[b as usize]));
+        return idx;
+    }
+    let mut keys: Vec<u64> = v.iter().map(|&x| key(x)).collect();
+    let mut hist = [[0usize; 256]; 8];
+    for &k in &keys {
+        for (d, h) in hist.iter_mut().enumerate() {
+            h[((k >> (8 * d)) & 0xFF) as usize] += 1;
+        }
+    }
+    let (mut kbuf, mut ibuf) = (vec![0u64; n], vec![0u32; n]);
+    for (d, h) in hist.iter().enumerate() {
+        if h.contains(&n) {
+            continue;
+        }
+        let mut at = [0usize; 256];
+        let mut sum = 0;
+        for (a, &c) in at.iter_mut().zip(h.iter()) {
+            *a = sum;
+            sum += c;
+        }
+        for (&k, &i) in keys.iter().zip(idx.iter()) {
+            let b = ((k >> (8 * d)) & 0xFF) as usize;
+            kbuf[at[b]] = k;
+            ibuf[at[b]] = i;
+            at[b] += 1;
+        }
+        std::mem::swap(&mut keys, &mut kbuf);
+        std::mem::swap(&mut idx, &mut ibuf);
+    }
+    idx
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -100,6 +142,24 @@ mod tests {
                 v.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
                 want.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
             );
+        }
+
+        /// The index order is the stable `total_cmp` sort of the indices.
+        #[test]
+        fn radix_order_is_the_stable_total_cmp_order(
+            angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 0..600),
+            raw in proptest::collection::vec(any::<u64>(), 0..300),
+            dup in 0usize..5,
+        ) {
+            let mut v = angles.clone();
+            for _ in 0..dup {
+                v.extend_from_slice(&angles[..angles.len() / 3]);
+            }
+            v.extend(raw.iter().map(|&b| f64::from_bits(b)));
+            v.extend([0.0, -0.0, 0.0, f64::INFINITY, f64::NEG_INFINITY]);
+            let mut want: Vec<u32> = (0..v.len() as u32).collect();
+            want.sort_by(|&a, &b| v[a as usize].total_cmp(&v[b as usize]));
+            prop_assert_eq!(order_total(&v), want);
         }
     }
 
