@@ -13,7 +13,7 @@ use pushproof::geom3::{ConvexPolytope, QPoint3};
 use pushproof::locus3d::{
     FastPair3, TolerancePair3, com_locus_3d, com_locus_3d_f64, standard_directions,
 };
-use pushproof::tolerance::fixture_class::SplitMix64;
+use pushproof::split_mix::SplitMix64;
 
 /// Points on a 1/64 grid in a thin shell (almost all extreme).
 fn shell(n: usize, seed: u64) -> Vec<QPoint3> {

@@ -10,8 +10,8 @@ use std::time::{Duration, Instant};
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
 
 use pushproof::geom::{Part, QPoint, Region};
+use pushproof::split_mix::SplitMix64;
 use pushproof::tolerance::feeding_class::FeedingClass;
-use pushproof::tolerance::feeding_class::SplitMix;
 use pushproof::tolerance::feeding_push::{PushStructure, nominal_plan};
 use pushproof::tolerance::feeding_radius::{RadiusOptions, certified_radius};
 use pushproof::tolerance::feeding_table::table1_part;
@@ -19,7 +19,7 @@ use pushproof::tolerance::feeding_table::table1_part;
 /// For sizes the Table 1 generator does not reach: an ellipse-like polygon
 /// of radius ~10^6 with a small seeded radial and angular jitter.
 fn large_part(n: usize) -> Result<Part, String> {
-    let mut rng = SplitMix(0xB16 ^ n as u64);
+    let mut rng = SplitMix64(0xB16 ^ n as u64);
     let pts: Vec<QPoint> = (0..n)
         .map(|k| {
             let t = std::f64::consts::TAU * (k as f64 + 0.1 * (rng.unit() - 0.5)) / n as f64;

@@ -16,4 +16,5 @@ pub mod locus3d;
 pub mod mech;
 pub mod plan;
 pub mod report;
+pub mod split_mix;
 pub mod tolerance;

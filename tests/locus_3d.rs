@@ -11,7 +11,7 @@ use pushproof::locus3d::{
     FastPair3, Lemma1Proof3, Locus3dError, TolerancePair3, com_locus_3d, com_locus_3d_f64,
     largest_displacement3_with, standard_directions,
 };
-use pushproof::tolerance::fixture_class::SplitMix64;
+use pushproof::split_mix::SplitMix64;
 
 fn q(n: i64, d: i64) -> Rational {
     Rational::from_frac(n, d).unwrap()

@@ -5,7 +5,7 @@
 //! an integer monotone chain of its own, not the library's, so the parts do
 //! not depend on the code being measured.
 
-use pushproof::tolerance::fixture_class::SplitMix64;
+use pushproof::split_mix::SplitMix64;
 
 /// Radius of the circle the points are rounded from.
 pub const RADIUS: f64 = 1e6;

@@ -88,17 +88,6 @@ pub(crate) struct PrintedSide {
     pub(crate) rhs: RInterval,
 }
 
-/// `a / b` for an interval `b` that is strictly positive.
-fn div_positive(a: &RInterval, b: &RInterval) -> Option<RInterval> {
-    if b.lo.sign() != Sign::Positive {
-        return None;
-    }
-    let q = [&a.lo / &b.lo, &a.lo / &b.hi, &a.hi / &b.lo, &a.hi / &b.hi];
-    let lo = q.iter().min()?.clone();
-    let hi = q.iter().max()?.clone();
-    RInterval::new(lo, hi)
-}
-
 /// `atan(n / √(r))` for `n ≥ 0`, `r > 0`, rounded down (`up = false`) or up.
 fn atan_over_sqrt(n: &Rational, r: &Rational, up: bool) -> Option<Rational> {
     if n.is_zero() {
@@ -149,7 +138,7 @@ pub(crate) fn printed_rhs(
     // γ = atan(Y/X), Y/X = ε(D_x c − D_y s) / (|e||cv|² − ε(D_y c + D_x s)).
     let num = &ep * &(&(&dxi * &c) - &(&dyi * &s));
     let den = &e_len.scale(&cv2) - &(&ep * &(&(&dyi * &c) + &(&dxi * &s)));
-    let q = div_positive(&num, &den).ok_or_else(|| {
+    let q = num.div_positive(&den).ok_or_else(|| {
         "|cv_k| − ε cos(β − θ₀) is not certainly positive, so γ's asin is not atan(Y/X) (not handled)"
             .to_string()
     })?;

@@ -16,41 +16,9 @@ use serde_json::{Value, json};
 
 use crate::exact::Rational;
 use crate::geom::{Part, QPoint, QRegion, area_centroid, cmp_angle, convex_hull, same_direction};
+use crate::split_mix::SplitMix64;
 
 use super::ClaimsError;
-
-/// SplitMix64: a tiny, well-mixed, seedable generator.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// A generator with this seed.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `0..n` (`0` when `n == 0`; the modulo bias is irrelevant here).
-    pub fn below(&mut self, n: u64) -> u64 {
-        if n == 0 { 0 } else { self.next_u64() % n }
-    }
-
-    /// Uniform integer in `lo..=hi` (`lo` when `hi < lo`).
-    pub fn int_in(&mut self, lo: i64, hi: i64) -> i64 {
-        if hi <= lo {
-            return lo;
-        }
-        lo + self.below((hi - lo + 1) as u64) as i64
-    }
-}
 
 /// Which generator made a part.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

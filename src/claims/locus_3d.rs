@@ -19,7 +19,7 @@ use crate::locus3d::{
     Lemma1Proof3, TolerancePair3, certify_convex_polytope, certify_locus_3d, com_locus_3d,
     largest_displacement3_with, standard_directions,
 };
-use crate::tolerance::fixture_class::SplitMix64;
+use crate::split_mix::SplitMix64;
 
 use super::artifacts::FamilyCertificate;
 use super::locus_3d_thm5::check_thm5_3d;

@@ -16,7 +16,7 @@ use crate::locus::hammer::{
     brute_force_max_ratio, chord_ratio_in_direction, hammer_distance, max_chord_ratio,
 };
 use crate::locus::steiner::{inscribed_disk, steiner_check};
-use crate::tolerance::fixture_class::SplitMix64;
+use crate::split_mix::SplitMix64;
 
 use super::artifacts::FamilyCertificate;
 use super::locus_section4_examples as ex;

@@ -10,7 +10,7 @@ use crate::exact::Rational;
 use crate::geom::{QPoint, same_direction};
 use crate::io::part_to_json;
 use crate::mech::{Action, TransferFunction};
-use crate::tolerance::feeding_class::SplitMix;
+use crate::split_mix::SplitMix64;
 use crate::tolerance::feeding_fig10::{fig10_analysis, fig10_instance};
 use crate::tolerance::feeding_lemmas::{
     Lemma3Side, LemmaCase, certified_half, exact_offset_point, lemma3_printed_bound,
@@ -75,7 +75,7 @@ pub(crate) fn check_membership(_ctx: &ClaimContext) -> Evidence {
         Err(e) => return not_checkable(e),
     };
     // The intersection test agrees with the identity witness on sampled members.
-    let mut rng = SplitMix(0x3E3B);
+    let mut rng = SplitMix64(0x3E3B);
     let mut verified = 0;
     for _ in 0..20 {
         if class.sample_member(&eps, &mut rng, 30, 200).is_some() {
@@ -204,7 +204,7 @@ pub(crate) fn check_common_push_angle(_ctx: &ClaimContext) -> Evidence {
     let mut checked = 0;
     for p in rows {
         // Spot check: sampled verified members judged by the exact judge.
-        let mut rng = SplitMix(0xC0DE ^ p.class.len() as u64);
+        let mut rng = SplitMix64(0xC0DE ^ p.class.len() as u64);
         for _ in 0..2 {
             if let Some((m, _)) = p.class.sample_member(&p.proof.eps_lo, &mut rng, 24, 200) {
                 if judge(&m, &p.plan) != Verdict::Oriented {

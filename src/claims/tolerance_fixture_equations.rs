@@ -8,7 +8,7 @@ use serde_json::{Value, json};
 
 use crate::exact::{Rational, Sign};
 use crate::geom::Point;
-use crate::tolerance::fixture_class::SplitMix64;
+use crate::split_mix::SplitMix64;
 use crate::tolerance::fixture_equations::{
     Fig17, eq5_corrected_lhs, eq5_mid, eq5_printed_lhs, eq6_x3, eq7_derivative, eq8_tan_squared,
     fit_model,

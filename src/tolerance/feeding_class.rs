@@ -47,6 +47,7 @@
 
 use crate::exact::Rational;
 use crate::geom::{Part, QPoint, Region, area_centroid};
+use crate::split_mix::SplitMix64;
 
 use super::feeding_error::FeedingError;
 
@@ -432,7 +433,7 @@ impl FeedingClass {
     pub fn sample_member(
         &self,
         eps: &Rational,
-        rng: &mut SplitMix,
+        rng: &mut SplitMix64,
         grid_bits: i32,
         max_draws: usize,
     ) -> Option<(Vec<QPoint>, usize)> {
@@ -460,36 +461,5 @@ impl FeedingClass {
             }
         }
         None
-    }
-}
-
-/// A small seeded generator (SplitMix64) for reproducible sampling.
-#[derive(Clone, Debug)]
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in the unit disk (rejection from the square).
-    pub fn in_unit_disk(&mut self) -> (f64, f64) {
-        loop {
-            let x = 2.0 * self.unit() - 1.0;
-            let y = 2.0 * self.unit() - 1.0;
-            if x * x + y * y <= 1.0 {
-                return (x, y);
-            }
-        }
     }
 }

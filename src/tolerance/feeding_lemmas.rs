@@ -27,8 +27,8 @@ use crate::exact::enclosure::{angle_of_dir, atan, sqrt};
 use crate::exact::{RInterval, Rational};
 use crate::geom::QPoint;
 
-use super::feeding_class::SplitMix;
 use super::feeding_push::{PushStructure, edge_normal};
+use crate::split_mix::SplitMix64;
 
 type F2 = (f64, f64);
 
@@ -168,7 +168,7 @@ pub fn true_range(
         let u = if j == k { a } else { mv(wj, o[0]) };
         half_f64(u, a, b)
     };
-    let mut rng = SplitMix(0x1E44A ^ k as u64);
+    let mut rng = SplitMix64(0x1E44A ^ k as u64);
     let mut out = Vec::new();
     for sign in [1.0, -1.0] {
         let mut best_o = [(0.0, 0.0); 3];
@@ -302,15 +302,6 @@ pub fn paper_style_eps(w: &[QPoint], s: &PushStructure, anchor: usize) -> Option
     Some((lo, ok(lo)?.1))
 }
 
-fn rdiv_pos(a: &RInterval, b: &RInterval) -> Option<RInterval> {
-    // b > 0.
-    if b.lo.sign() != crate::exact::Sign::Positive {
-        return None;
-    }
-    let (r1, r2) = (b.hi.recip()?, b.lo.recip()?);
-    Some(a * &RInterval::spanning(r1, r2))
-}
-
 fn asin_bounds(x: &Rational, bits: u32) -> Option<(Rational, Rational)> {
     if x.sign() == crate::exact::Sign::Negative {
         let (lo, hi) = asin_bounds(&-x, bits)?;
@@ -347,8 +338,8 @@ pub fn eq23_term_enclosure(
     let d = nk.dir()?.div(&wk.dir()?);
     let dn = sqrt(&(&d.x().square() + &d.y().square()), bits)?;
     let (cl, sl) = (
-        rdiv_pos(&RInterval::point(d.x().clone()), &dn)?,
-        rdiv_pos(&RInterval::point(d.y().clone()), &dn)?,
+        RInterval::point(d.x().clone()).div_positive(&dn)?,
+        RInterval::point(d.y().clone()).div_positive(&dn)?,
     );
     let (st, ct) = sin_cos(theta0, bits);
     // β − θ₀ = π/2 − (|l| + θ₀): sin(β−θ₀) = cos(|l|+θ₀), cos(β−θ₀) = sin(|l|+θ₀).
@@ -360,10 +351,10 @@ pub fn eq23_term_enclosure(
     let sq = |x: &RInterval| x.square();
     let den1 = &sq(&(&cv - &(&e * &cos_bt))) + &sq(&(&e * &sin_bt));
     let den1 = RInterval::new(sqrt(&den1.lo, bits)?.lo, sqrt(&den1.hi, bits)?.hi)?;
-    let x1 = rdiv_pos(&(&e * &sin_bt), &den1)?;
+    let x1 = (&e * &sin_bt).div_positive(&den1)?;
     let den2 = &sq(&(&el - &(&e * &ct))) + &sq(&(&e * &st));
     let den2 = RInterval::new(sqrt(&den2.lo, bits)?.lo, sqrt(&den2.hi, bits)?.hi)?;
-    let x2 = rdiv_pos(&(&e * &(&RInterval::point(Rational::ONE) + &st)), &den2)?;
+    let x2 = (&e * &(&RInterval::point(Rational::ONE) + &st)).div_positive(&den2)?;
     let (a_lo, _) = asin_bounds(&x1.lo, bits)?;
     let (_, a_hi) = asin_bounds(&x1.hi, bits)?;
     let (b_lo, _) = asin_bounds(&x2.lo, bits)?;

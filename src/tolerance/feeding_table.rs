@@ -19,11 +19,12 @@ use serde::Serialize;
 use crate::exact::{Interval, Rational};
 use crate::geom::{Part, QPoint, Region};
 
-use super::feeding_class::{FeedingClass, SplitMix, own_frame};
+use super::feeding_class::{FeedingClass, own_frame};
 use super::feeding_error::FeedingError;
 use super::feeding_fast::{certified_member, judge_iv};
 use super::feeding_push::{LeftPlan, PushStructure, Verdict, judge, nominal_plan};
 use super::feeding_radius::{RadiusOptions, certified_radius};
+use crate::split_mix::SplitMix64;
 
 use super::feeding_witness::failing_member;
 
@@ -37,7 +38,7 @@ pub const TABLE1_LEVELS: [f64; 5] = [1.0, 1.1, 1.2, 1.3, 1.4];
 /// (coordinates of size ~1000), chosen so that the longest left
 /// half-interval is unique and the structure is not degenerate.
 pub fn table1_part(n: usize) -> Result<Part, FeedingError> {
-    let mut rng = SplitMix(0x7AB1_E001 ^ (n as u64) << 8);
+    let mut rng = SplitMix64(0x7AB1_E001 ^ (n as u64) << 8);
     for _ in 0..200 {
         let phase = rng.unit();
         let pts: Vec<QPoint> = (0..n)
@@ -182,7 +183,7 @@ pub fn run_levels(
             .into_par_iter()
             .map(|t| {
                 let mut rng =
-                    SplitMix(seed ^ ((li as u64) << 40) ^ (t as u64).wrapping_mul(0x9E37_79B9));
+                    SplitMix64(seed ^ ((li as u64) << 40) ^ (t as u64).wrapping_mul(0x9E37_79B9));
                 let r = trial(class, &wenc, &eps, plan, &mut rng);
                 if let Some(b) = progress {
                     b.inc(1);
@@ -219,7 +220,7 @@ fn trial(
     wenc: &[(Interval, Interval)],
     eps: &Rational,
     plan: &LeftPlan,
-    rng: &mut SplitMix,
+    rng: &mut SplitMix64,
 ) -> (bool, bool, usize) {
     let ef = eps.to_f64();
     let grid = (1u64 << 36) as f64;

@@ -16,10 +16,11 @@ use crate::geom::{Part, QPoint, Region, same_direction};
 use crate::io::part_to_json;
 use crate::mech::Action;
 
-use super::feeding_class::{FeedingClass, SplitMix, own_frame};
+use super::feeding_class::{FeedingClass, own_frame};
 use super::feeding_error::FeedingError;
 use super::feeding_push::{LeftPlan, PushStructure, Verdict, edge_normal, judge};
 use super::feeding_radius::{CondKind, Condition, conditions};
+use crate::split_mix::SplitMix64;
 
 /// A member of Δ(P, ε_hi) on which the nominal plan fails.
 #[derive(Clone, Debug, PartialEq)]
@@ -103,7 +104,7 @@ fn clamp(p: F2) -> F2 {
 }
 
 /// Minimise a condition's margin over members of radius `eps` (f64).
-fn minimise(c: &Condition, w: &[F2], eps: f64, rho: f64, rng: &mut SplitMix) -> (f64, Vec<F2>) {
+fn minimise(c: &Condition, w: &[F2], eps: f64, rho: f64, rng: &mut SplitMix64) -> (f64, Vec<F2>) {
     let n = w.len();
     let f = |o: &[F2]| margin(c, &own_frame_f64(&polygon(w, o, eps)), rho);
     let mut best_o = vec![(0.0, 0.0); n];
@@ -199,8 +200,8 @@ pub fn failing_member(
         .collect();
     let rho = plan.rho.to_f64();
     let e0 = eps_lo.to_f64();
-    let mut rng = SplitMix(0x7E57_F00D);
-    let attempt = |t: f64, rng: &mut SplitMix| -> Option<FailingMember> {
+    let mut rng = SplitMix64(0x7E57_F00D);
+    let attempt = |t: f64, rng: &mut SplitMix64| -> Option<FailingMember> {
         for c in &conds {
             let (m, o) = minimise(c, &w, e0 * t, rho, rng);
             if m >= 0.0 {

@@ -21,6 +21,7 @@
 //! (`ε < H − y_c1`, `ε < y_c2 − H`) and keeps its outward normal in the
 //! open first quadrant (`ε < (x_c1 − x_c2)/2`).
 
+use crate::split_mix::SplitMix64;
 use std::cmp::Ordering;
 
 use crate::exact::{RInterval, Rational, Sign};
@@ -228,65 +229,7 @@ fn uniform(rng: &mut SplitMix64, hi_enc: &Rational, lo_enc: &Rational, r: &Ratio
     &lo + &((&hi - &lo) * t)
 }
 
-/// SplitMix64: a small seeded generator (deterministic Monte Carlo runs).
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// Seeded generator.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// An integer in `lo..=hi`: `lo + next_u64() mod (hi − lo + 1)` (the
-    /// modulo bias is irrelevant for instance generation). Always takes
-    /// exactly one draw, also when `hi ≤ lo` (then it is `lo`), so a stream
-    /// does not depend on the ranges asked.
-    pub fn int(&mut self, lo: i64, hi: i64) -> i64 {
-        let r = self.next_u64();
-        if hi <= lo {
-            return lo;
-        }
-        match hi.abs_diff(lo).checked_add(1) {
-            Some(n) => lo.wrapping_add((r % n) as i64),
-            None => r as i64, // the range is all of i64
-        }
-    }
-}
-
 /// Rational polygon → surd points.
 pub fn to_surd(v: &[Point<Rational>]) -> Vec<SPoint> {
     super::fixture_model::rational_points(v)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::SplitMix64;
-
-    #[test]
-    fn int_is_lo_plus_one_draw_modulo_the_range_size() {
-        let (mut a, mut b) = (SplitMix64::new(7), SplitMix64::new(7));
-        for (lo, hi) in [(-20, 20), (0, 7), (-256, 256), (5, 5), (3, 1)] {
-            let r = b.next_u64();
-            let want = if hi <= lo {
-                lo
-            } else {
-                lo + (r % ((hi - lo + 1) as u64)) as i64
-            };
-            assert_eq!(a.int(lo, hi), want, "int({lo}, {hi})");
-        }
-        for _ in 0..100 {
-            let x = a.int(i64::MIN, i64::MAX);
-            assert_eq!(x, b.next_u64() as i64);
-        }
-    }
 }

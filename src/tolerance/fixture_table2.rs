@@ -16,9 +16,10 @@ use serde::Serialize;
 use crate::exact::Rational;
 use crate::geom::Part;
 
-use super::fixture_class::{FixtureClass, SplitMix64};
+use super::fixture_class::FixtureClass;
 use super::fixture_model::{FixtureDesign, FixtureError};
 use super::fixture_radius::{certified_radius, defeat_of};
+use crate::split_mix::SplitMix64;
 
 /// The zone multipliers of the paper's columns, as exact tenths.
 pub const LEVELS: [i64; 5] = [10, 11, 12, 13, 14];

@@ -99,6 +99,27 @@ impl RInterval {
         RInterval::spanning(&self.lo * r, &self.hi * r)
     }
 
+    /// `{a / b : a ∈ self, b ∈ divisor}` for a divisor that is certainly
+    /// positive (`divisor.lo > 0`; `None` otherwise): exact, the ends are
+    /// quotients of ends (`self.lo / divisor.hi` or `self.lo / divisor.lo`
+    /// below, mirrored above, by the signs of `self`'s ends).
+    pub fn div_positive(&self, divisor: &RInterval) -> Option<Self> {
+        if divisor.lo.sign() != Sign::Positive {
+            return None;
+        }
+        let lo_den = if self.lo.sign() == Sign::Negative {
+            &divisor.lo
+        } else {
+            &divisor.hi
+        };
+        let hi_den = if self.hi.sign() == Sign::Negative {
+            &divisor.hi
+        } else {
+            &divisor.lo
+        };
+        Some(ri(&self.lo / lo_den, &self.hi / hi_den))
+    }
+
     /// `{x²}` over the interval (tight: `[0, …]` when it straddles zero).
     pub fn square(&self) -> Self {
         let a = self.lo.square();

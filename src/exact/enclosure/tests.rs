@@ -38,6 +38,34 @@ fn square_roots() {
     }
 }
 
+/// `div_positive` is the hull of the four end quotients, and refuses a
+/// divisor that is not certainly positive.
+#[test]
+fn division_by_a_positive_interval_is_the_hull_of_end_quotients() {
+    let vals = ["-7/2", "-1", "-1/3", "0", "1/5", "2", "9/4"];
+    let divs = ["1/7", "1/2", "1", "3", "11/2"];
+    for (i, a) in vals.iter().enumerate() {
+        for b in &vals[i..] {
+            let x = RInterval::new(q(a), q(b)).unwrap();
+            for (j, c) in divs.iter().enumerate() {
+                for d in &divs[j..] {
+                    let y = RInterval::new(q(c), q(d)).unwrap();
+                    let ends = [&x.lo / &y.lo, &x.lo / &y.hi, &x.hi / &y.lo, &x.hi / &y.hi];
+                    let want_lo = ends.iter().min().unwrap().clone();
+                    let want_hi = ends.iter().max().unwrap().clone();
+                    let got = x.div_positive(&y).unwrap();
+                    assert_eq!((got.lo, got.hi), (want_lo, want_hi), "{a}..{b} / {c}..{d}");
+                }
+            }
+        }
+    }
+    let one = RInterval::point(Rational::ONE);
+    for bad in [("0", "1"), ("-1", "2"), ("-3", "-1")] {
+        let y = RInterval::new(q(bad.0), q(bad.1)).unwrap();
+        assert!(one.div_positive(&y).is_none(), "{bad:?}");
+    }
+}
+
 #[test]
 fn pi_matches_known_digits_and_widths() {
     let p50 = q("3.14159265358979323846264338327950288419716939937510");

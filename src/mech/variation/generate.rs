@@ -6,26 +6,8 @@ use crate::exact::Rational;
 use crate::geom::{QPoint, convex_hull};
 use crate::io::toleranced_part::{ConvexLocation, TolerancedPart, locate_in_convex};
 
-/// A small deterministic PRNG (SplitMix64), so generated instances are
-/// reproducible from the seed alone.
-#[derive(Clone, Debug)]
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    /// Next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+/// The crate's seeded generator under this module's historical name.
+pub use crate::split_mix::SplitMix64 as SplitMix;
 
 /// Parameters of [`generate_toleranced`].
 #[derive(Clone, Copy, Debug)]
