@@ -72,7 +72,7 @@ use super::document::{DocumentError, DocumentReport, DocumentViolation, Severity
 use super::point3::{self, Reader};
 // The sections (`convex_polytope_3d_lemma4`, `_steiner`) take the vector
 // maths from here.
-pub(super) use super::point3::{P3, cross, dot, is_zero, neg, sub, text as pt};
+use super::point3::{P3, cross, dot, is_zero, sub, text as pt};
 
 /// The certificate kind this module checks.
 pub const KIND: &str = "convex-polytope-3d";

@@ -9,10 +9,11 @@ use crate::exact::{RInterval, Rational, Sign, enclosure};
 use crate::io::number::exact_json;
 
 use super::convex_polytope_3d::{
-    Body, GUARD_BITS, P3, Section, array, cross, dot, enclosure_violations, index, interval,
-    is_zero, malformed, neg, num, point, pt, sub, violation,
+    Body, GUARD_BITS, Section, array, enclosure_violations, index, interval, malformed, num, point,
+    violation,
 };
 use super::document::DocumentError;
+use super::point3::{P3, cross, dot, is_zero, neg, sub, text as pt};
 
 /// Lemma 4 proof: the chord ratio bound `d/(d + 1)` for `d = 3`.
 fn chord_bound() -> Rational {

@@ -17,7 +17,8 @@
 
 use crate::exact::{RInterval, Rational, enclosure};
 
-use super::convex_polytope_3d::{Body, P3, cross, dot, sub};
+use super::convex_polytope_3d::Body;
+use super::point3::{P3, cross, dot, sub};
 
 /// The checker's enclosures.
 pub(super) struct SteinerRecomputed {
