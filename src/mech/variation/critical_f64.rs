@@ -10,19 +10,25 @@
 //! unstable, the sign of `r_E′` for the rotation sense of Observation 3.2,
 //! the R/L definitions of §3.2 with `B_U`, `B_L`).
 //!
-//! Fast route ([`ZoneF64::critical_intervals`]): a ray's blocking
+//! Fast route ([`ZoneF64::critical_intervals`], `O(n)`): a ray's blocking
 //! neighbour is found before its scan (a blocked ray costs a few pieces),
-//! and the gaps are classified in one sweep in angular order with the
-//! pieces under the midpoint tracked by cursors and the `r_E` scans limited
-//! to the `r_I` hit they are compared with. It gives the per-gap route's
-//! subdivision bit for bit (`critical_intervals_per_gap`, the proptests in
-//! `f64_oracle_tests.rs`).
+//! the gaps are classified in angular order with the pieces under the
+//! midpoint tracked by cursors and the `r_E` scans limited to the `r_I` hit
+//! they are compared with, and the scans run in three batches whose far
+//! queries are answered offline (`scan_batch.rs`). It gives the per-gap
+//! route's subdivision bit for bit (`critical_intervals_per_gap`) and the
+//! online route's (`critical_intervals_online`, one tree search per far
+//! scan), the proptests in `f64_oracle_tests.rs`.
 
 use std::f64::consts::TAU;
 
+use super::scan_batch::ScanBatch;
 use super::sort_f64::sort_total;
 use super::zone_f64::{ANGLE_EPS, FULL_TURN, Func, ZoneF64, wrap};
 
+#[cfg(test)]
+#[path = "critical_f64_online.rs"]
+mod online;
 #[cfg(test)]
 #[path = "critical_f64_per_gap.rs"]
 mod per_gap;
@@ -186,20 +192,25 @@ impl ZoneF64 {
     /// per-ray route kept as the test oracle; this is the same set, bit for
     /// bit).
     ///
-    /// Faster route to the same values: the blocking neighbour of each ray
-    /// is found *before* its `δ_E` scan, and when there is one at angular
+    /// The rays' scans, one batch: the blocking neighbour of each ray is
+    /// found *before* its `δ_E` scan, and when there is one at angular
     /// distance `D` the scan is limited to `D + 2·10⁻⁹` (a hit beyond it
-    /// would be pruned: `ray_blocked` drops `t` iff `D < |t − θ| − 10⁻⁹`), so
-    /// a ray stopped by its neighbour costs a walk over a few pieces instead
-    /// of a tree search. A limited scan returns the same first hit as the
-    /// full one whenever that hit is within the limit
-    /// (`ZoneF64::first_hit_within`). Only the hits are sorted (unstably:
-    /// `total_cmp`-equal values are the same bits), then merged with the
-    /// already sorted roots and edge normals.
+    /// would be pruned: `ray_blocked` drops `t` iff `D < |t − θ| − 10⁻⁹`),
+    /// so a ray stopped by its neighbour costs a walk over a few pieces. A
+    /// limited scan returns the same first hit as the full one whenever
+    /// that hit is within the limit (`ZoneF64::first_hit_within`). The
+    /// scans that go farther than their near walk are answered together
+    /// ([`ScanBatch`]: one offline level search, the online answers bit for
+    /// bit). Only the hits are sorted (radix, `total_cmp`-equal values are
+    /// the same bits), then merged with the already sorted roots and edge
+    /// normals.
     pub fn candidate_endpoints(&self) -> Vec<f64> {
         let roots = self.delta_equals_r_inner();
         let (o, i) = (&self.outer, &self.inner);
-        let mut hits = Vec::with_capacity(2 * (o.v.len() + i.v.len()));
+        let rays_n = 2 * (o.v.len() + i.v.len());
+        let mut batch = ScanBatch::new(self, Func::DeltaOuter, rays_n);
+        // Per scan: its start and the distance to the blocking neighbour.
+        let mut meta: Vec<(f64, Option<f64>)> = Vec::with_capacity(rays_n);
         // The rays start at the edge normals of P_E, then at the vertex
         // directions of P_I, each in ring order (cyclically increasing): a
         // cursor per direction gives each scan its start piece.
@@ -212,9 +223,24 @@ impl ZoneF64 {
             for (fw, cur) in [true, false].into_iter().zip(cursors.iter_mut()) {
                 let probe = if fw { start + 1e-13 } else { start - 1e-13 };
                 let hint = cur.at(starts, wrap(probe));
-                if let Some(t) = self.unblocked_hit(f, idx, start, level, fw, hint) {
-                    hits.push(wrap(t));
-                }
+                let blocker = self.first_blocker(f, idx, fw);
+                let limit = match blocker {
+                    None => FULL_TURN,
+                    Some(dist) => (dist + 2e-9).min(FULL_TURN),
+                };
+                batch.push(start, level, fw, limit, Some(hint));
+                meta.push((start, blocker));
+            }
+        }
+        let mut hits = Vec::with_capacity(rays_n);
+        for ((start, blocker), t) in meta.into_iter().zip(batch.finish()) {
+            // Kept iff not `dist < reach` (the test of `ray_blocked`).
+            let t = match blocker {
+                None => t,
+                Some(dist) => t.filter(|&t| dist >= (t - start).abs() - 1e-9),
+            };
+            if let Some(t) = t {
+                hits.push(wrap(t));
             }
         }
         sort_total(&mut hits);
@@ -229,34 +255,6 @@ impl ZoneF64 {
             c.pop();
         }
         c
-    }
-
-    /// The first `δ_E` hit of the horizontal ray of the extremum `idx` of
-    /// `f` (start `θ`, level `ℓ`), or `None` when there is none or
-    /// `ray_blocked` would prune it.
-    ///
-    /// `hint`: the partition point of `wrap(θ ± 10⁻¹³)` among the `δ_E`
-    /// piece starts (the scan's start piece).
-    fn unblocked_hit(
-        &self,
-        f: Func,
-        idx: usize,
-        start: f64,
-        level: f64,
-        fw: bool,
-        hint: usize,
-    ) -> Option<f64> {
-        let d = Func::DeltaOuter;
-        match self.first_blocker(f, idx, fw) {
-            None => self.first_hit_within(d, start, level, fw, FULL_TURN, Some(hint)),
-            Some(dist) => {
-                let limit = (dist + 2e-9).min(FULL_TURN);
-                let t = self.first_hit_within(d, start, level, fw, limit, Some(hint))?;
-                // Kept iff not `dist < reach` (the test of `ray_blocked`).
-                let reach = (t - start).abs() - 1e-9;
-                (dist >= reach).then_some(t)
-            }
-        }
     }
 
     /// The angular distance from extremum `idx` of `f` to the first of its
@@ -304,21 +302,31 @@ impl ZoneF64 {
     }
 
     /// The critical intervals (Lemma 3.5), f64: the candidates of
-    /// [`Self::candidate_endpoints`], then one sweep over the gaps in
-    /// angular order (`classify_sweep`).
+    /// [`Self::candidate_endpoints`], then the gaps classified in angular
+    /// order (`classify_batched`).
     ///
-    /// **Complexity.** Everything but the level-tree searches is `O(n)`:
-    /// the roots of `δ_E = r_I` by a merge sweep, the `≤ 4n` candidate rays
-    /// and the `≤ 4` scans of each of the `m = O(n)` gaps each start on a
-    /// piece found by a cursor, solve `O(1)` pieces and step `≤ 12` leaves
+    /// **Complexity: `O(n)`** (word-RAM: radix sorts and
+    /// [`super::next_alive::NextAlive`]'s union–find on 64-bit blocks). The
+    /// roots of `δ_E = r_I` by a merge sweep; the `≤ 4n` candidate rays and
+    /// the `≤ 4` scans of each of the `m = O(n)` gaps each start on a piece
+    /// found by a cursor, solve `O(1)` pieces and step `≤ 12` leaves
     /// linearly; the hits are ordered by an `O(n)` radix sort
-    /// (`sort_f64.rs`, was an `O(n log n)` comparison sort); merging and the
-    /// gap bookkeeping are linear. A scan whose next root is more than 12
-    /// pieces away asks the [`super::level_search::LevelTree`], a finger
-    /// search of `O(log d)` for a hit `d` pieces away — so the total is
-    /// `O(n + Σ log dᵢ)`, `O(n log n)` in the worst case, linear when the
-    /// hits are near. The work counters (`f64_work_tests.rs`) pin the
-    /// linear terms at `≤ c·n` and measure the tree term.
+    /// (`sort_f64.rs`); merging and the gap bookkeeping are linear. A scan
+    /// whose next root is farther than its near walk does not search a
+    /// tree (`O(log d)` each, the old `O(n + Σ log dᵢ)`): the scans are
+    /// done in three batches — the rays' `δ_E` scans, the gaps' `r_I` scans
+    /// (`B_U`, `B_L`), then the `r_E` scans of the gaps that have a `B_U` /
+    /// `B_L` — and each batch answers all its far queries offline in
+    /// `O(n + q)` ([`super::level_batch::LevelBatch`]: pieces and queries
+    /// radix-sorted by level, one sweep with deletions), with the same
+    /// leaves as the tree, so the same subdivision bit for bit (the online
+    /// route `critical_intervals_online` is the test oracle). The work
+    /// counters (`f64_work_tests.rs`) pin every term at `≤ c·n`, the tree
+    /// asked nowhere beyond the small-`n` path
+    /// ([`super::piece_table::BATCH_MIN_PIECES`] pieces, `O(1)` each).
+    /// Single evaluations ([`Self::kind_at`], [`Self::visibility`],
+    /// `PushBoundsF64::upper` / `lower` on R-/L-type intervals) still scan
+    /// online, `O(log n)` each.
     ///
     /// **Why not an all-nearest-smaller-values stack (Lemma 3.5's "simple
     /// walk").** A monotone stack answers "the next piece of `f` after `p`
@@ -333,36 +341,42 @@ impl ZoneF64 {
     /// another `r_I` piece inside a gap without any candidate there (when
     /// `δ_E` dips below the level in between, the gap is not R-type either
     /// way), so each gap's `B_U` is a search of `δ_E(ψ)` among the levels of
-    /// `r_I`'s visible staircase — `Ω(log n)` comparisons per gap in the
-    /// worst case, whatever the structure. The paper's linear walk derives
-    /// the types from the candidate events instead (which ray produced
-    /// each endpoint) and never computes a per-gap `B_U`; this path keeps
-    /// the per-gap derivation from the definitions because its bit-for-bit
-    /// oracles (`critical_intervals_per_gap`) and the exact path's
-    /// agreement tests rest on it, and an event-typed route would need its
-    /// own near-tie rules (candidates closer than [`ANGLE_EPS`] merge).
+    /// `r_I`'s visible staircase — `Ω(log n)` comparisons per gap *online*.
+    /// Offline the order of the queries is free: sorted by level, the
+    /// pieces a level excludes are deleted once for all later queries, and
+    /// each query is one successor lookup — linear in total. The paper's
+    /// linear walk derives the types from the candidate events instead
+    /// (which ray produced each endpoint) and never computes a per-gap
+    /// `B_U`; this path keeps the per-gap derivation from the definitions
+    /// because its bit-for-bit oracles (`critical_intervals_per_gap`) and
+    /// the exact path's agreement tests rest on it, and an event-typed route
+    /// would need its own near-tie rules (candidates closer than
+    /// [`ANGLE_EPS`] merge).
     pub fn critical_intervals(&self) -> CriticalF64 {
         let c = self.candidate_endpoints();
-        self.classify_sweep(&c)
+        self.classify_batched(&c)
     }
 
-    /// Classify S¹ given the sorted, deduplicated candidates `c` in one
-    /// sweep: the gaps in angular order, each at its midpoint `ψ` by the
-    /// definitions (Lemma 3.1, Observation 3.2, §3.2) exactly as
-    /// [`Self::kind_at`] — the same f64 values and comparisons, so the same
-    /// type — with three savings:
+    /// Classify S¹ given the sorted, deduplicated candidates `c`: the gaps
+    /// in angular order, each at its midpoint `ψ` by the definitions
+    /// (Lemma 3.1, Observation 3.2, §3.2) exactly as [`Self::kind_at`] — the
+    /// same f64 values and comparisons, so the same type — with these
+    /// savings:
     ///
     /// * the pieces of `r_I`, `r_E`, `δ_E` holding `ψ` and the start pieces
     ///   of the four scans are tracked by cursors that advance with the
-    ///   sweep (the midpoints increase; a cursor that would move back
-    ///   searches), not searched per gap;
+    ///   midpoints (a cursor that would move back searches), not searched
+    ///   per gap;
+    /// * the scans are batched: first `B_U(ψ)`, `B_L(ψ)` of every p-stable
+    ///   gap (one [`ScanBatch`] of `r_I`), then the `r_E` scans (one batch);
     /// * a scan that cannot decide the type is skipped: no `B_U(ψ)` means
     ///   not R-type whatever `r_E` does;
     /// * the `r_E` scan only has to say whether `r_E` meets the level before
     ///   `B_U(ψ)` (R-type iff `B_U ≤` that hit), so it is limited to
     ///   `|B_U − ψ| + 10⁻⁹`: it returns the same hit when there is one that
-    ///   near and otherwise `None`, and both give the same comparison.
-    ///   Mirror for `B_L` and L-type.
+    ///   near and otherwise `None`, and both give the same comparison
+    ///   (`None` means the first hit `e`, if any, is beyond `B_U + 10⁻⁹`,
+    ///   where `B_U ≤ e` holds). Mirror for `B_L` and L-type.
     ///
     /// Why a per-gap scan is still needed (the monotonicity the sweep may
     /// and may not rely on, Lemmas 3.1–3.5): between consecutive gaps the
@@ -372,74 +386,87 @@ impl ZoneF64 {
     /// `r_E(E_U(ψ)) = d ≤ d′`); for `d′ ≤ d` both reverse. Either way one of
     /// the two hits moves towards the other, so the type of the next gap is
     /// not implied by the previous one and each gap is decided by its own
-    /// scans, started where the cursors say. (The only one-sided
-    /// implication — R-type stays R-type while `d` decreases — would still
-    /// need `B_U(ψ′)` for the next gap.)
-    fn classify_sweep(&self, c: &[f64]) -> CriticalF64 {
+    /// scans.
+    fn classify_batched(&self, c: &[f64]) -> CriticalF64 {
+        let mids = gap_midpoints(c);
         let mut cur = SweepCursors::default();
-        merge_gaps(c, |t| self.kind_sweep(t, &mut cur))
-    }
-
-    /// The type of `ψ` as [`Self::kind_at`], with the sweep's cursors.
-    fn kind_sweep(&self, t: f64, cur: &mut SweepCursors) -> CriticalKind {
-        let w = wrap(t);
-        let d = self.delta_outer_at(t, cur.delta.at(self.piece_starts(Func::DeltaOuter), w));
-        if self.below_r_inner_at(d, t, cur.r_inner.at(self.piece_starts(Func::RInner), w)) {
-            let k = cur.r_outer.at(self.piece_starts(Func::ROuter), w);
-            return if self.r_outer_increasing_at(t, k) {
-                CriticalKind::CwUnstable
-            } else {
-                CriticalKind::CcwUnstable
-            };
-        }
-        let (wf, wb) = (wrap(t + 1e-13), wrap(t - 1e-13));
+        let mut kinds: Vec<CriticalKind> = Vec::with_capacity(mids.len());
         let (si, so) = (
             self.piece_starts(Func::RInner),
             self.piece_starts(Func::ROuter),
         );
-        let is_r = match self.first_hit_within(
-            Func::RInner,
-            t,
-            d,
-            true,
-            FULL_TURN,
-            Some(cur.ri_fw.at(si, wf)),
-        ) {
-            None => false,
-            Some(b) => {
-                let limit = ((b - t) + 1e-9).min(FULL_TURN);
-                let k = Some(cur.ro_fw.at(so, wf));
-                match self.first_hit_within(Func::ROuter, t, d, true, limit, k) {
-                    Some(e) => b <= e,
-                    None => true,
-                }
+        // The p-stable gaps: (gap, ψ, d, wrap(ψ + 10⁻¹³), wrap(ψ − 10⁻¹³)).
+        let mut stable: Vec<(usize, f64, f64, f64, f64)> = Vec::new();
+        let mut ri = ScanBatch::new(self, Func::RInner, 2 * mids.len());
+        for (g, &t) in mids.iter().enumerate() {
+            let w = wrap(t);
+            let d = self.delta_outer_at(t, cur.delta.at(self.piece_starts(Func::DeltaOuter), w));
+            if self.below_r_inner_at(d, t, cur.r_inner.at(si, w)) {
+                let k = cur.r_outer.at(so, w);
+                kinds.push(if self.r_outer_increasing_at(t, k) {
+                    CriticalKind::CwUnstable
+                } else {
+                    CriticalKind::CcwUnstable
+                });
+                continue;
             }
-        };
-        let is_l = match self.first_hit_within(
-            Func::RInner,
-            t,
-            d,
-            false,
-            FULL_TURN,
-            Some(cur.ri_bw.at(si, wb)),
-        ) {
-            None => false,
-            Some(b) => {
-                let limit = ((t - b) + 1e-9).min(FULL_TURN);
-                let k = Some(cur.ro_bw.at(so, wb));
-                match self.first_hit_within(Func::ROuter, t, d, false, limit, k) {
-                    Some(e) => b >= e,
-                    None => true,
-                }
-            }
-        };
-        match (is_r, is_l) {
-            (true, true) => CriticalKind::RL,
-            (true, false) => CriticalKind::R,
-            (false, true) => CriticalKind::L,
-            (false, false) => CriticalKind::N,
+            kinds.push(CriticalKind::N);
+            let (wf, wb) = (wrap(t + 1e-13), wrap(t - 1e-13));
+            ri.push(t, d, true, FULL_TURN, Some(cur.ri_fw.at(si, wf)));
+            ri.push(t, d, false, FULL_TURN, Some(cur.ri_bw.at(si, wb)));
+            stable.push((g, t, d, wf, wb));
         }
+        let b = ri.finish();
+        let mut ro = ScanBatch::new(self, Func::ROuter, 2 * stable.len());
+        // Per p-stable gap: the r_E scans' indices (when B_U / B_L exist).
+        let mut slots: Vec<(Option<usize>, Option<usize>)> = Vec::with_capacity(stable.len());
+        for (s, &(_, t, d, wf, wb)) in stable.iter().enumerate() {
+            let up = b[2 * s].map(|bu| {
+                let limit = ((bu - t) + 1e-9).min(FULL_TURN);
+                ro.push(t, d, true, limit, Some(cur.ro_fw.at(so, wf)))
+            });
+            let lo = b[2 * s + 1].map(|bl| {
+                let limit = ((t - bl) + 1e-9).min(FULL_TURN);
+                ro.push(t, d, false, limit, Some(cur.ro_bw.at(so, wb)))
+            });
+            slots.push((up, lo));
+        }
+        let e = ro.finish();
+        for (s, &(g, ..)) in stable.iter().enumerate() {
+            let (up, lo) = slots[s];
+            let is_r = match (b[2 * s], up) {
+                (Some(bu), Some(k)) => e[k].is_none_or(|e| bu <= e),
+                _ => false,
+            };
+            let is_l = match (b[2 * s + 1], lo) {
+                (Some(bl), Some(k)) => e[k].is_none_or(|e| bl >= e),
+                _ => false,
+            };
+            kinds[g] = match (is_r, is_l) {
+                (true, true) => CriticalKind::RL,
+                (true, false) => CriticalKind::R,
+                (false, true) => CriticalKind::L,
+                (false, false) => CriticalKind::N,
+            };
+        }
+        let mut it = kinds.into_iter();
+        merge_gaps(c, |_| it.next().unwrap_or(CriticalKind::N))
     }
+}
+
+/// The midpoints [`merge_gaps`] classifies, in its order: `0` when there is
+/// no candidate, else `(c[k] + c[k+1]) / 2` and the wrapping gap last.
+fn gap_midpoints(c: &[f64]) -> Vec<f64> {
+    let m = c.len();
+    if m == 0 {
+        return vec![0.0];
+    }
+    (0..m)
+        .map(|k| {
+            let hi = if k + 1 < m { c[k + 1] } else { c[0] + TAU };
+            0.5 * (c[k] + hi)
+        })
+        .collect()
 }
 
 /// Partition points of the sweep's midpoints (and of the scans' probes

@@ -576,3 +576,100 @@ fn f64_candidate_sets_differ_only_in_slivers_the_exact_path_resolves() {
     };
     same_classification_beyond_slivers(&first, &exact_f64).expect("f64 vs exact beyond slivers");
 }
+
+// ---------------------------------------------------------------------------
+// The batched route (`ScanBatch`: far scans answered offline by a
+// `LevelBatch`) against the online route it replaced (each scan finished at
+// once by the level tree: `critical_intervals_online`,
+// `PushBoundsF64::new_online`), bit for bit: the same subdivision and the
+// same `Φ_U*` / `Φ_L*` constants. Small parts get forced batches (below
+// `BATCH_MIN_PIECES` the batched route asks the tree itself).
+// ---------------------------------------------------------------------------
+
+fn opt_bits(v: &[Option<f64>]) -> Vec<Option<u64>> {
+    v.iter().map(|x| x.map(f64::to_bits)).collect()
+}
+
+/// The batched construction (forced batches) equals the online one.
+fn batched_vs_online(z: &ZoneF64) -> Result<(), String> {
+    let online = PushBoundsF64::new_online(z.clone());
+    let batched = PushBoundsF64::new(z.clone().with_forced_batches());
+    let natural = PushBoundsF64::new(z.clone());
+    for (name, pb) in [("forced", &batched), ("natural", &natural)] {
+        if bits(&pb.critical) != bits(&online.critical) {
+            return Err(format!(
+                "{name}: {} vs {} intervals",
+                pb.critical.intervals.len(),
+                online.critical.intervals.len()
+            ));
+        }
+        let ((u, l), (uo, lo)) = (pb.constants(), online.constants());
+        if opt_bits(u) != opt_bits(uo) || opt_bits(l) != opt_bits(lo) {
+            return Err(format!("{name}: push-bound constants differ"));
+        }
+    }
+    let (a, b) = (
+        z.clone().with_forced_batches().candidate_endpoints(),
+        z.candidate_endpoints_online(),
+    );
+    if a.iter().map(|x| x.to_bits()).ne(b.iter().map(|x| x.to_bits())) {
+        return Err("candidates differ".into());
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    /// The batched scans give the online route's classification and push
+    /// bounds bit for bit, on generated, thin-zone and near-tie parts
+    /// (equal extremum levels, repeated coordinates, zones down to 2^-20).
+    #[test]
+    fn batched_route_is_the_online_route_bit_for_bit(seed: u64, which in 0u8..2) {
+        let part = generated_or_near_tie(seed, which, 60);
+        let Some(part) = part else { return Ok(()); };
+        let z = ZoneF64::new(&part);
+        if let Err(m) = batched_vs_online(&z) {
+            return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
+        }
+    }
+}
+
+/// The same on large parts (natural batches: every table above the
+/// small-`n` cut): the bench rings up to n = 4096, a regular 1024-gon thin
+/// zone (every level tied) and large generated parts.
+#[test]
+fn batched_route_is_the_online_route_on_large_parts() {
+    for n in [16usize, 200, 1024, 4096] {
+        let (i, o) = bench_rings(n);
+        batched_vs_online(&ZoneF64::from_rings(i, o))
+            .unwrap_or_else(|m| panic!("bench rings n = {n}: {m}"));
+    }
+    {
+        use crate::exact::Rational;
+        use crate::geom::QPoint;
+        let k = 1024;
+        let q = |x: f64| Rational::from_frac((x * 1_048_576.0).round() as i64, 1_048_576);
+        let pts: Vec<QPoint> = (0..k)
+            .map(|i| {
+                let a = TAU * i as f64 / k as f64;
+                QPoint::new(
+                    q(a.cos()).unwrap_or(Rational::ZERO),
+                    q(a.sin()).unwrap_or(Rational::ZERO),
+                )
+            })
+            .collect();
+        let eps = Rational::from_frac(1, 1 << 12).unwrap_or(Rational::ZERO);
+        let part = super::thin_zone(&pts, &eps).expect("regular thin zone");
+        batched_vs_online(&ZoneF64::new(&part)).unwrap_or_else(|m| panic!("regular {k}-gon: {m}"));
+    }
+    for seed in 0..4u64 {
+        for thin in [true, false] {
+            let Some(part) = generate_toleranced(seed, &params(900, 200, thin)) else {
+                continue;
+            };
+            batched_vs_online(&ZoneF64::new(&part))
+                .unwrap_or_else(|m| panic!("seed {seed} thin {thin}: {m}"));
+        }
+    }
+}

@@ -1,25 +1,27 @@
 //! Deterministic work counts of the f64 classification and push bounds
-//! (the counters of `piece_table::work`, test builds only): the linear
-//! terms (solver calls, scans, pieces walked, leaf steps, tree queries) are
-//! bounded by `c·n` on generated parts and grow at most ×1.2 per vertex
-//! from n = 1 024 to 16 384 on the bench rings, so a change that makes one
-//! of them super-linear (a scan walking `O(n)` pieces, a per-gap search over
-//! the candidates, …) fails here. The counted super-linear term — the
-//! level tree's finger-search nodes, `O(log d)` per query for a hit `d`
-//! pieces away — is in the documented list [`KNOWN_SUPERLINEAR`], bounded
-//! by `c·n·log₂ n`; the per-vertex counts are printed (`-- --nocapture`).
+//! (the counters of `piece_table::work`, test builds only): every term —
+//! solver calls, scans, pieces walked, leaf steps, level-tree queries and
+//! nodes (small-`n` path only), and the offline level searches' deletions,
+//! lookups, union–find hops and runs — is bounded by `c·n` on generated
+//! parts and grows at most ×1.2 per vertex from n = 1 024 to 16 384 on the
+//! bench rings, so a change that makes one of them super-linear (a scan
+//! walking `O(n)` pieces, a per-gap search, a tree search per scan, …)
+//! fails here. Above the small-`n` cut the construction asks the level
+//! tree nothing (asserted). The per-vertex counts are printed
+//! (`-- --nocapture`).
 
 use super::piece_table::work;
 use super::{GenParams, PushBoundsF64, ZoneF64, generate_toleranced};
 
 use super::f64_oracle_tests::orient_rings;
 
-/// Per-vertex bound on each linear counter (solves, scans, pieces walked,
-/// linear leaf steps, tree queries) on any part: the structure gives
+/// Per-vertex bound on each counter on any part: the structure gives
 /// `≤ 7n` gaps (`2|P_I| + 3|P_E|` ray hits and edge normals, `≤ 2` roots of
 /// `δ_E = r_I` per merged breakpoint) with `≤ 4` scans each plus `≤ 4n` ray
 /// scans, each walking `O(1)` pieces and `≤ 12` linear leaves per leaf
-/// search; the measured maxima are far below (printed by the tests).
+/// search; each of the four batches (rays, `r_I`, `r_E`, `B_U(θ_m)`) deletes
+/// each of its table's `4·pieces` leaves at most once per sweep (two sweeps
+/// per run); the measured maxima are far below (printed by the tests).
 const PER_VERTEX: f64 = 64.0;
 
 /// On the bench rings, a linear counter's count per vertex at n = 16 384
@@ -27,17 +29,36 @@ const PER_VERTEX: f64 = 64.0;
 /// `n log₂ n` counter would grow by `14/10 = 1.4`.
 const GROWTH: f64 = 1.2;
 
-/// **Known super-linear counters** (documented, not skipped): the level
-/// tree's finger-search nodes. On the smooth bench rings a visibility hit
-/// is a fixed *angle* away, so `Θ(n)` pieces away, and the finger search
-/// costs `Θ(log n)` nodes: measured 5.6, 10.8, 22.3, 36.6 nodes per vertex
-/// at n = 256, 1 024, 4 096, 16 384 (the share of leaf searches that miss
-/// the 12-leaf linear window grows too, but the number of tree queries is
-/// bounded by the pieces walked, so it stays linear). Why no stack sweep
-/// removes it for these cross-function queries: the doc of
-/// `ZoneF64::critical_intervals`. The test asserts these still grow (so a
-/// fix that makes one linear must move it out of this list).
-const KNOWN_SUPERLINEAR: [usize; 1] = [work::TREE_NODES];
+/// **Known super-linear counters** (documented, not skipped): none. Until
+/// the scans were batched the level tree's finger-search nodes were here —
+/// on the smooth bench rings a hit is a fixed *angle*, so `Θ(n)` pieces,
+/// away, and the finger search cost `Θ(log n)` nodes: 5.6, 10.8, 22.3, 36.6
+/// nodes per vertex at n = 256, 1 024, 4 096, 16 384. The batched route
+/// (`scan_batch.rs`) asks the tree nothing above the small-`n` cut (its
+/// offline deletions and lookups are linear and counted instead). A counter
+/// put here must still grow (the test asserts it).
+const KNOWN_SUPERLINEAR: [usize; 0] = [];
+
+/// The counters whose per-vertex count on the bench rings must not grow by
+/// more than [`GROWTH`]. The others are bounded per operation of these
+/// (asserted next to it): leaf steps `≤ 12` per piece walked, batch lookups
+/// `≤ 1` per piece walked (one per far leaf search), union–find hops
+/// `≤ 2` per lookup plus one per 8 deletions (measured `< 1` per lookup;
+/// the amortised bound of `next_alive.rs`); tree queries and nodes are 0.
+/// Those three grow per vertex on the bench rings because the share of
+/// scans whose next root is beyond the 12-leaf window grows with `n`
+/// (17 %, 27 %, 47 %, 70 % of the scans at n = 256 … 16 384) — towards
+/// at most one far search per piece walked, a constant.
+const GROWTH_TESTED: [usize; 4] = [
+    work::SOLVES,
+    work::SCANS,
+    work::PIECES,
+    work::BATCH_DELETIONS,
+];
+
+/// Batch runs per construction: one per batch (rays, `r_I`, `r_E`,
+/// `B_U(θ_m)` / `B_L(θ_m)`) when no scan needs a second round.
+const RUNS: u64 = 4;
 
 /// Names for the messages, in counter order.
 const NAMES: [&str; work::N] = [
@@ -47,6 +68,10 @@ const NAMES: [&str; work::N] = [
     "leaf steps",
     "tree queries",
     "tree nodes",
+    "batch deletions",
+    "batch lookups",
+    "batch hops",
+    "batch runs",
 ];
 
 /// The counters of building `PushBoundsF64` (classification included).
@@ -59,7 +84,7 @@ fn counts(z: ZoneF64) -> [u64; work::N] {
 
 fn check_linear(n: usize, c: &[u64; work::N], what: &str) -> Result<(), String> {
     let lim = PER_VERTEX * n as f64 + 64.0;
-    for (&k, name) in c.iter().zip(NAMES).take(work::TREE_NODES) {
+    for (&k, name) in c.iter().zip(NAMES) {
         if k as f64 > lim {
             return Err(format!(
                 "{what}: {name} = {k} > {lim} (n = {n}, {:.2} per vertex)",
@@ -67,12 +92,10 @@ fn check_linear(n: usize, c: &[u64; work::N], what: &str) -> Result<(), String> 
             ));
         }
     }
-    let log = (n.max(2) as f64).log2();
-    let lim = 8.0 * n as f64 * log + 256.0;
-    if c[work::TREE_NODES] as f64 > lim {
+    if c[work::BATCH_RUNS] > RUNS {
         return Err(format!(
-            "{what}: tree nodes = {} > 8 n log2 n = {lim}",
-            c[work::TREE_NODES]
+            "{what}: {} batch runs (a scan needed another round)",
+            c[work::BATCH_RUNS]
         ));
     }
     Ok(())
@@ -114,20 +137,28 @@ fn f64_push_bounds_work_is_linear_in_n_on_the_bench_rings() {
                 "{name} ({a:.3} → {b:.3} per vertex) is no longer super-linear: \
                  move it out of KNOWN_SUPERLINEAR"
             );
-        } else if i == work::SOLVES || i == work::SCANS || i == work::PIECES {
+        } else if GROWTH_TESTED.contains(&i) {
             assert!(
                 b <= GROWTH * a + 0.05,
                 "{name}: {a:.3} per vertex at n = 1024, {b:.3} at n = 16384 (> ×{GROWTH})"
             );
         }
     }
-    // Per leaf search: at most 12 linear leaves and at most one tree
-    // query, and a walk makes at most one leaf search per piece it stands
+    // Above the small-n cut the construction never asks the level tree.
+    for (n, c) in sizes.iter().zip(&all) {
+        assert_eq!(c[work::TREE_QUERIES], 0, "n = {n}: tree queries {c:?}");
+        assert_eq!(c[work::TREE_NODES], 0, "n = {n}: tree nodes {c:?}");
+        assert_eq!(c[work::BATCH_RUNS], RUNS, "n = {n}: batch runs {c:?}");
+    }
+    // Per leaf search: at most 12 linear leaves and at most one batch
+    // lookup, and a walk makes at most one leaf search per piece it stands
     // on — linear whatever the geometry.
     for (n, c) in sizes.iter().zip(&all) {
         let p = c[work::PIECES];
         assert!(c[work::LEAF_STEPS] <= 12 * p, "n = {n}: leaf steps {c:?}");
-        assert!(c[work::TREE_QUERIES] <= p, "n = {n}: tree queries {c:?}");
+        assert!(c[work::BATCH_LOOKUPS] <= p, "n = {n}: batch lookups {c:?}");
+        let ops = 2 * c[work::BATCH_LOOKUPS] + c[work::BATCH_DELETIONS] / 8;
+        assert!(c[work::BATCH_HOPS] <= ops, "n = {n}: batch hops {c:?}");
     }
 }
 
@@ -159,7 +190,11 @@ fn f64_push_bounds_work_is_linear_in_n_on_generated_parts() {
             continue;
         };
         let n = part.inner.len() + part.outer.len();
+        let big = part.inner.len().min(part.outer.len()) > super::piece_table::BATCH_MIN_PIECES;
         let c = counts(ZoneF64::new(&part));
+        if big {
+            assert_eq!(c[work::TREE_QUERIES], 0, "seed {seed}: tree asked {c:?}");
+        }
         if seed < 8 {
             eprintln!("seed {seed} n = {n}: per vertex {}", per_vertex(n, &c));
         }
@@ -167,4 +202,24 @@ fn f64_push_bounds_work_is_linear_in_n_on_generated_parts() {
         checked += 1;
     }
     assert!(checked >= 40, "only {checked} parts generated");
+}
+
+/// Forced batches on small generated parts (below the small-`n` cut): the
+/// batched route's counters are linear there too and the tree is not asked.
+#[test]
+fn f64_batched_work_is_linear_on_small_parts_with_forced_batches() {
+    for seed in 0..40u64 {
+        let p = GenParams {
+            inner_vertices: 3 + (seed % 40) as usize,
+            outer_vertices: (seed % 8) as usize,
+            ..GenParams::default()
+        };
+        let Some(part) = generate_toleranced(seed, &p) else {
+            continue;
+        };
+        let n = part.inner.len() + part.outer.len();
+        let c = counts(ZoneF64::new(&part).with_forced_batches());
+        check_linear(n, &c, &format!("forced seed {seed}")).unwrap_or_else(|m| panic!("{m}"));
+        assert_eq!(c[work::TREE_QUERIES], 0, "seed {seed}: {c:?}");
+    }
 }

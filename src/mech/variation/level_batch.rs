@@ -47,12 +47,32 @@ pub(crate) struct LevelQuery {
 }
 
 /// What the caller found on a reported leaf.
+// `run` / `Probe` serve callers that need no resumption (the tests here;
+// the exact path's batches).
+#[cfg_attr(not(test), allow(dead_code))]
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum Probe<T> {
     /// The answer of this query.
     Found(T),
     /// No root on this leaf: go on to the next admitted leaf.
     Skip,
+}
+
+/// What the caller of [`LevelBatch::run_resumable`] found on a reported
+/// leaf: [`Probe`] plus a resumption from another leaf.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Resume<T> {
+    /// The answer of this query.
+    Found(T),
+    /// No root on this leaf: go on to the next admitted leaf.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Skip,
+    /// Go on to the first admitted leaf `≥ l` (forward; the last `≤ l`
+    /// backward) of the query's range, at the same level — the query
+    /// `first(l, b, x, below)` / `last(a, l, x, below)` answered with the
+    /// same deletions. `l` must lie beyond the reported leaf in search order
+    /// (it is moved there if not, so the search always progresses).
+    From(usize),
 }
 
 /// The pieces' bounds, sorted once, ready for any number of batches.
@@ -109,10 +129,31 @@ impl LevelBatch {
     /// of query `q` in search order until it returns [`Probe::Found`]. The
     /// result is indexed like `queries` (`None`: no admitted leaf left in
     /// the range). Queries are visited in level order, not input order.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) fn run<T>(
         &self,
         queries: &[LevelQuery],
         mut probe: impl FnMut(usize, usize) -> Probe<T>,
+        work: &mut BatchWork,
+    ) -> Vec<Option<T>> {
+        self.run_resumable(
+            queries,
+            |q, leaf| match probe(q, leaf) {
+                Probe::Found(t) => Resume::Found(t),
+                Probe::Skip => Resume::Skip,
+            },
+            work,
+        )
+    }
+
+    /// [`Self::run`] with [`Resume::From`]: a probe may continue its query
+    /// from a later leaf (a visibility walk that stepped over a few pieces
+    /// on its own before it needs the next admitted one). Same cost
+    /// argument: each resumption is one more `O(1)` lookup.
+    pub(crate) fn run_resumable<T>(
+        &self,
+        queries: &[LevelQuery],
+        mut probe: impl FnMut(usize, usize) -> Resume<T>,
         work: &mut BatchWork,
     ) -> Vec<Option<T>> {
         let mut out: Vec<Option<T>> = (0..queries.len()).map(|_| None).collect();
@@ -127,7 +168,7 @@ impl LevelBatch {
         &self,
         queries: &[LevelQuery],
         below: bool,
-        probe: &mut impl FnMut(usize, usize) -> Probe<T>,
+        probe: &mut impl FnMut(usize, usize) -> Resume<T>,
         out: &mut [Option<T>],
         work: &mut BatchWork,
     ) {
@@ -193,15 +234,24 @@ impl LevelBatch {
                 };
                 let Some(leaf) = leaf else { break };
                 match probe(qi, leaf) {
-                    Probe::Found(t) => {
+                    Resume::Found(t) => {
                         out[qi] = Some(t);
                         break;
                     }
-                    Probe::Skip => {
+                    Resume::Skip => {
                         at = if q.forward {
                             Some(leaf + 1)
                         } else {
                             leaf.checked_sub(1)
+                        };
+                    }
+                    Resume::From(l) => {
+                        at = if q.forward {
+                            Some(l.max(leaf + 1))
+                        } else if leaf == 0 {
+                            None
+                        } else {
+                            Some(l.min(leaf - 1))
                         };
                     }
                 }
@@ -288,6 +338,59 @@ mod tests {
                     tree.last(q.a, q.b, q.x, q.below)
                 };
                 prop_assert_eq!(*g, want, "{:?}", q);
+            }
+        }
+
+        /// Resumptions: a probe that answers `From(l)` continues as the tree
+        /// query `first(max(l, leaf + 1), b)` / `last(a, min(l, leaf − 1))`
+        /// at the same level (the chain of tree answers is the oracle).
+        #[test]
+        fn resumed_searches_are_the_level_trees_from_the_new_leaf(
+            ((mins, maxs), qs, ks) in bounds().prop_flat_map(|b| {
+                let len = 4 * b.0.len();
+                (Just(b), proptest::collection::vec(query(len), 1..40),
+                 proptest::collection::vec((0usize..4, 0usize..5), 40))
+            })
+        ) {
+            let tree = LevelTree::new(&mins, &maxs);
+            let batch = LevelBatch::new(&mins, &maxs);
+            let mut seen: Vec<Vec<usize>> = vec![vec![]; qs.len()];
+            let mut w = BatchWork::default();
+            let got = batch.run_resumable(&qs, |qi, leaf| {
+                seen[qi].push(leaf);
+                let (hops, jump) = ks[qi];
+                if seen[qi].len() > hops {
+                    Resume::Found(leaf)
+                } else if qs[qi].forward {
+                    Resume::From(leaf + jump)
+                } else {
+                    Resume::From(leaf.saturating_sub(jump))
+                }
+            }, &mut w);
+            for (i, q) in qs.iter().enumerate() {
+                let (hops, jump) = ks[i];
+                let mut chain = vec![];
+                let mut at = if q.forward {
+                    tree.first(q.a, q.b, q.x, q.below)
+                } else {
+                    tree.last(q.a, q.b, q.x, q.below)
+                };
+                while let Some(l) = at {
+                    chain.push(l);
+                    if chain.len() > hops {
+                        break;
+                    }
+                    at = if q.forward {
+                        tree.first((l + jump).max(l + 1), q.b, q.x, q.below)
+                    } else if l == 0 {
+                        None
+                    } else {
+                        tree.last(q.a, l.saturating_sub(jump).min(l - 1), q.x, q.below)
+                    };
+                }
+                prop_assert_eq!(&seen[i], &chain, "{:?}", q);
+                let want = if chain.len() > hops { chain.last().copied() } else { None };
+                prop_assert_eq!(got[i], want, "{:?}", q);
             }
         }
 

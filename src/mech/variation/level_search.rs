@@ -11,10 +11,19 @@
 //! continuity every piece in between stays above `ℓ`); if `f < ℓ`, in the
 //! first piece whose maximum is `≥ ℓ`. [`LevelTree::first`] /
 //! [`LevelTree::last`] find that piece by a finger search in `O(log d)` for
-//! a piece `d` leaves away (`O(log n)` at worst), so a visibility scan costs
-//! `O(log d)` instead of a walk over `d` pieces, and the f64 classification
-//! is `O(n + Σ log dᵢ)` — `O(n log n)` at worst (why no stack sweep does
-//! better for these cross-function queries: `ZoneF64::critical_intervals`).
+//! a piece `d` leaves away (`O(log n)` at worst), so a single visibility
+//! scan costs `O(log d)` instead of a walk over `d` pieces.
+//!
+//! **Who asks the tree.** Single evaluations (`ZoneF64::first_hit`,
+//! `kind_at`, `visibility`, `PushBoundsF64::upper` / `lower` on R-/L-type
+//! intervals): `O(log n)` each, online. The f64 classification and the
+//! construction of `Φ_L*`, `Φ_U*` no longer do (they were
+//! `O(n + Σ log dᵢ)` with it): their scans come in batches whose queries are
+//! answered offline, with the same leaves, by
+//! [`super::level_batch::LevelBatch`] in `O(n + q)` (word-RAM), so they are
+//! `O(n)` — except on tables of at most
+//! [`super::piece_table::BATCH_MIN_PIECES`] pieces, where the batched scans
+//! ask this tree (a bounded size: `O(1)` per query).
 //!
 //! The stored bounds only need to be *conservative* (never above the true
 //! minimum, never below the true maximum): a piece that is reported but

@@ -19,14 +19,13 @@ mod f64_oracle_tests;
 #[cfg(test)]
 mod f64_work_tests;
 mod generate;
-// Not yet called outside its tests: the offline classification is being wired in.
-#[allow(dead_code)]
 mod level_batch;
 mod level_search;
-#[allow(dead_code)]
 mod next_alive;
 mod piece_table;
 mod push_bounds_f64;
+mod scan_batch;
+mod scan_walk;
 mod sort_f64;
 mod zone_f64;
 

@@ -7,6 +7,7 @@
 
 use std::f64::consts::TAU;
 
+use super::level_batch::{LevelBatch, LevelQuery};
 use super::level_search::LevelTree;
 use super::zone_f64::{ANGLE_EPS, ConvexF64};
 
@@ -29,10 +30,20 @@ pub(crate) mod work {
     /// Leaf searches handed to the [`super::LevelTree`].
     pub(crate) const TREE_QUERIES: usize = 4;
     /// Nodes the tree's finger searches climbed to or descended into:
-    /// `O(log d)` per query, the one super-linear term.
+    /// `O(log d)` per query (only single evaluations and the small-`n` path
+    /// of the batched scans ask the tree).
     pub(crate) const TREE_NODES: usize = 5;
+    /// Leaves deleted by the offline level searches
+    /// ([`super::super::level_batch::BatchWork::deletions`]).
+    pub(crate) const BATCH_DELETIONS: usize = 6;
+    /// Successor / predecessor lookups of the offline level searches.
+    pub(crate) const BATCH_LOOKUPS: usize = 7;
+    /// Union–find hops of the offline level searches.
+    pub(crate) const BATCH_HOPS: usize = 8;
+    /// [`super::super::level_batch::LevelBatch`] runs (one per batch round).
+    pub(crate) const BATCH_RUNS: usize = 9;
     /// Number of counters.
-    pub(crate) const N: usize = 6;
+    pub(crate) const N: usize = 10;
 
     thread_local! {
         static COUNTS: Cell<[u64; N]> = const { Cell::new([0; N]) };
@@ -69,6 +80,26 @@ pub(super) struct PieceTable {
     pub(super) end_lo: Vec<f64>,
     pub(super) end_hi: Vec<f64>,
     pub(super) tree: LevelTree,
+    /// The same leaves answered offline for whole batches of scans
+    /// (`scan_batch.rs`); `None` up to [`BATCH_MIN_PIECES`] pieces, where
+    /// the batched scans ask the tree (a bounded size: `O(1)` per query).
+    pub(super) batch: Option<LevelBatch>,
+}
+
+/// Tables of at most this many pieces answer batched scans with the tree
+/// (a bounded size, so `O(1)` per query; the batch's sorts and sweeps
+/// would cost more than they save).
+pub(super) const BATCH_MIN_PIECES: usize = 64;
+
+/// What the linear part of a leaf search found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum LeafSearch {
+    /// The leaf (the [`LevelTree`] answer).
+    Hit(usize),
+    /// No admitted leaf (or the scan's limit reached first).
+    Miss,
+    /// The answer is the tree's (or the batch's) answer to this query.
+    Tree(LevelQuery),
 }
 
 /// Leaves a level search scans one by one before asking the tree: most
@@ -150,6 +181,7 @@ impl PieceTable {
         let starts = pieces.iter().map(|p| p.lo).collect();
         PieceTable {
             tree: LevelTree::new(&mins, &maxs),
+            batch: (n > BATCH_MIN_PIECES).then(|| LevelBatch::new(&mins, &maxs)),
             pieces,
             starts,
             mins,
@@ -172,7 +204,8 @@ impl PieceTable {
 
     /// The first leaf in `[a, b]` satisfying [`Self::may_reach`] (the
     /// [`LevelTree::first`] answer): [`NEAR_SCAN`] leaves linearly (the
-    /// piece index stepped, one division per call), then the tree. With
+    /// piece index stepped, one division per call), then the query for the
+    /// tree (or the batch) on the rest of the range. With
     /// `stop = (base, θ, limit)` the linear part gives up (`None`) at the
     /// first leaf whose lifted start is farther than `limit` from `θ` — the
     /// scan's own stopping test, so no later leaf could be within it either.
@@ -184,7 +217,7 @@ impl PieceTable {
         x: f64,
         below: bool,
         stop: Option<(f64, f64, f64)>,
-    ) -> Option<usize> {
+    ) -> LeafSearch {
         let n = self.pieces.len();
         let near = b.min(a.saturating_add(NEAR_SCAN - 1));
         let (mut turn, mut k) = (a / n, a % n);
@@ -194,10 +227,10 @@ impl PieceTable {
             if let Some((base, theta, limit)) = stop
                 && self.pieces[k].lo + (base + TAU * (turn as f64 - 2.0)) - theta > limit
             {
-                return None;
+                return LeafSearch::Miss;
             }
             if self.may_reach(k, x, below) {
-                return Some(j);
+                return LeafSearch::Hit(j);
             }
             k += 1;
             if k == n {
@@ -206,15 +239,20 @@ impl PieceTable {
             }
         }
         if near >= b {
-            return None;
+            return LeafSearch::Miss;
         }
-        #[cfg(test)]
-        work::add(work::TREE_QUERIES, 1);
-        self.tree.first(near + 1, b, x, below)
+        LeafSearch::Tree(LevelQuery {
+            a: near + 1,
+            b,
+            x,
+            below,
+            forward: true,
+        })
     }
 
     /// The last leaf in `[0, b]` satisfying [`Self::may_reach`] (the
-    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first
+    /// [`LevelTree::last`] answer), scanning [`NEAR_SCAN`] leaves first and
+    /// then handing the rest of the range over as a query
     /// (with `stop`, giving up at the first leaf whose lifted end is farther
     /// than `limit` below `θ`).
     #[inline]
@@ -224,7 +262,7 @@ impl PieceTable {
         x: f64,
         below: bool,
         stop: Option<(f64, f64, f64)>,
-    ) -> Option<usize> {
+    ) -> LeafSearch {
         let n = self.pieces.len();
         let near = b.saturating_sub(NEAR_SCAN - 1);
         let (mut turn, mut k) = (b / n, b % n);
@@ -234,10 +272,10 @@ impl PieceTable {
             if let Some((base, theta, limit)) = stop
                 && theta - (self.pieces[k].hi + (base + TAU * (turn as f64 - 2.0))) > limit
             {
-                return None;
+                return LeafSearch::Miss;
             }
             if self.may_reach(k, x, below) {
-                return Some(j);
+                return LeafSearch::Hit(j);
             }
             if k == 0 {
                 k = n - 1;
@@ -247,11 +285,45 @@ impl PieceTable {
             }
         }
         if near == 0 {
-            return None;
+            return LeafSearch::Miss;
         }
+        LeafSearch::Tree(LevelQuery {
+            a: 0,
+            b: near - 1,
+            x,
+            below,
+            forward: false,
+        })
+    }
+
+    /// Give the table a batch whatever its size (tests: the batched route
+    /// on small parts).
+    #[cfg(test)]
+    pub(super) fn force_batch(&mut self) {
+        self.batch = Some(LevelBatch::new(&self.mins, &self.maxs));
+    }
+
+    /// A leaf search finished by the tree (the test oracles' route).
+    #[cfg(test)]
+    pub(super) fn leaf_online(&self, s: LeafSearch) -> Option<usize> {
+        match s {
+            LeafSearch::Hit(j) => Some(j),
+            LeafSearch::Miss => None,
+            LeafSearch::Tree(q) => self.tree_answer(&q),
+        }
+    }
+
+    /// The tree's answer to a leaf query of [`Self::first_leaf`] /
+    /// [`Self::last_leaf`] (`O(log d)`: the online route).
+    #[inline]
+    pub(super) fn tree_answer(&self, q: &LevelQuery) -> Option<usize> {
         #[cfg(test)]
         work::add(work::TREE_QUERIES, 1);
-        self.tree.last(0, near - 1, x, below)
+        if q.forward {
+            self.tree.first(q.a, q.b, q.x, q.below)
+        } else {
+            self.tree.last(q.a, q.b, q.x, q.below)
+        }
     }
 
     /// The piece at tree index `idx` lifted by `base + 2π (⌊idx/n⌋ − 2)`,

@@ -16,7 +16,8 @@
 use std::f64::consts::TAU;
 
 use super::critical_f64::{CriticalF64, CriticalKind};
-use super::zone_f64::{Func, ZoneF64};
+use super::scan_batch::ScanBatch;
+use super::zone_f64::{FULL_TURN, Func, ZoneF64};
 
 /// `Φ_L*` and `Φ_U*` of a toleranced part, ready to evaluate (f64).
 #[derive(Clone, Debug)]
@@ -35,101 +36,49 @@ pub struct PushBoundsF64 {
 impl PushBoundsF64 {
     /// Build from the zone (computes the critical intervals; Theorem 4.8).
     ///
-    /// Work beyond the classification: the nearest R-type interval ccw and
+    /// **`O(n)`** (word-RAM; [`ZoneF64::critical_intervals`] for the
+    /// classification). Beyond it: the nearest R-type interval ccw and
     /// L-type interval cw of every interval in two passes over two turns
     /// (`O(m)`, `m = O(n)` intervals, Lemma 3.5), and `B_U(θ_m)` / `B_L(θ_m)`
     /// once per R-/L-type interval and lift (an interval before and after
     /// the wrap sees `θ_m` one turn apart: at most two scans per R-type
-    /// interval, memoised — the value is the same f64 the per-interval scan
-    /// gave, so `Φ_U*`, `Φ_L*` are unchanged bit for bit). So `O(m)` scans,
-    /// each one [`ZoneF64::first_hit`] (`O(log d)` tree finger search for a
-    /// hit `d` pieces away: `O(n log n)` at worst, linear when the hits are
-    /// near — the remaining log factor of Theorem 4.8's `O(n)`, see
-    /// [`ZoneF64::critical_intervals`]). An evaluation [`Self::upper`] /
-    /// [`Self::lower`] is `O(log m)` (locating `θ`) plus one scan on R-/L-type
-    /// intervals.
+    /// interval, memoised by the lift's bits), all `O(m)` scans in one
+    /// batch of `r_I` scans answered offline in `O(n + m)`
+    /// ([`super::scan_batch`]; the same values as one
+    /// [`ZoneF64::first_hit`] each, so `Φ_U*`, `Φ_L*` are unchanged bit for
+    /// bit — the online route is the test oracle). No level-tree search is
+    /// made beyond the small-`n` path. An evaluation [`Self::upper`] /
+    /// [`Self::lower`] is `O(log m)` (locating `θ`) plus, on R-/L-type
+    /// intervals, one online scan (`O(log n)`).
     pub fn new(zone: ZoneF64) -> PushBoundsF64 {
         let critical = zone.critical_intervals();
-        let ivs = &critical.intervals;
-        let m = ivs.len();
-        // Nearest R-type interval ccw of each interval (offset 1..=m) and
-        // nearest L-type interval cw, in one pass each over two turns.
-        let mut next_r: Vec<Option<usize>> = vec![None; m];
-        let mut seen: Option<usize> = None;
-        for i in (0..2 * m).rev() {
-            if i < m {
-                next_r[i] = seen.map(|p| p % m);
-            }
-            if ivs[i % m].kind.is_r() {
-                seen = Some(i);
-            }
-        }
-        let mut prev_l: Vec<Option<usize>> = vec![None; m];
-        let mut seen: Option<usize> = None;
-        for i in 0..2 * m {
-            if i >= m {
-                prev_l[i - m] = seen.map(|p| p % m);
-            }
-            if ivs[i % m].kind.is_l() {
-                seen = Some(i);
-            }
-        }
-        let mut upper_const = vec![None; m];
-        let mut lower_const = vec![None; m];
-        // B_U(θ_m) / B_L(θ_m) per (interval, lifted θ_m bits): the lifts of
-        // one θ_m differ by whole turns (at most two per interval here).
-        let mut memo_u: Vec<Vec<(u64, f64)>> = vec![Vec::new(); m];
-        let mut memo_l: Vec<Vec<(u64, f64)>> = vec![Vec::new(); m];
-        let memo = |tab: &mut Vec<Vec<(u64, f64)>>, j: usize, tm: f64, fw: bool| -> f64 {
-            if let Some(&(_, v)) = tab[j].iter().find(|e| e.0 == tm.to_bits()) {
-                return v;
-            }
-            let d = zone.delta_outer(tm);
-            let v = zone.first_hit(Func::RInner, tm, d, fw).unwrap_or(if fw {
-                tm + TAU
-            } else {
-                tm - TAU
-            });
-            tab[j].push((tm.to_bits(), v));
-            v
-        };
-        for k in 0..m {
-            let iv = ivs[k];
-            upper_const[k] = match iv.kind {
-                CriticalKind::CwUnstable => Some(iv.lo),
-                k2 if k2.is_r() => None,
-                _ => Some(match next_r[k] {
-                    Some(j) => {
-                        let mut tm = ivs[j].lo;
-                        while tm < iv.hi - 1e-9 {
-                            tm += TAU;
-                        }
-                        memo(&mut memo_u, j, tm, true)
-                    }
-                    None => f64::INFINITY,
-                }),
-            };
-            lower_const[k] = match iv.kind {
-                CriticalKind::CcwUnstable => Some(iv.hi),
-                k2 if k2.is_l() => None,
-                _ => Some(match prev_l[k] {
-                    Some(j) => {
-                        let mut tm = ivs[j].hi;
-                        while tm > iv.lo + 1e-9 {
-                            tm -= TAU;
-                        }
-                        memo(&mut memo_l, j, tm, false)
-                    }
-                    None => f64::NEG_INFINITY,
-                }),
-            };
-        }
+        let (upper_const, lower_const) = constants(&zone, &critical, Route::Batched);
         PushBoundsF64 {
             zone,
             critical,
             upper_const,
             lower_const,
         }
+    }
+
+    /// [`Self::new`] by the online route (every scan finished at once with
+    /// the level tree): the test oracle of the batched route.
+    #[cfg(test)]
+    pub(crate) fn new_online(zone: ZoneF64) -> PushBoundsF64 {
+        let critical = zone.critical_intervals_online();
+        let (upper_const, lower_const) = constants(&zone, &critical, Route::Online);
+        PushBoundsF64 {
+            zone,
+            critical,
+            upper_const,
+            lower_const,
+        }
+    }
+
+    /// The per-interval constants (`upper_const`, `lower_const`), for the tests.
+    #[cfg(test)]
+    pub(crate) fn constants(&self) -> (&[Option<f64>], &[Option<f64>]) {
+        (&self.upper_const, &self.lower_const)
     }
 
     /// Lift `θ` into interval `k`: the representative `θ + 2πj` in `[lo, hi)`.
@@ -182,4 +131,126 @@ impl PushBoundsF64 {
     pub fn image_length(&self, lo: f64, hi: f64) -> f64 {
         self.upper(hi) - self.lower(lo)
     }
+}
+
+/// How the `B_U(θ_m)` / `B_L(θ_m)` scans are done.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Route {
+    /// One [`ScanBatch`] (the construction).
+    Batched,
+    /// One [`ZoneF64::first_hit`] each (the test oracle).
+    #[cfg(test)]
+    Online,
+}
+
+/// Per critical interval: the constant `Φ_U*` / `Φ_L*` values (`None` on
+/// R- / L-type intervals), see [`PushBoundsF64::new`].
+fn constants(
+    zone: &ZoneF64,
+    critical: &CriticalF64,
+    route: Route,
+) -> (Vec<Option<f64>>, Vec<Option<f64>>) {
+    let ivs = &critical.intervals;
+    let m = ivs.len();
+    // Nearest R-type interval ccw of each interval (offset 1..=m) and
+    // nearest L-type interval cw, in one pass each over two turns.
+    let mut next_r: Vec<Option<usize>> = vec![None; m];
+    let mut seen: Option<usize> = None;
+    for i in (0..2 * m).rev() {
+        if i < m {
+            next_r[i] = seen.map(|p| p % m);
+        }
+        if ivs[i % m].kind.is_r() {
+            seen = Some(i);
+        }
+    }
+    let mut prev_l: Vec<Option<usize>> = vec![None; m];
+    let mut seen: Option<usize> = None;
+    for i in 0..2 * m {
+        if i >= m {
+            prev_l[i - m] = seen.map(|p| p % m);
+        }
+        if ivs[i % m].kind.is_l() {
+            seen = Some(i);
+        }
+    }
+    // The scans B_U(θ_m) / B_L(θ_m), one per (interval, direction, lifted
+    // θ_m bits): the lifts of one θ_m differ by whole turns (at most two
+    // per interval here). `Need::Scan(s)`: the value is scan `s`'s.
+    let mut batch = ScanBatch::new(zone, Func::RInner, 2 * m);
+    let mut scans: Vec<(f64, bool)> = Vec::new();
+    let mut online: Vec<Option<f64>> = Vec::new();
+    let mut memo: [Vec<Vec<(u64, usize)>>; 2] = [vec![Vec::new(); m], vec![Vec::new(); m]];
+    let mut scan = |j: usize, tm: f64, fw: bool| -> Need {
+        let tab = &mut memo[usize::from(fw)][j];
+        if let Some(&(_, s)) = tab.iter().find(|e| e.0 == tm.to_bits()) {
+            return Need::Scan(s);
+        }
+        let d = zone.delta_outer(tm);
+        let s = scans.len();
+        scans.push((tm, fw));
+        match route {
+            Route::Batched => {
+                batch.push(tm, d, fw, FULL_TURN, None);
+            }
+            #[cfg(test)]
+            Route::Online => online.push(zone.first_hit(Func::RInner, tm, d, fw)),
+        }
+        tab.push((tm.to_bits(), s));
+        Need::Scan(s)
+    };
+    let mut upper: Vec<Need> = Vec::with_capacity(m);
+    let mut lower: Vec<Need> = Vec::with_capacity(m);
+    for k in 0..m {
+        let iv = ivs[k];
+        upper.push(match iv.kind {
+            CriticalKind::CwUnstable => Need::Value(Some(iv.lo)),
+            k2 if k2.is_r() => Need::Value(None),
+            _ => match next_r[k] {
+                Some(j) => {
+                    let mut tm = ivs[j].lo;
+                    while tm < iv.hi - 1e-9 {
+                        tm += TAU;
+                    }
+                    scan(j, tm, true)
+                }
+                None => Need::Value(Some(f64::INFINITY)),
+            },
+        });
+        lower.push(match iv.kind {
+            CriticalKind::CcwUnstable => Need::Value(Some(iv.hi)),
+            k2 if k2.is_l() => Need::Value(None),
+            _ => match prev_l[k] {
+                Some(j) => {
+                    let mut tm = ivs[j].hi;
+                    while tm > iv.lo + 1e-9 {
+                        tm -= TAU;
+                    }
+                    scan(j, tm, false)
+                }
+                None => Need::Value(Some(f64::NEG_INFINITY)),
+            },
+        });
+    }
+    if route == Route::Batched {
+        online = batch.finish();
+    }
+    let value = |n: Need| match n {
+        Need::Value(v) => v,
+        Need::Scan(s) => {
+            let (tm, fw) = scans[s];
+            Some(online[s].unwrap_or(if fw { tm + TAU } else { tm - TAU }))
+        }
+    };
+    (
+        upper.into_iter().map(value).collect(),
+        lower.into_iter().map(value).collect(),
+    )
+}
+
+/// A constant of [`constants`]: known, or the value of a scan.
+#[derive(Clone, Copy)]
+enum Need {
+    Value(Option<f64>),
+    Scan(usize),
 }

@@ -6,7 +6,10 @@
 //! * `δ_E(θ) = h_j / cos(θ − θ'_j)` on the angular range of edge `j`,
 //!
 //! and the horizontal-visibility scans of §3.2 ("first angle after θ where
-//! the graph of f reaches the level d"). Untrusted fast path: decisions here
+//! the graph of f reaches the level d"): one at a time in `O(log n)`
+//! ([`ZoneF64::first_hit`], the level tree), or in batches in `O(n + q)`
+//! for `q` scans (`scan_batch.rs`, the offline level searches; the same
+//! answers). Untrusted fast path: decisions here
 //! use f64 with the tolerance [`ANGLE_EPS`]; the exact path is
 //! [`super::critical_exact`].
 
@@ -246,7 +249,17 @@ impl ZoneF64 {
         }
     }
 
-    fn table(&self, f: Func) -> &PieceTable {
+    /// The zone with an offline level batch on every table, whatever its
+    /// size (tests: the batched route on parts below the small-`n` cut).
+    #[cfg(test)]
+    pub(crate) fn with_forced_batches(mut self) -> ZoneF64 {
+        for t in &mut self.tables {
+            t.force_batch();
+        }
+        self
+    }
+
+    pub(super) fn table(&self, f: Func) -> &PieceTable {
         match f {
             Func::RInner => &self.tables[0],
             Func::ROuter => &self.tables[1],
@@ -345,10 +358,14 @@ impl ZoneF64 {
     /// one full turn, where `f(θ') = level`; `None` if there is none.
     /// Angles are lifted (returned relative to `θ`, not reduced).
     ///
-    /// `O(log n)`: after the piece containing `θ`, the sign of `f − level`
-    /// at the piece end says whether the next root is in the first piece
-    /// whose minimum drops to `level` or whose maximum rises to it, and the
-    /// [`LevelTree`] finds that piece (see [`super::level_search`]).
+    /// `O(log n)` (a single evaluation, online): after the piece containing
+    /// `θ`, the sign of `f − level` at the piece end says whether the next
+    /// root is in the first piece whose minimum drops to `level` or whose
+    /// maximum rises to it, and the [`LevelTree`] finds that piece (see
+    /// [`super::level_search`]). Many scans at once (the classification,
+    /// the push bounds) go through `scan_batch.rs` instead: the same walk
+    /// ([`Self::scan_begin`] / `PieceTable::walk`), the tree's queries
+    /// answered offline for the whole batch, `O(n + q)` in total.
     pub fn first_hit(&self, f: Func, theta: f64, level: f64, forward: bool) -> Option<f64> {
         self.first_hit_within(f, theta, level, forward, FULL_TURN, None)
     }
@@ -381,79 +398,8 @@ impl ZoneF64 {
         limit: f64,
         start: Option<usize>,
     ) -> Option<f64> {
-        #[cfg(test)]
-        super::piece_table::work::add(super::piece_table::work::SCANS, 1);
-        let tab = self.table(f);
-        let n = tab.pieces.len();
-        if n == 0 {
-            return None;
-        }
-        let probe = if forward {
-            theta + 1e-13
-        } else {
-            theta - 1e-13
-        };
-        let w = wrap(probe);
-        let mut base = probe - w;
-        let k = match start {
-            Some(k) => k,
-            None => tab.starts.partition_point(|&s| s <= w),
-        };
-        let p0 = if k == 0 {
-            base -= TAU;
-            n - 1
-        } else {
-            k - 1
-        };
-        let tol = 1e-9 * (1.0 + level.abs());
-        let mut idx = p0 + 2 * n;
-        let top = tab.tree.len() - 1;
-        loop {
-            #[cfg(test)]
-            super::piece_table::work::add(super::piece_table::work::PIECES, 1);
-            let (p, pk) = tab.lifted(idx, base);
-            let near = if forward { p.lo - theta } else { theta - p.hi };
-            if near > limit {
-                return None;
-            }
-            if tab.mins[pk] <= level
-                && level <= tab.maxs[pk]
-                && let Some(s) = p.solve(theta, level, forward, limit)
-            {
-                return Some(s);
-            }
-            let end = if forward { p.hi } else { p.lo };
-            if (end - theta).abs() > limit {
-                return None;
-            }
-            let v = if forward {
-                tab.end_hi[pk]
-            } else {
-                tab.end_lo[pk]
-            } - level;
-            let next = if v.abs() <= tol {
-                if forward {
-                    Some(idx + 1)
-                } else {
-                    idx.checked_sub(1)
-                }
-            } else {
-                let below = v > 0.0;
-                let x = if below { level + tol } else { level - tol };
-                let stop = (limit < FULL_TURN).then_some((base, theta, limit));
-                if forward {
-                    tab.first_leaf(idx + 1, top, x, below, stop)
-                } else if idx == 0 {
-                    None
-                } else {
-                    tab.last_leaf(idx - 1, x, below, stop)
-                }
-            };
-            match next {
-                Some(j) if j <= top => idx = j,
-                _ => return None,
-            }
-        }
+        let (ctx, walk) = self.scan_begin(f, theta, level, forward, limit, start);
+        self.table(f).finish_online(&ctx, walk)
     }
 
     /// The starts of `f`'s pieces, ascending: the partition point of

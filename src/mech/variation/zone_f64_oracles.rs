@@ -65,11 +65,11 @@ impl ZoneF64 {
                 let below = v > 0.0;
                 let x = if below { level + tol } else { level - tol };
                 if forward {
-                    tab.first_leaf(idx + 1, top, x, below, None)
+                    tab.leaf_online(tab.first_leaf(idx + 1, top, x, below, None))
                 } else if idx == 0 {
                     None
                 } else {
-                    tab.last_leaf(idx - 1, x, below, None)
+                    tab.leaf_online(tab.last_leaf(idx - 1, x, below, None))
                 }
             };
             match next {
