@@ -612,7 +612,10 @@ fn batched_vs_online(z: &ZoneF64) -> Result<(), String> {
         z.clone().with_forced_batches().candidate_endpoints(),
         z.candidate_endpoints_online(),
     );
-    if a.iter().map(|x| x.to_bits()).ne(b.iter().map(|x| x.to_bits())) {
+    if a.iter()
+        .map(|x| x.to_bits())
+        .ne(b.iter().map(|x| x.to_bits()))
+    {
         return Err("candidates differ".into());
     }
     Ok(())

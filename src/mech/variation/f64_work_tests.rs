@@ -110,7 +110,8 @@ fn per_vertex(n: usize, c: &[u64; work::N]) -> String {
         .join(", ")
 }
 
-/// The bench part (`benches/support/orient_rings.rs`) at n = 256 … 16 384:
+/// The bench part (`benches/support/orient_rings.rs`) at n = 256 … 16 384
+/// (n = 256 is below the small-`n` cut: its scans ask the tree):
 /// every linear counter within `c·n`; the per-vertex counts printed, with
 /// the ratio between consecutive sizes (4× n).
 #[test]
@@ -144,8 +145,9 @@ fn f64_push_bounds_work_is_linear_in_n_on_the_bench_rings() {
             );
         }
     }
-    // Above the small-n cut the construction never asks the level tree.
-    for (n, c) in sizes.iter().zip(&all) {
+    // Above the small-n cut (every table > BATCH_MIN_PIECES pieces: the
+    // bench rings from n = 1024) the construction never asks the level tree.
+    for (n, c) in sizes.iter().zip(&all).skip(1) {
         assert_eq!(c[work::TREE_QUERIES], 0, "n = {n}: tree queries {c:?}");
         assert_eq!(c[work::TREE_NODES], 0, "n = {n}: tree nodes {c:?}");
         assert_eq!(c[work::BATCH_RUNS], RUNS, "n = {n}: batch runs {c:?}");

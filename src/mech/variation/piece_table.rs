@@ -87,9 +87,12 @@ pub(super) struct PieceTable {
 }
 
 /// Tables of at most this many pieces answer batched scans with the tree
-/// (a bounded size, so `O(1)` per query; the batch's sorts and sweeps
-/// would cost more than they save).
-pub(super) const BATCH_MIN_PIECES: usize = 64;
+/// (a bounded size — `≤ 1024` leaves, a finger search of `≤ 20` nodes — so
+/// `O(1)` per query). Measured (callgrind, bench rings): at 128 pieces per
+/// table the batch's radix sorts and deletion sweeps cost ~30 % more
+/// instructions than the tree searches they replace, so the cut keeps the
+/// small and mid-size parts on the tree.
+pub(super) const BATCH_MIN_PIECES: usize = 256;
 
 /// What the linear part of a leaf search found.
 #[derive(Clone, Copy, Debug, PartialEq)]
