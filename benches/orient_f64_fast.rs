@@ -25,6 +25,19 @@
 //!   2.7 M at n = 16384, and the rest stayed super-linear: the level
 //!   tree's `O(log d)` finger searches (hits a fixed angle, so `Θ(n)`
 //!   pieces, away; `src/mech/variation/f64_work_tests.rs`).
+//!
+//!   With the scans batched and answered offline (`scan_batch.rs`,
+//!   `LevelBatch`: `O(n)`, no tree search above 256 pieces per table; the
+//!   tree below): n = 16, 256, 1024, 4096, 16384 — before 0.714 M, 1.92 M,
+//!   5.88 M, 23.5 M, 98.4 M; after 0.743 M, 2.10 M, 7.98 M (3.80), 32.2 M
+//!   (4.03), 135.6 M (4.21). The linear route costs more instructions than
+//!   the finger searches it replaced at every measured size: at n = 4096
+//!   the batches' radix sorts of the piece bounds (2.7 M, in
+//!   `ZoneF64::from_rings`), the queries' sorts and the deletion sweeps
+//!   (`≈ 8` leaf deletions per vertex) total ~9 M against ~1.7 M of tree
+//!   searches (`log₂ 4n ≈ 13` levels is below the batch's constant), and
+//!   the ratio per 4× n is the same ~4.0–4.2 (the remaining growth is the
+//!   leaf-window share of the walks, bounded per piece, and memory).
 
 use criterion::{Criterion, criterion_group};
 use pushproof::mech::variation::{PushBoundsF64, ZoneF64};
