@@ -361,7 +361,7 @@ impl ZoneF64 {
     /// `O(log n)` (a single evaluation, online): after the piece containing
     /// `θ`, the sign of `f − level` at the piece end says whether the next
     /// root is in the first piece whose minimum drops to `level` or whose
-    /// maximum rises to it, and the [`LevelTree`] finds that piece (see
+    /// maximum rises to it, and the [`super::level_search::LevelTree`] finds that piece (see
     /// [`super::level_search`]). Many scans at once (the classification,
     /// the push bounds) go through `scan_batch.rs` instead: the same walk
     /// ([`Self::scan_begin`] / `PieceTable::walk`), the tree's queries
@@ -380,7 +380,7 @@ impl ZoneF64 {
     /// returns one** (or `None` past `limit`). Whatever route the walk takes
     /// it never passes over such a piece: a piece holding a root of
     /// `f = level` has `min ≤ level ≤ max`, so it satisfies both leaf tests
-    /// of the [`LevelTree`] (whichever side the piece-end sign picks) and
+    /// of the [`super::level_search::LevelTree`] (whichever side the piece-end sign picks) and
     /// the range pre-test below (the stored bounds are conservative and
     /// widened by `10⁻⁹(1 + |x|)`, far above the `10⁻¹⁵` slack of `solve`).
     /// So the shortcuts — no `solve` (no `acos`) on a piece whose range
