@@ -621,6 +621,38 @@ fn batched_vs_online(z: &ZoneF64) -> Result<(), String> {
     Ok(())
 }
 
+/// Every split of the batches between the tree (within a budget) and the
+/// offline answer gives the online route's construction bit for bit.
+fn budget_split_vs_online(z: &ZoneF64, budget: usize) -> Result<(), String> {
+    let online = PushBoundsF64::new_online(z.clone());
+    let split = PushBoundsF64::new(z.clone().with_tree_budget(budget));
+    if bits(&split.critical) != bits(&online.critical) {
+        return Err(format!("budget {budget}: classification differs"));
+    }
+    let ((u, l), (uo, lo)) = (split.constants(), online.constants());
+    if opt_bits(u) != opt_bits(uo) || opt_bits(l) != opt_bits(lo) {
+        return Err(format!("budget {budget}: push-bound constants differ"));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// The tree budget only moves the split point: budgets from none to a
+    /// few queries' worth to unlimited give the online answers.
+    #[test]
+    fn any_tree_budget_gives_the_online_route(seed: u64, which in 0u8..2, budget in 0usize..400) {
+        let Some(part) = generated_or_near_tie(seed, which, 60) else { return Ok(()); };
+        let z = ZoneF64::new(&part);
+        for b in [budget, 10 * budget, usize::MAX / 2] {
+            if let Err(m) = budget_split_vs_online(&z, b) {
+                return Err(TestCaseError::fail(format!("seed {seed} which {which}: {m}")));
+            }
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1500))]
 

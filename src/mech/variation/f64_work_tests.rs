@@ -10,7 +10,7 @@
 //! tree nothing (asserted). The per-vertex counts are printed
 //! (`-- --nocapture`).
 
-use super::piece_table::work;
+use super::piece_table::{TREE_NODES_PER_PIECE, work};
 use super::{GenParams, PushBoundsF64, ZoneF64, generate_toleranced};
 
 use super::f64_oracle_tests::orient_rings;
@@ -110,10 +110,26 @@ fn per_vertex(n: usize, c: &[u64; work::N]) -> String {
         .join(", ")
 }
 
-/// The bench part (`benches/support/orient_rings.rs`) at n = 256 … 16 384
-/// (n = 256 is below the small-`n` cut: its scans ask the tree):
-/// every linear counter within `c·n`; the per-vertex counts printed, with
-/// the ratio between consecutive sizes (4× n).
+/// The tree's share of the construction as the budget allows it: at most
+/// [`TREE_NODES_PER_PIECE`] nodes per piece per batch, four batches over
+/// tables of at most `n` pieces each — a linear bound whatever the hits.
+fn tree_nodes_within_budget(n: usize, c: &[u64; work::N]) -> Result<(), String> {
+    let lim = (4 * TREE_NODES_PER_PIECE * n) as u64;
+    if c[work::TREE_NODES] > lim {
+        return Err(format!(
+            "n = {n}: tree nodes {} > budget {lim}",
+            c[work::TREE_NODES]
+        ));
+    }
+    Ok(())
+}
+
+/// The bench part (`benches/support/orient_rings.rs`) at n = 256 … 16 384,
+/// on the offline route (every table forced to its batch, tree budget 0:
+/// n = 256 is below the small-`n` cut): every linear counter within `c·n`;
+/// the per-vertex counts printed, with the ratio between consecutive sizes
+/// (4× n). The natural route (the tree within its budget, the offline
+/// batch beyond) is checked against the budget's linear bound.
 #[test]
 fn f64_push_bounds_work_is_linear_in_n_on_the_bench_rings() {
     let sizes = [256usize, 1024, 4096, 16384];
@@ -121,8 +137,16 @@ fn f64_push_bounds_work_is_linear_in_n_on_the_bench_rings() {
         .iter()
         .map(|&n| {
             let (i, o) = orient_rings::orient_rings(n);
-            let c = counts(ZoneF64::from_rings(i, o));
-            eprintln!("n = {n}: per vertex {}", per_vertex(n, &c));
+            let z = ZoneF64::from_rings(i, o);
+            let natural = counts(z.clone());
+            eprintln!(
+                "n = {n}: natural route, per vertex {}",
+                per_vertex(n, &natural)
+            );
+            check_linear(n, &natural, "bench rings, natural").unwrap_or_else(|m| panic!("{m}"));
+            tree_nodes_within_budget(n, &natural).unwrap_or_else(|m| panic!("{m}"));
+            let c = counts(z.with_forced_batches());
+            eprintln!("n = {n}: offline route, per vertex {}", per_vertex(n, &c));
             c
         })
         .collect();
@@ -145,12 +169,14 @@ fn f64_push_bounds_work_is_linear_in_n_on_the_bench_rings() {
             );
         }
     }
-    // Above the small-n cut (every table > BATCH_MIN_PIECES pieces: the
-    // bench rings from n = 1024) the construction never asks the level tree.
-    for (n, c) in sizes.iter().zip(&all).skip(1) {
+    // The offline route never asks the level tree, and from n = 1024 (a
+    // far scan in every batch) it makes one run per batch.
+    for (n, c) in sizes.iter().zip(&all) {
         assert_eq!(c[work::TREE_QUERIES], 0, "n = {n}: tree queries {c:?}");
         assert_eq!(c[work::TREE_NODES], 0, "n = {n}: tree nodes {c:?}");
-        assert_eq!(c[work::BATCH_RUNS], RUNS, "n = {n}: batch runs {c:?}");
+        if *n >= 1024 {
+            assert_eq!(c[work::BATCH_RUNS], RUNS, "n = {n}: batch runs {c:?}");
+        }
     }
     // Per leaf search: at most 12 linear leaves and at most one batch
     // lookup, and a walk makes at most one leaf search per piece it stands
@@ -195,7 +221,14 @@ fn f64_push_bounds_work_is_linear_in_n_on_generated_parts() {
         let big = part.inner.len().min(part.outer.len()) > super::piece_table::BATCH_MIN_PIECES;
         let c = counts(ZoneF64::new(&part));
         if big {
-            assert_eq!(c[work::TREE_QUERIES], 0, "seed {seed}: tree asked {c:?}");
+            tree_nodes_within_budget(n, &c).unwrap_or_else(|m| panic!("seed {seed}: {m}"));
+            let f = counts(ZoneF64::new(&part).with_forced_batches());
+            assert_eq!(
+                f[work::TREE_QUERIES],
+                0,
+                "seed {seed}: offline route asked the tree {f:?}"
+            );
+            check_linear(n, &f, &format!("seed {seed} offline")).unwrap_or_else(|m| panic!("{m}"));
         }
         if seed < 8 {
             eprintln!("seed {seed} n = {n}: per vertex {}", per_vertex(n, &c));

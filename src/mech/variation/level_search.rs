@@ -72,6 +72,14 @@ impl LevelTree {
         4 * self.n
     }
 
+    /// Most nodes one [`Self::first`] / [`Self::last`] tests: the start
+    /// leaf, at most `log₂ size + 1` siblings on the way up (each after a
+    /// climb of at least one level but the first) and `log₂ size` on the
+    /// way down.
+    pub(crate) fn max_nodes(&self) -> usize {
+        2 * self.size.trailing_zeros() as usize + 2
+    }
+
     fn sat(&self, v: usize, x: f64, below: bool) -> bool {
         #[cfg(test)]
         super::piece_table::work::add(super::piece_table::work::TREE_NODES, 1);

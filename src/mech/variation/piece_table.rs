@@ -81,10 +81,31 @@ pub(super) struct PieceTable {
     pub(super) end_hi: Vec<f64>,
     pub(super) tree: LevelTree,
     /// The same leaves answered offline for whole batches of scans
-    /// (`scan_batch.rs`); `None` up to [`BATCH_MIN_PIECES`] pieces, where
-    /// the batched scans ask the tree (a bounded size: `O(1)` per query).
-    pub(super) batch: Option<LevelBatch>,
+    /// (`scan_batch.rs`), built on first use; never for tables of at most
+    /// [`BATCH_MIN_PIECES`] pieces, where the batched scans ask the tree (a
+    /// bounded size: `O(1)` per query).
+    batch: std::sync::OnceLock<LevelBatch>,
+    /// Whether [`Self::batch`] may be used (`n > BATCH_MIN_PIECES`, or forced).
+    batch_enabled: bool,
+    /// Tree nodes one batch of scans may spend before its remaining scans
+    /// go to the offline batch ([`TREE_NODES_PER_PIECE`] per piece; `0`
+    /// when forced, so every far scan is answered offline).
+    pub(super) tree_budget: usize,
 }
+
+/// The tree's share of a batch of scans, in finger-search nodes per piece
+/// of the table (`scan_batch.rs`). A batch asks the tree while its nodes
+/// (counted by the per-query bound [`LevelTree::max_nodes`]) stay within
+/// this many per piece, then answers the rest offline: the tree part is
+/// `O(n)` by the budget, the offline part `O(n + q)`, so every batch is
+/// `O(n)` however far its hits are. Measured (callgrind, bench rings,
+/// n = 1 024 … 16 384): the offline answer costs ~37 % more instructions
+/// than the tree's finger searches it replaces (its radix sorts and
+/// deletion sweeps have a larger constant than `log₂ 4n ≤ 16` steps), so
+/// the budget is set where every measured batch fits: ≈ 2 far scans per
+/// piece × `2 log₂ 4n + 2 ≤ 64` nodes each, the tree route up to
+/// ~2²⁹ pieces.
+pub(super) const TREE_NODES_PER_PIECE: usize = 128;
 
 /// Tables of at most this many pieces answer batched scans with the tree
 /// (a bounded size — `≤ 1024` leaves, a finger search of `≤ 20` nodes — so
@@ -184,7 +205,9 @@ impl PieceTable {
         let starts = pieces.iter().map(|p| p.lo).collect();
         PieceTable {
             tree: LevelTree::new(&mins, &maxs),
-            batch: (n > BATCH_MIN_PIECES).then(|| LevelBatch::new(&mins, &maxs)),
+            batch: std::sync::OnceLock::new(),
+            batch_enabled: n > BATCH_MIN_PIECES,
+            tree_budget: TREE_NODES_PER_PIECE * n,
             pieces,
             starts,
             mins,
@@ -303,7 +326,29 @@ impl PieceTable {
     /// on small parts).
     #[cfg(test)]
     pub(super) fn force_batch(&mut self) {
-        self.batch = Some(LevelBatch::new(&self.mins, &self.maxs));
+        self.batch_enabled = true;
+        self.tree_budget = 0;
+    }
+
+    /// The table with this tree budget (tests: every split of a batch
+    /// between the tree and the offline answer gives the same scans).
+    #[cfg(test)]
+    pub(super) fn set_tree_budget(&mut self, nodes: usize) {
+        self.tree_budget = nodes;
+    }
+
+    /// The offline batch over this table's leaves (built on first use), or
+    /// `None` for tables up to [`BATCH_MIN_PIECES`] pieces.
+    pub(super) fn batch(&self) -> Option<&LevelBatch> {
+        self.batch_enabled.then(|| {
+            self.batch
+                .get_or_init(|| LevelBatch::new(&self.mins, &self.maxs))
+        })
+    }
+
+    /// Upper bound on the tree nodes of one [`Self::tree_answer`].
+    pub(super) fn tree_query_nodes(&self) -> usize {
+        self.tree.max_nodes()
     }
 
     /// A leaf search finished by the tree (the test oracles' route).

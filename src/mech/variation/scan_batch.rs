@@ -18,8 +18,22 @@
 //! next round. Measured: one round per batch on every tested part
 //! (`BATCH_RUNS`); each extra round is again `O(n + q)`.
 //!
+//! **Tree first, within a budget.** The far scans first ask the level tree,
+//! as long as the batch's tree nodes (each query counted at its bound
+//! `2 log₂ 4n + 2`) stay within [`TREE_NODES_PER_PIECE`] per piece; the
+//! scans left when the budget is spent are answered offline as above. So a
+//! batch costs `O(n)` in the tree plus `O(n + q)` offline, `O(n)` in all,
+//! and on every measured part the whole batch fits the budget — the tree's
+//! finger searches have the smaller constant (the offline route, forced,
+//! costs ~37 % more instructions at n = 1 024 … 16 384), so the budget
+//! keeps the faster route in practice and the offline one as the bound.
+//! Because both give the same leaves, the split point changes no answer
+//! (`any_tree_budget_gives_the_online_route`).
+//!
 //! Tables of at most [`super::piece_table::BATCH_MIN_PIECES`] pieces have no
 //! batch: their scans ask the tree, `O(log n) = O(1)` for that bounded `n`.
+//!
+//! [`TREE_NODES_PER_PIECE`]: super::piece_table::TREE_NODES_PER_PIECE
 //!
 //! [`ANGLE_EPS`]: super::zone_f64::ANGLE_EPS
 
@@ -86,13 +100,42 @@ impl<'z> ScanBatch<'z> {
     /// [`ZoneF64::first_hit_within`] one by one.
     pub(crate) fn finish(mut self) -> Vec<Option<f64>> {
         let tab = self.zone.table(self.f);
-        let Some(batch) = &tab.batch else {
-            for &(id, q) in &self.pending {
-                self.results[id] = tab.finish_online(&self.ctxs[id], Walk::Tree(q));
+        let batch = tab.batch();
+        // The tree first, within the table's node budget (counted by the
+        // per-query bound); what is left when it runs out goes offline.
+        // The tree and the batch give the same leaves, so the split point
+        // changes no answer (`any_tree_budget_gives_the_online_route`).
+        let per_query = tab.tree_query_nodes();
+        let top = 4 * tab.pieces.len() - 1;
+        let mut spent = 0usize;
+        let mut offline = Vec::new();
+        for (id, q0) in std::mem::take(&mut self.pending) {
+            let mut q = q0;
+            loop {
+                if batch.is_some() && spent + per_query > tab.tree_budget {
+                    offline.push((id, q));
+                    break;
+                }
+                spent += per_query;
+                match tab.tree_answer(&q) {
+                    Some(j) if j <= top => match tab.walk(&self.ctxs[id], j) {
+                        Walk::Done(r) => {
+                            self.results[id] = r;
+                            break;
+                        }
+                        Walk::Tree(q2) => q = q2,
+                    },
+                    _ => {
+                        self.results[id] = None;
+                        break;
+                    }
+                }
             }
+        }
+        let Some(batch) = batch else {
             return self.results;
         };
-        let top = 4 * tab.pieces.len() - 1;
+        self.pending = offline;
         while !self.pending.is_empty() {
             let queries: Vec<LevelQuery> = self.pending.iter().map(|p| p.1).collect();
             let (pending, ctxs) = (&self.pending, &self.ctxs);

@@ -259,6 +259,17 @@ impl ZoneF64 {
         self
     }
 
+    /// The zone with every table's batch enabled and this tree budget per
+    /// batch (tests: any split between the tree and the offline answer).
+    #[cfg(test)]
+    pub(crate) fn with_tree_budget(mut self, nodes: usize) -> ZoneF64 {
+        for t in &mut self.tables {
+            t.force_batch();
+            t.set_tree_budget(nodes);
+        }
+        self
+    }
+
     pub(super) fn table(&self, f: Func) -> &PieceTable {
         match f {
             Func::RInner => &self.tables[0],
