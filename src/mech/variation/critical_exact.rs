@@ -12,6 +12,13 @@
 //! * `δ_E(u) = c‖u‖/⟨N,u⟩` on the ray range of edge `⟨N,x⟩ = c`;
 //! * levels `ℓ` enter only squared (`ℓ²` rational: `|v|²`, `c²/|N|²`, and
 //!   `δ_E(m)²` at a rational direction `m`).
+//!
+//! Files: this one holds the zone, the exact cell tests and the one-query
+//! scan [`ZoneExact::first_hit`]; `critical_exact_batch.rs` the
+//! classification ([`ZoneExact::critical_intervals`], its complexity
+//! statement) with every scan of a round answered offline;
+//! `critical_exact_oracle.rs` (tests) the per-gap route it replaced, kept
+//! as its oracle.
 
 use std::cmp::Ordering;
 
@@ -21,8 +28,21 @@ use crate::io::toleranced_part::TolerancedPart;
 
 use super::critical_f64::{CriticalF64, CriticalKind};
 use super::exact_dir::{ExactDir, Lifted};
+use super::exact_order::sort_cyclic_by_angle;
+use super::level_batch::LevelBatch;
 use super::level_search::LevelTree;
 use super::zone_f64::Func;
+
+#[path = "critical_exact_batch.rs"]
+mod batch;
+#[cfg(test)]
+#[path = "critical_exact_batch_tests.rs"]
+mod batch_tests;
+#[cfg(test)]
+#[path = "critical_exact_oracle.rs"]
+mod oracle;
+#[cfg(test)]
+pub(crate) use batch::ExactWork;
 
 /// Why the exact path cannot decide.
 #[derive(Debug, thiserror::Error)]
@@ -72,6 +92,9 @@ pub struct ZoneExact {
     /// Level-search trees of `r_I`, `r_E`, `δ_E` (in [`Func`] order) over
     /// rigorous f64 enclosures of each cell's exact `min f²` / `max f²`.
     trees: [LevelTree; 3],
+    /// The same bounds, sorted for offline batches of level searches
+    /// ([`LevelBatch`]: the trees' answers for a whole round of scans).
+    batches: [LevelBatch; 3],
 }
 
 fn dot(a: &QPoint, x: &Rational, y: &Rational) -> Rational {
@@ -83,8 +106,10 @@ fn normal_of(a: &QPoint, b: &QPoint) -> QPoint {
 }
 
 /// Sorted cells from (breakpoint direction, feature active after it).
+/// The breakpoints of a convex ring come in cyclic order: a rotation,
+/// `O(n)` comparisons (the stable sort's result; a sort otherwise).
 fn cells(mut items: Vec<(Dir, usize)>) -> Vec<Cell> {
-    items.sort_by(|a, b| a.0.cmp_angle(&b.0));
+    sort_cyclic_by_angle(&mut items, |t| &t.0);
     let n = items.len();
     (0..n)
         .map(|k| Cell {
@@ -94,6 +119,15 @@ fn cells(mut items: Vec<(Dir, usize)>) -> Vec<Cell> {
             feature: items[k].1,
         })
         .collect()
+}
+
+/// Position of `f` in the per-function arrays.
+fn func_index(f: Func) -> usize {
+    match f {
+        Func::RInner => 0,
+        Func::ROuter => 1,
+        Func::DeltaOuter => 2,
+    }
 }
 
 fn dir_of(p: &QPoint) -> Dir {
@@ -136,12 +170,20 @@ impl ZoneExact {
                 LevelTree::new(&[], &[]),
                 LevelTree::new(&[], &[]),
             ],
+            batches: [
+                LevelBatch::new(&[], &[]),
+                LevelBatch::new(&[], &[]),
+                LevelBatch::new(&[], &[]),
+            ],
         };
-        z.trees = [
-            z.level_tree(Func::RInner),
-            z.level_tree(Func::ROuter),
-            z.level_tree(Func::DeltaOuter),
-        ];
+        for (i, f) in [Func::RInner, Func::ROuter, Func::DeltaOuter]
+            .into_iter()
+            .enumerate()
+        {
+            let (mins, maxs) = z.level_bounds(f);
+            z.trees[i] = LevelTree::new(&mins, &maxs);
+            z.batches[i] = LevelBatch::new(&mins, &maxs);
+        }
         z
     }
 
@@ -166,11 +208,11 @@ impl ZoneExact {
         }
     }
 
-    /// The tree over `f`'s cells: `min f²` (lower end of a rigorous f64
+    /// The bounds over `f`'s cells: `min f²` (lower end of a rigorous f64
     /// enclosure of the exact rational) and `max f²` (upper end) per cell —
     /// at the cell ends, or at the extremum (vertex direction for `r`, edge
     /// normal for `δ`) when it lies in the cell.
-    fn level_tree(&self, f: Func) -> LevelTree {
+    fn level_bounds(&self, f: Func) -> (Vec<f64>, Vec<f64>) {
         let t = self.table(f);
         let (mut mins, mut maxs) = (Vec::with_capacity(t.len()), Vec::with_capacity(t.len()));
         for c in t {
@@ -203,15 +245,15 @@ impl ZoneExact {
             mins.push(lo);
             maxs.push(hi);
         }
-        LevelTree::new(&mins, &maxs)
+        (mins, maxs)
     }
 
     fn tree(&self, f: Func) -> &LevelTree {
-        match f {
-            Func::RInner => &self.trees[0],
-            Func::ROuter => &self.trees[1],
-            Func::DeltaOuter => &self.trees[2],
-        }
+        &self.trees[func_index(f)]
+    }
+
+    fn batch(&self, f: Func) -> &LevelBatch {
+        &self.batches[func_index(f)]
     }
 
     fn table(&self, f: Func) -> &[Cell] {
@@ -236,8 +278,15 @@ impl ZoneExact {
 
     /// `δ_E(m) < r_I(m)` at the rational direction `m` (Lemma 3.1: unstable).
     pub fn is_unstable_at(&self, m: &Dir) -> bool {
-        let v = &self.inner[self.feature_at(Func::RInner, m)];
+        let vi = self.feature_at(Func::RInner, m);
         let j = self.feature_at(Func::DeltaOuter, m);
+        self.is_unstable_with(m, vi, j)
+    }
+
+    /// [`Self::is_unstable_at`] with the contact vertex `vi` of `P_I` and
+    /// the edge `j` of `P_E` under `m` already located.
+    fn is_unstable_with(&self, m: &Dir, vi: usize, j: usize) -> bool {
+        let v = &self.inner[vi];
         let n2 = m.x() * m.x() + m.y() * m.y();
         let lhs = &self.outer_c[j] * &n2;
         let rhs = dot(v, m.x(), m.y()) * dot(&self.outer_normal[j], m.x(), m.y());
@@ -252,7 +301,11 @@ impl ZoneExact {
 
     /// `δ_E(m)²` at a rational direction (exact rational).
     pub fn delta_sq_at(&self, m: &Dir) -> Rational {
-        let j = self.feature_at(Func::DeltaOuter, m);
+        self.delta_sq_with(m, self.feature_at(Func::DeltaOuter, m))
+    }
+
+    /// `δ_E(m)²` on edge `j` of `P_E`.
+    fn delta_sq_with(&self, m: &Dir, j: usize) -> Rational {
         let n2 = m.x() * m.x() + m.y() * m.y();
         let nd = dot(&self.outer_normal[j], m.x(), m.y());
         let c = &self.outer_c[j];
@@ -441,31 +494,6 @@ impl ZoneExact {
         }
     }
 
-    /// The pre-tree scan (every cell from `θ`, `O(n)` exact tests per
-    /// query), kept as the test oracle of [`Self::first_hit`].
-    #[cfg(test)]
-    pub(crate) fn first_hit_linear(
-        &self,
-        f: Func,
-        from: &ExactDir,
-        l2: &Rational,
-        forward: bool,
-    ) -> Result<Option<Lifted>, ExactVariationError> {
-        let n = self.table(f).len();
-        let k0 = self.cell_index(f, from);
-        for step in 0..=n {
-            let k = if forward {
-                (k0 + step) % n
-            } else {
-                (k0 + n * 2 - step) % n
-            };
-            if let Some(h) = self.hit_in_step(f, k, l2, from, forward, step, n)? {
-                return Ok(Some(h));
-            }
-        }
-        Ok(None)
-    }
-
     /// The type of the rational direction `m` (Lemma 3.1, Observation 3.2, §3.2).
     pub fn kind_at(&self, m: &Dir) -> Result<CriticalKind, ExactVariationError> {
         self.kind_at_with(m, &|f, e, l, fw| self.first_hit(f, e, l, fw))
@@ -476,175 +504,111 @@ impl ZoneExact {
         m: &Dir,
         hit: ExactHitFn<'_>,
     ) -> Result<CriticalKind, ExactVariationError> {
-        if self.is_unstable_at(m) {
-            return Ok(if self.r_outer_increasing_at(m) == Sign::Positive {
-                CriticalKind::CwUnstable
-            } else {
-                CriticalKind::CcwUnstable
-            });
+        let vi = self.feature_at(Func::RInner, m);
+        let j = self.feature_at(Func::DeltaOuter, m);
+        if self.is_unstable_with(m, vi, j) {
+            let w = self.feature_at(Func::ROuter, m);
+            return Ok(self.unstable_kind(m, w));
         }
-        let l2 = self.delta_sq_at(m);
+        let l2 = self.delta_sq_with(m, j);
         let e = ExactDir::from_dir(m);
         let bu = hit(Func::RInner, &e, &l2, true)?;
         let eu = hit(Func::ROuter, &e, &l2, true)?;
         let bl = hit(Func::RInner, &e, &l2, false)?;
         let el = hit(Func::ROuter, &e, &l2, false)?;
-        let r = match (&bu, &eu) {
-            (Some(b), Some(x)) => b <= x,
-            (Some(_), None) => true,
-            _ => false,
-        };
-        let l = match (&bl, &el) {
-            (Some(b), Some(x)) => b >= x,
-            (Some(_), None) => true,
-            _ => false,
-        };
-        Ok(match (r, l) {
-            (true, true) => CriticalKind::RL,
-            (true, false) => CriticalKind::R,
-            (false, true) => CriticalKind::L,
-            (false, false) => CriticalKind::N,
-        })
+        Ok(kind_from_hits([&bu, &eu, &bl, &el]))
     }
 
-    /// Every root of `δ_E = r_I` on S¹ (Lemma 3.1 endpoints), with a flag
-    /// `true` for tangencies (double roots: no sign change).
-    pub fn delta_equals_r_inner(&self) -> Result<Vec<(ExactDir, bool)>, ExactVariationError> {
-        let mut br: Vec<Dir> = self.r_inner.iter().map(|c| c.start.clone()).collect();
-        br.extend(self.delta.iter().map(|c| c.start.clone()));
-        br.sort_by(|a, b| a.cmp_angle(b));
-        br.dedup_by(|a, b| a.cmp_angle(b) == Ordering::Equal);
-        let m = br.len();
-        let mut out = Vec::new();
-        for k in 0..m {
-            let (s, t) = (&br[k], &br[(k + 1) % m]);
-            let mid = Dir::new(
-                s.normalized().x() + t.normalized().x(),
-                s.normalized().y() + t.normalized().y(),
+    /// Clockwise or counter-clockwise unstable at `m` by the sign of `r_E′`
+    /// (Observation 3.2), `w` the contact vertex of `P_E` at `m`.
+    fn unstable_kind(&self, m: &Dir, w: usize) -> CriticalKind {
+        let w = &self.outer[w];
+        if (m.x() * &w.y - m.y() * &w.x).sign() == Sign::Positive {
+            CriticalKind::CwUnstable
+        } else {
+            CriticalKind::CcwUnstable
+        }
+    }
+}
+
+/// The R/L/RL/N type from the first hits of `r_I` and `r_E` at the level
+/// `δ_E(m)` right (`bu`, `eu`) and left (`bl`, `el`) of `m` (§3.2).
+fn kind_from_hits([bu, eu, bl, el]: [&Option<Lifted>; 4]) -> CriticalKind {
+    let r = match (bu, eu) {
+        (Some(b), Some(x)) => b <= x,
+        (Some(_), None) => true,
+        _ => false,
+    };
+    let l = match (bl, el) {
+        (Some(b), Some(x)) => b >= x,
+        (Some(_), None) => true,
+        _ => false,
+    };
+    match (r, l) {
+        (true, true) => CriticalKind::RL,
+        (true, false) => CriticalKind::R,
+        (false, true) => CriticalKind::L,
+        (false, false) => CriticalKind::N,
+    }
+}
+
+/// The subdivision from the sorted, deduplicated candidates `c`, one probe
+/// and its type per gap `(c[k], c[k+1])`: consecutive gaps of one type are
+/// merged, and the first and last interval when they meet across the turn.
+fn assemble(
+    c: &[ExactDir],
+    gaps: Vec<(Dir, CriticalKind)>,
+    tangencies: Vec<ExactDir>,
+    coincidences: usize,
+) -> CriticalExact {
+    let m = c.len();
+    let mut intervals: Vec<CriticalIntervalExact> = Vec::new();
+    for (k, (probe, kind)) in gaps.into_iter().enumerate() {
+        let (lo, hi) = (&c[k], &c[(k + 1) % m]);
+        let wraps = k + 1 == m;
+        let hi = Lifted {
+            turn: i32::from(wraps),
+            dir: hi.clone(),
+        };
+        match intervals.last_mut() {
+            Some(last) if last.kind == kind => last.hi = hi,
+            _ => intervals.push(CriticalIntervalExact {
+                lo: lo.clone(),
+                hi,
+                kind,
+                probe,
+            }),
+        }
+    }
+    if intervals.len() > 1 && intervals[0].kind == intervals[intervals.len() - 1].kind {
+        let first = intervals.remove(0);
+        if let Some(last) = intervals.last_mut() {
+            last.hi = Lifted {
+                turn: 1,
+                dir: first.hi.dir,
+            };
+        }
+    }
+    CriticalExact {
+        intervals,
+        tangencies,
+        coincidences,
+    }
+}
+
+/// A rational probe strictly inside each gap `(c[k], c[k+1])` of the sorted
+/// candidates (the last gap wraps), in gap order.
+fn gap_probes(c: &[ExactDir]) -> Result<Vec<Dir>, ExactVariationError> {
+    let m = c.len();
+    (0..m)
+        .map(|k| {
+            c[k].rational_between(&c[(k + 1) % m], k + 1 == m).ok_or(
+                ExactVariationError::GapTooNarrow {
+                    after: c[k].to_f64(),
+                },
             )
-            .unwrap_or_else(|| s.perp());
-            let v = &self.inner[self.feature_at(Func::RInner, &mid)];
-            let j = self.feature_at(Func::DeltaOuter, &mid);
-            let nn = &self.outer_normal[j];
-            let c = &self.outer_c[j];
-            // ⟨v,u⟩⟨N,u⟩ − c‖u‖²
-            let a = &v.x * &nn.x - c;
-            let b = &v.x * &nn.y + &v.y * &nn.x;
-            let cc = &v.y * &nn.y - c;
-            let disc = &b * &b - Rational::from_int(4) * &a * &cc;
-            let roots = ExactDir::roots_of_form(&a, &b, &cc).ok_or_else(|| {
-                ExactVariationError::DegenerateForm {
-                    what: format!("δ_E = r_I on cell {k}"),
-                }
-            })?;
-            for r in roots {
-                if r.in_arc(s, t) {
-                    out.push((r, disc.is_zero()));
-                }
-            }
-        }
-        out.sort_by(|a, b| a.0.cmp(&b.0));
-        out.dedup_by(|a, b| a.0 == b.0);
-        Ok(out)
-    }
-
-    /// The critical intervals with exact endpoints (Lemma 3.5).
-    ///
-    /// **Complexity** (an exact algebraic operation — a sign of a rational
-    /// quadratic form at an [`ExactDir`], a comparison of two directions —
-    /// counted as `O(1)`; their bit cost grows with the coordinates'
-    /// sizes): `O(n log n)`. The `O(n)` candidates (roots of `δ_E = r_I`,
-    /// edge normals, one `δ_E` hit per ray from an extremum) are ordered by
-    /// an exact comparison sort, `O(n log n)` comparisons; each of the
-    /// `O(n)` gaps is classified at an exact probe by [`Self::kind_at`]'s
-    /// definitions with up to four [`Self::first_hit`] scans, each a cell
-    /// search plus `O(log d)` tree steps over rigorous enclosures and
-    /// `O(1)` exact cell tests in the typical case. No sweep cursors or
-    /// limited scans here (the f64 path's savings): the per-gap work is the
-    /// definitions', so the f64 path's remaining log factor
-    /// ([`super::ZoneF64::critical_intervals`]) applies here too, plus the
-    /// sort's.
-    pub fn critical_intervals(&self) -> Result<CriticalExact, ExactVariationError> {
-        self.critical_intervals_with(&|f, e, l, fw| self.first_hit(f, e, l, fw))
-    }
-
-    /// The same classification with the visibility scans done by `hit`.
-    pub(crate) fn critical_intervals_with(
-        &self,
-        hit: ExactHitFn<'_>,
-    ) -> Result<CriticalExact, ExactVariationError> {
-        let roots = self.delta_equals_r_inner()?;
-        let tangencies: Vec<ExactDir> = roots.iter().filter(|r| r.1).map(|r| r.0.clone()).collect();
-        let mut c: Vec<ExactDir> = roots.into_iter().map(|r| r.0).collect();
-        let ne = self.outer.len();
-        for j in 0..ne {
-            let nd = dir_of(&self.outer_normal[j]);
-            let e = ExactDir::from_dir(&nd);
-            let c2 = &self.outer_c[j] * &self.outer_c[j];
-            let n2 = self.outer_normal[j].norm2();
-            let l2 = c2 / &n2;
-            for fw in [true, false] {
-                if let Some(h) = hit(Func::DeltaOuter, &e, &l2, fw)? {
-                    c.push(h.dir);
-                }
-            }
-            c.push(e);
-        }
-        for v in &self.inner {
-            let e = ExactDir::from_dir(&dir_of(v));
-            let l2 = v.norm2();
-            for fw in [true, false] {
-                if let Some(h) = hit(Func::DeltaOuter, &e, &l2, fw)? {
-                    c.push(h.dir);
-                }
-            }
-        }
-        c.sort();
-        let before = c.len();
-        c.dedup();
-        let coincidences = before - c.len();
-        let m = c.len();
-        let mut intervals: Vec<CriticalIntervalExact> = Vec::new();
-        for k in 0..m {
-            let (lo, hi) = (&c[k], &c[(k + 1) % m]);
-            let wraps = k + 1 == m;
-            let probe = lo
-                .rational_between(hi, wraps)
-                .ok_or(ExactVariationError::GapTooNarrow { after: lo.to_f64() })?;
-            let kind = self.kind_at_with(&probe, hit)?;
-            match intervals.last_mut() {
-                Some(last) if last.kind == kind => {
-                    last.hi = Lifted {
-                        turn: i32::from(wraps),
-                        dir: hi.clone(),
-                    }
-                }
-                _ => intervals.push(CriticalIntervalExact {
-                    lo: lo.clone(),
-                    hi: Lifted {
-                        turn: i32::from(wraps),
-                        dir: hi.clone(),
-                    },
-                    kind,
-                    probe,
-                }),
-            }
-        }
-        if intervals.len() > 1 && intervals[0].kind == intervals[intervals.len() - 1].kind {
-            let first = intervals.remove(0);
-            if let Some(last) = intervals.last_mut() {
-                last.hi = Lifted {
-                    turn: 1,
-                    dir: first.hi.dir,
-                };
-            }
-        }
-        Ok(CriticalExact {
-            intervals,
-            tangencies,
-            coincidences,
         })
-    }
+        .collect()
 }
 
 /// Cyclic order of `a` and `b` counted from the start `st` of their cell
@@ -720,82 +684,4 @@ impl CriticalExact {
 fn ang_close(a: f64, b: f64, tol: f64) -> bool {
     let d = (a - b).rem_euclid(std::f64::consts::TAU);
     d < tol || std::f64::consts::TAU - d < tol
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::mech::variation::{GenParams, ZoneF64, generate_toleranced};
-
-    #[test]
-    fn exact_and_f64_classifications_agree_on_generated_parts() {
-        let mut compared = 0;
-        for seed in 0..40u64 {
-            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
-                continue;
-            };
-            let f = ZoneF64::new(&part).critical_intervals();
-            let e = ZoneExact::new(&part).critical_intervals().expect("exact");
-            e.agrees_with(&f, 1e-9)
-                .unwrap_or_else(|m| panic!("seed {seed}: {m}"));
-            compared += 1;
-        }
-        assert!(compared >= 30);
-    }
-
-    #[test]
-    fn tree_first_hit_matches_the_linear_scan_exactly() {
-        use crate::mech::variation::SplitMix;
-        let tau = std::f64::consts::TAU;
-        let mut compared = 0;
-        for seed in 0..30u64 {
-            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
-                continue;
-            };
-            let z = ZoneExact::new(&part);
-            let mut rng = SplitMix(seed);
-            for _ in 0..10 {
-                let e = ExactDir::from_dir(&ExactDir::rational_near(rng.unit() * tau, 20).unwrap());
-                let at = ExactDir::rational_near(rng.unit() * tau, 16).unwrap();
-                let levels = [
-                    z.delta_sq_at(&at),
-                    z.inner[rng.next_u64() as usize % z.inner.len()].norm2(),
-                ];
-                for l2 in &levels {
-                    for f in [Func::RInner, Func::ROuter, Func::DeltaOuter] {
-                        for fw in [true, false] {
-                            let a = z.first_hit(f, &e, l2, fw).unwrap();
-                            let b = z.first_hit_linear(f, &e, l2, fw).unwrap();
-                            assert_eq!(a, b, "seed {seed} {f:?} fw {fw}");
-                            compared += 1;
-                        }
-                    }
-                }
-            }
-        }
-        assert!(compared > 2000);
-    }
-
-    #[test]
-    fn tree_classification_matches_the_linear_oracle_exactly() {
-        for seed in 0..12u64 {
-            let Some(part) = generate_toleranced(seed, &GenParams::default()) else {
-                continue;
-            };
-            let z = ZoneExact::new(&part);
-            let a = z.critical_intervals().unwrap();
-            let b = z
-                .critical_intervals_with(&|f, e, l, fw| z.first_hit_linear(f, e, l, fw))
-                .unwrap();
-            assert_eq!(a.intervals.len(), b.intervals.len(), "seed {seed}");
-            for (x, y) in a.intervals.iter().zip(&b.intervals) {
-                assert!(
-                    x.kind == y.kind && x.lo == y.lo && x.hi == y.hi,
-                    "seed {seed}"
-                );
-            }
-            assert_eq!(a.tangencies, b.tangencies);
-            assert_eq!(a.coincidences, b.coincidences);
-        }
-    }
 }

@@ -329,6 +329,21 @@ impl ExactDir {
         a != Sign::Negative && b != Sign::Negative
     }
 
+    /// Rigorous f64 bounds for the radix ordering of directions
+    /// (`exact_order.rs`): `(sector, lo, hi)` with `lo ≤ slope ≤ hi` (both
+    /// `0` on the vertical sectors, where every direction of the sector is
+    /// the same). The exact order is (sector, slope), so two directions of
+    /// one sector whose `[lo, hi]` are disjoint compare as their bounds do.
+    /// `None` for the degenerate zero direction (no slope off the vertical),
+    /// which compares equal to its whole sector.
+    pub(crate) fn order_bounds(&self) -> Option<(u8, f64, f64)> {
+        match (&self.slope, self.sector) {
+            (_, 1) | (_, 3) => Some((self.sector, 0.0, 0.0)),
+            (Some(s), sector) => Some((sector, s.lo().enclosure().lo, s.hi().enclosure().hi)),
+            (None, _) => None,
+        }
+    }
+
     /// The angle in `[0, 2π)` (for humans, plots and the f64 comparison; not
     /// rigorous; cached at construction).
     pub fn to_f64(&self) -> f64 {

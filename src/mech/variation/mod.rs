@@ -14,6 +14,7 @@ mod critical_exact;
 mod critical_f64;
 mod critical_instance;
 mod exact_dir;
+mod exact_order;
 #[cfg(test)]
 mod f64_oracle_tests;
 #[cfg(test)]
