@@ -23,17 +23,20 @@ use crate::exact::{Dir, Rational, Sign};
 use crate::geom::QPoint;
 use crate::io::toleranced_part::{ConvexLocation, TolerancedPart, locate_in_convex};
 use crate::mech::variation::{
-    CriticalExact, CriticalKind, ExactDir, Func, Lifted, ZoneExact, exact_rest,
+    CriticalExact, ExactDir, Lifted, UpperBoundExact, ZoneExact, exact_rest,
 };
 
-/// Exact `Φ_U*` of one toleranced part.
+/// Exact `Φ_U*` of one toleranced part: the mech-level
+/// [`UpperBoundExact`] (prepared in `O(n)` exact operations outside
+/// near-ties), with the type at every start re-derived from the definitions
+/// ([`ZoneExact::kind_at`]) and checked against its interval's.
 pub(crate) struct ExactUpper {
     /// The exact zone.
     pub zone: ZoneExact,
     /// Its exact critical intervals.
     pub crit: CriticalExact,
-    /// Edge normals of `P_E` (the rational local minima of `r_E`).
-    normals: Vec<(ExactDir, Dir)>,
+    /// `Φ_U*` ready to evaluate.
+    bound: UpperBoundExact,
 }
 
 /// Why an exact value was not decided.
@@ -44,37 +47,13 @@ impl ExactUpper {
     pub fn new(part: &TolerancedPart) -> Result<ExactUpper, Undecided> {
         let zone = ZoneExact::new(part);
         let crit = zone.critical_intervals().map_err(|e| e.to_string())?;
-        let normals = zone
-            .outer_normal
-            .iter()
-            .filter_map(|n| {
-                Some((
-                    ExactDir::from_vector(&n.x, &n.y)?,
-                    Dir::new(n.x.clone(), n.y.clone())?,
-                ))
-            })
-            .collect();
-        Ok(ExactUpper {
-            zone,
-            crit,
-            normals,
-        })
+        let bound = UpperBoundExact::new(&zone, &crit).map_err(|e| e.to_string())?;
+        Ok(ExactUpper { zone, crit, bound })
     }
 
     /// Index of the critical interval whose half-open `[lo, hi)` holds `e`.
     pub fn locate(&self, e: &ExactDir) -> usize {
-        let ivs = &self.crit.intervals;
-        let m = ivs.len();
-        (0..m)
-            .find(|&k| {
-                let (a, b) = (&ivs[k].lo, &ivs[(k + 1) % m].lo);
-                if a < b {
-                    a <= e && e < b
-                } else {
-                    e >= a || e < b
-                }
-            })
-            .unwrap_or(0)
+        self.bound.locate(&self.crit, e)
     }
 
     /// `Φ_U*(u)` lifted on the real line with `u ∈ [0, 2π)` at turn 0
@@ -84,8 +63,7 @@ impl ExactUpper {
     pub fn upper(&self, u: &Dir) -> Result<Option<Lifted>, Undecided> {
         let e = ExactDir::from_dir(u);
         let ivs = &self.crit.intervals;
-        let m = ivs.len();
-        if m == 0 {
+        if ivs.is_empty() {
             return Err("no critical interval".into());
         }
         let k = self.locate(&e);
@@ -99,57 +77,9 @@ impl ExactUpper {
                 ivs[k].kind
             ));
         }
-        let lift = |d: &ExactDir, after: bool| -> Lifted {
-            // after: the representative ≥ e (turn 0 or 1); else ≤ e (0 or −1).
-            let turn = match (after, d >= &e) {
-                (true, true) | (false, false) => 0,
-                (true, false) => 1,
-                (false, true) => -1,
-            };
-            let turn = if !after && *d == e { 0 } else { turn };
-            Lifted {
-                turn,
-                dir: d.clone(),
-            }
-        };
-        if kind == CriticalKind::CwUnstable {
-            // Walk back over a run of clockwise-unstable intervals.
-            let mut j = k;
-            for _ in 0..m {
-                let p = (j + m - 1) % m;
-                if ivs[p].kind != CriticalKind::CwUnstable || p == k {
-                    break;
-                }
-                j = p;
-            }
-            return Ok(Some(lift(&ivs[j].lo, false)));
-        }
-        let l2_hit = |from: &ExactDir, l2: &Rational| -> Result<Lifted, Undecided> {
-            self.zone
-                .first_hit(Func::RInner, from, l2, true)
-                .map_err(|err| err.to_string())?
-                .ok_or_else(|| "r_I never reaches the level within a turn".to_string())
-        };
-        if kind.is_r() {
-            let h = l2_hit(&e, &self.zone.delta_sq_at(u))?;
-            return Ok(Some(h));
-        }
-        let Some(j) = (1..=m).map(|s| (k + s) % m).find(|&j| ivs[j].kind.is_r()) else {
-            return Ok(None);
-        };
-        let tm = &ivs[j].lo;
-        let Some((_, d)) = self.normals.iter().find(|(x, _)| x == tm) else {
-            return Err(
-                "θ_m (start of the next R-type interval) is not an edge normal of P_E: δ_E(θ_m)² is algebraic (Lemma 4.4 fails there)"
-                    .into(),
-            );
-        };
-        let base = lift(tm, true);
-        let h = l2_hit(tm, &self.zone.delta_sq_at(d))?;
-        Ok(Some(Lifted {
-            turn: base.turn + h.turn,
-            dir: h.dir,
-        }))
+        self.bound
+            .upper(&self.zone, &self.crit, u)
+            .map_err(|err| err.to_string())
     }
 }
 

@@ -43,6 +43,12 @@ mod batch_tests;
 mod oracle;
 #[cfg(test)]
 pub(crate) use batch::ExactWork;
+#[path = "push_bounds_exact.rs"]
+mod push_bounds;
+#[cfg(test)]
+#[path = "push_bounds_exact_tests.rs"]
+mod push_bounds_tests;
+pub use push_bounds::{PushBoundUndecided, UpperBoundExact};
 
 /// Why the exact path cannot decide.
 #[derive(Debug, thiserror::Error)]
@@ -305,7 +311,7 @@ impl ZoneExact {
     }
 
     /// `δ_E(m)²` on edge `j` of `P_E`.
-    fn delta_sq_with(&self, m: &Dir, j: usize) -> Rational {
+    pub(super) fn delta_sq_with(&self, m: &Dir, j: usize) -> Rational {
         let n2 = m.x() * m.x() + m.y() * m.y();
         let nd = dot(&self.outer_normal[j], m.x(), m.y());
         let c = &self.outer_c[j];

@@ -94,7 +94,7 @@ impl ExactWork {
 }
 
 /// One visibility scan `first_hit(f, from, ℓ², forward)` of a batch.
-struct Scan {
+pub(super) struct Scan {
     from: ExactDir,
     l2: Rational,
     lenc: Interval,
@@ -328,7 +328,12 @@ impl ZoneExact {
     /// exact comparisons in all; past that budget (input not cyclic) the
     /// remaining directions are located by binary search, so the answers
     /// are the same on any input.
-    fn locate_cyclic(&self, f: Func, dirs: &[ExactDir], work: &mut ExactWork) -> Vec<usize> {
+    pub(super) fn locate_cyclic(
+        &self,
+        f: Func,
+        dirs: &[ExactDir],
+        work: &mut ExactWork,
+    ) -> Vec<usize> {
         let t = self.table(f);
         let n = t.len();
         let log = u64::from(usize::BITS - n.leading_zeros()) + 1;
@@ -365,7 +370,14 @@ impl ZoneExact {
     }
 
     /// A scan from `from` (in cell `k0` of `f`) at the level `ℓ² = l2`.
-    fn scan(&self, f: Func, from: &ExactDir, k0: usize, l2: Rational, forward: bool) -> Scan {
+    pub(super) fn scan(
+        &self,
+        f: Func,
+        from: &ExactDir,
+        k0: usize,
+        l2: Rational,
+        forward: bool,
+    ) -> Scan {
         Scan {
             from: from.clone(),
             lenc: l2.enclosure(),
@@ -378,7 +390,7 @@ impl ZoneExact {
     /// [`Self::first_hit`] for every scan, in rounds of one
     /// [`LevelBatch::run`] each (see the module docs); answers indexed like
     /// `scans`.
-    fn run_scans(
+    pub(super) fn run_scans(
         &self,
         f: Func,
         scans: &[Scan],

@@ -31,7 +31,10 @@ mod push_bounds_f64;
 mod sort_f64;
 mod zone_f64;
 
-pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationError, ZoneExact};
+pub use critical_exact::{
+    CriticalExact, CriticalIntervalExact, ExactVariationError, PushBoundUndecided, UpperBoundExact,
+    ZoneExact,
+};
 pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
 pub use critical_instance::{
     Bound, Construction, CriticalInstance, CriticalInstanceError, CriticalInstances,
