@@ -16,7 +16,9 @@
 //!   as such;
 //! * no R-type angle: unbounded (`None`).
 //!
-//! `Φ_L*` is `Φ_U*` of the part reflected in the x-axis.
+//! `Φ_L*` is `Φ_U*` of the part reflected in the x-axis. The values come
+//! from [`UpperBoundExact`] (`O(n)` exact operations to prepare outside
+//! near-ties, `O(log m)` plus one scan per value).
 
 use crate::exact::enclosure::{angle_of_dir, pi};
 use crate::exact::{Dir, Rational, Sign};

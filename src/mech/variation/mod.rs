@@ -5,6 +5,15 @@
 //! an exact path (endpoints as real algebraic numbers) — and the critical
 //! instance of Algorithm 1.
 //!
+//! Exact path cost: the classification ([`ZoneExact::critical_intervals`])
+//! and `Φ_U*` ([`UpperBoundExact`]) take `O(n)` exact operations outside
+//! near-ties — the visibility scans in rounds of offline batches
+//! (`level_batch.rs`), the candidates ordered by a radix sort of rigorous
+//! enclosures with exact comparisons only inside clusters of overlapping
+//! enclosures (`exact_order.rs`), cells located by cursors; in all
+//! `O(n + Σ cᵢ log cᵢ + s)` for clusters of sizes `cᵢ` and `s` cells whose
+//! enclosures admit a level they do not reach (`critical_exact_batch.rs`).
+//!
 //! Conventions: angles are directions of the contact normal in the part
 //! frame, counter-clockwise; all functions are about the origin of the
 //! [`TolerancedPart`](crate::io::toleranced_part::TolerancedPart) (which is

@@ -79,6 +79,15 @@ impl UpperBoundExact {
         zone: &ZoneExact,
         crit: &CriticalExact,
     ) -> Result<UpperBoundExact, ExactVariationError> {
+        Self::new_counted(zone, crit, &mut ExactWork::default())
+    }
+
+    /// [`Self::new`], counting its work.
+    pub(crate) fn new_counted(
+        zone: &ZoneExact,
+        crit: &CriticalExact,
+        work: &mut ExactWork,
+    ) -> Result<UpperBoundExact, ExactVariationError> {
         let ivs = &crit.intervals;
         let m = ivs.len();
         let mut next_r = vec![None; m];
@@ -117,13 +126,13 @@ impl UpperBoundExact {
             .filter(|&j| ivs[j].kind.is_r())
             .collect();
         let dirs: Vec<ExactDir> = starts.iter().map(|&j| ivs[j].lo.clone()).collect();
-        let mut work = ExactWork::default();
-        let ko = zone.locate_cyclic(Func::ROuter, &dirs, &mut work);
-        let kd = zone.locate_cyclic(Func::DeltaOuter, &dirs, &mut work);
+        let ko = zone.locate_cyclic(Func::ROuter, &dirs, work);
+        let kd = zone.locate_cyclic(Func::DeltaOuter, &dirs, work);
         let mut at_start: Vec<Option<Result<Lifted, PushBoundUndecided>>> = vec![None; m];
         let (mut scans, mut owner) = (Vec::new(), Vec::new());
         let ne = zone.outer.len();
-        let ki = zone.locate_cyclic(Func::RInner, &dirs, &mut work);
+        let ki = zone.locate_cyclic(Func::RInner, &dirs, work);
+        work.comparisons += 2 * m as u64;
         for (s, &j) in starts.iter().enumerate() {
             // An edge normal of P_E starts a cell of r_E (the cell of edge
             // `feature − 1`).
@@ -141,7 +150,7 @@ impl UpperBoundExact {
             scans.push(zone.scan(Func::RInner, &dirs[s], ki[s], l2, true));
             owner.push(j);
         }
-        let hits = zone.run_scans(Func::RInner, &scans, &mut work)?;
+        let hits = zone.run_scans(Func::RInner, &scans, work)?;
         for (h, j) in hits.into_iter().zip(owner) {
             at_start[j] = Some(h.ok_or(PushBoundUndecided::NoHit));
         }

@@ -171,3 +171,28 @@ fn upper_bound_exact_decides_most_values_on_generated_parts() {
     }
     assert!(decided > 100, "{decided} values decided");
 }
+
+/// Preparing `Φ_U*` costs `≤ c·n` exact operations and batch steps beyond
+/// the classification (one ray scan per R-type interval, cursors).
+#[test]
+fn upper_bound_exact_preparation_work_is_linear() {
+    for (seed, ni) in [(1u64, 8usize), (2, 24), (3, 48), (4, 96)] {
+        let params = GenParams {
+            inner_vertices: ni,
+            outer_vertices: 4,
+            ..GenParams::default()
+        };
+        let part = generate_toleranced(seed, &params).expect("part");
+        let n = (part.inner.len() + part.outer.len()) as u64;
+        let z = ZoneExact::new(&part);
+        let crit = z.critical_intervals().expect("exact");
+        let mut w = super::ExactWork::default();
+        UpperBoundExact::new_counted(&z, &crit, &mut w).expect("bound");
+        eprintln!("Φ_U* preparation, n = {n}: {w:?}");
+        assert!(
+            w.exact_ops() <= 40 * n && w.batch_steps <= 60 * n,
+            "n = {n}: {w:?}"
+        );
+        assert!(w.batch_runs <= 2, "{w:?}");
+    }
+}
