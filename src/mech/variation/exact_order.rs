@@ -132,7 +132,7 @@ fn note_cluster(size: usize, work: &mut OrderWork) {
 /// sorted sequence is the rotation that starts at the one descent. Any
 /// other input (an exact tie, more than one descent) is sorted by the
 /// comparison sort, so the result is always the stable sort's.
-pub(crate) fn sort_cyclic_by_angle<T>(items: &mut Vec<T>, dir: impl Fn(&T) -> &crate::exact::Dir) {
+pub(crate) fn sort_cyclic_by_angle<T>(items: &mut [T], dir: impl Fn(&T) -> &crate::exact::Dir) {
     let n = items.len();
     if n < 2 {
         return;
