@@ -34,7 +34,9 @@
 //! `δ_E = r_I` per merged breakpoint arc, edge normals, ray hits) cost
 //! `O(n)` exact operations to produce; ordering them is `O(n)` word
 //! operations plus `Σ cᵢ log cᵢ` exact comparisons over clusters of sizes
-//! `cᵢ ≥ 2` (near-ties; none on generic parts); locating the probes and
+//! `cᵢ ≥ 2` (near-ties and exact ties; none on generic parts, and on the
+//! bench rings every cluster is a pair of exactly coincident candidates —
+//! `batched_classification_work_is_linear` prints them); locating the probes and
 //! ray sources in the cells is `O(n)` comparisons (cursors, one binary
 //! search per list); each batch is `O(n + q + s)` word operations for `q`
 //! scans and `s` skipped cells ([`LevelBatch`], Gabow–Tarjan), and the

@@ -263,8 +263,11 @@ fn batched_classification_work_is_linear() {
     for (name, part) in &parts {
         let n = (part.inner.len() + part.outer.len()) as u64;
         let w = check(part).unwrap_or_else(|m| panic!("{name}: {m}"));
+        let coincidences = ZoneExact::new(part)
+            .critical_intervals()
+            .map_or(0, |e| e.coincidences);
         eprintln!(
-            "{name} (n = {n}): exact ops {} ({:.1}/vertex: cell tests {}, end signs {}, comparisons {} + {} in clusters), scans {}, batch runs {}, batch steps {} ({:.1}/vertex), skips {}, clusters {} ({} directions, largest {}) of {} ordered",
+            "{name} (n = {n}): {coincidences} exact coincidences; exact ops {} ({:.1}/vertex: cell tests {}, end signs {}, comparisons {} + {} in clusters), scans {}, batch runs {}, batch steps {} ({:.1}/vertex), skips {}, clusters {} ({} directions, largest {}) of {} ordered",
             w.exact_ops(),
             w.exact_ops() as f64 / n as f64,
             w.cell_tests,
