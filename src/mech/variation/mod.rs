@@ -5,6 +5,15 @@
 //! an exact path (endpoints as real algebraic numbers) — and the critical
 //! instance of Algorithm 1.
 //!
+//! Exact path cost: the classification ([`ZoneExact::critical_intervals`])
+//! and `Φ_U*` ([`UpperBoundExact`]) take `O(n)` exact operations outside
+//! near-ties — the visibility scans in rounds of offline batches
+//! (`level_batch.rs`), the candidates ordered by a radix sort of rigorous
+//! enclosures with exact comparisons only inside clusters of overlapping
+//! enclosures (`exact_order.rs`), cells located by cursors; in all
+//! `O(n + Σ cᵢ log cᵢ + s)` for clusters of sizes `cᵢ` and `s` cells whose
+//! enclosures admit a level they do not reach (`critical_exact_batch.rs`).
+//!
 //! Conventions: angles are directions of the contact normal in the part
 //! frame, counter-clockwise; all functions are about the origin of the
 //! [`TolerancedPart`](crate::io::toleranced_part::TolerancedPart) (which is
@@ -14,6 +23,7 @@ mod critical_exact;
 mod critical_f64;
 mod critical_instance;
 mod exact_dir;
+mod exact_order;
 #[cfg(test)]
 mod f64_oracle_tests;
 #[cfg(test)]
@@ -29,7 +39,10 @@ mod scan_walk;
 mod sort_f64;
 mod zone_f64;
 
-pub use critical_exact::{CriticalExact, CriticalIntervalExact, ExactVariationError, ZoneExact};
+pub use critical_exact::{
+    CriticalExact, CriticalIntervalExact, ExactVariationError, PushBoundUndecided, UpperBoundExact,
+    ZoneExact,
+};
 pub use critical_f64::{CriticalF64, CriticalIntervalF64, CriticalKind, Visibility};
 pub use critical_instance::{
     Bound, Construction, CriticalInstance, CriticalInstanceError, CriticalInstances,
