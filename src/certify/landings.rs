@@ -22,12 +22,15 @@
 //! - a landing is a pure function of `(rest, step)`, kept for the other
 //!   starting rests `certify` tries ([`Landings`]; never beyond one certify).
 
+use std::cell::OnceCell;
 use std::collections::HashMap;
 
 use dashu::integer::IBig;
 
 use crate::check::dir_text;
-use crate::check::landing::{Enclosed, Verdict, lands, rotate_enclosed};
+use crate::check::landing::{
+    Enclosed, Verdict, integer_product, lands, rotate_enclosed, rotation_coords,
+};
 use crate::exact::Rational;
 use crate::geom::QPoint;
 use crate::io::certificate_file::ExactValue;
@@ -152,20 +155,15 @@ fn integer_coords(p: &QPoint) -> (IBig, IBig) {
     }
 }
 
-/// The complex product `a·b` of integer vectors as a point.
+/// The complex product `a·b` of integer vectors as a point (the product
+/// `rotate_enclosed` forms).
 fn product(a: &(IBig, IBig), b: &(IBig, IBig)) -> QPoint {
-    let ((ax, ay), (bx, by)) = (a, b);
-    QPoint::new(
-        Rational::from_ibig(ax * bx - ay * by),
-        Rational::from_ibig(ax * by + ay * bx),
-    )
+    integer_product(a, b, false)
 }
 
 /// The enclosures of `e^{iΔ}` at each precision, as the integer coordinates
-/// `rotate_enclosed` multiplies a rest by: taken from `rotate_enclosed` of
-/// the unit vector `(1, 0)` (whose products are those coordinates
-/// themselves), so they are the enclosure directions of the same memoised
-/// `dir_enclosure(Δ, bits)`.
+/// `rotate_enclosed` multiplies a rest by ([`rotation_coords`]: the
+/// enclosure directions of the same memoised `dir_enclosure(Δ, bits)`).
 #[derive(Default)]
 struct Rotations {
     by_bits: Vec<(u32, Option<EnclosureCoords>)>,
@@ -180,10 +178,7 @@ impl Rotations {
         let at = match self.by_bits.iter().position(|(b, _)| *b == bits) {
             Some(at) => at,
             None => {
-                let unit = QPoint::from_ints(1, 0);
-                let v = rotate_enclosed(&unit, delta, bits)
-                    .map(|e| [integer_coords(&e.lo), integer_coords(&e.hi)]);
-                self.by_bits.push((bits, v));
+                self.by_bits.push((bits, rotation_coords(delta, bits)));
                 self.by_bits.len() - 1
             }
         };
@@ -222,8 +217,9 @@ pub(super) struct Landings<'a> {
     pub(super) deltas: Vec<Rational>,
     /// The certificate's `shift` of each `deltas[i]`.
     pub(super) shifts: Vec<ExactValue>,
-    /// Integer coordinates of each rest (see [`integer_coords`]).
-    rests_int: Vec<(IBig, IBig)>,
+    /// Integer coordinates of each rest (see [`integer_coords`]), made when
+    /// the rest is first rotated (most rests never are).
+    rests_int: Vec<OnceCell<(IBig, IBig)>>,
     /// Enclosures of `e^{iΔᵢ}`, per step.
     rotations: Vec<Rotations>,
     /// Successful landings by `(step index i, rest index)`.
@@ -249,7 +245,7 @@ impl<'a> Landings<'a> {
             rotations: deltas.iter().map(|_| Rotations::default()).collect(),
             deltas,
             shifts,
-            rests_int: sf.rests.iter().map(integer_coords).collect(),
+            rests_int: vec![OnceCell::new(); sf.rests.len()],
             done: HashMap::new(),
             guide: StepGuide::new(sf),
         }
@@ -265,7 +261,8 @@ impl<'a> Landings<'a> {
             return Ok(l.clone());
         }
         let (sf, delta) = (self.sf, &self.deltas[i]);
-        let (from, from_int) = (&sf.rests[rest], &self.rests_int[rest]);
+        let from = &sf.rests[rest];
+        let from_int = self.rests_int[rest].get_or_init(|| integer_coords(from));
         let rotations = &mut self.rotations[i];
         let l = land(sf, i + 1, from, delta, self.guide.as_ref(), &mut |bits| {
             rotate_rest(from, from_int, delta, bits, rotations)

@@ -49,13 +49,19 @@ pub fn clear_enclosure_memo() {
 
 #[cfg(test)]
 fn cached_dir_enclosure(delta: &Rational, bits: u32) -> (Dir, Dir) {
-    with_cached_dir_enclosure(delta, bits, |lo, hi| (lo.clone(), hi.clone()))
+    memo::with_rotation(delta, bits, |r| (r.lo.clone(), r.hi.clone()))
 }
 
-/// `f` applied to the (memoised) rotation enclosure of `delta` at `bits`,
-/// borrowed from the memo (no copies of its big coordinates).
-fn with_cached_dir_enclosure<R>(delta: &Rational, bits: u32, f: impl Fn(&Dir, &Dir) -> R) -> R {
-    memo::with_rotation(delta, bits, f)
+/// The integer coordinates ([`integer_coords`]) of the clockwise and
+/// counter-clockwise ends of the (memoised) rotation enclosure
+/// `dir_enclosure(delta, bits)`: the factors [`rotate_enclosed`] multiplies
+/// a direction's integer coordinates by (`None` for `Δ = 0`, which
+/// [`rotate_enclosed`] does not rotate).
+pub fn rotation_coords(delta: &Rational, bits: u32) -> Option<[(IBig, IBig); 2]> {
+    if delta.is_zero() {
+        return None;
+    }
+    Some(memo::with_rotation(delta, bits, |r| r.coords.clone()))
 }
 
 /// The integer coordinates `(X, Y)` of a positive multiple of the vector
@@ -88,7 +94,42 @@ pub fn integer_direction(p: &QPoint) -> QPoint {
 
 /// The complex product `a·b` (or `a·conj(b)` with `conjugate`) of integer
 /// vectors, as a point with integer coordinates.
-fn integer_product(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> QPoint {
+///
+/// On `i128` when every factor fits and no product or sum overflows
+/// (checked operations: the same integers), else on big integers
+/// ([`integer_product_big`], the reference kept for the tests). A rest or a
+/// break of a part on the integer grid has coordinates of a few dozen bits
+/// and a 64-bit rotation enclosure of about 70, so most products fit.
+pub fn integer_product(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> QPoint {
+    match small_product(a, b, conjugate) {
+        Some((x, y)) => QPoint::new(
+            Rational::from_ibig(IBig::from(x)),
+            Rational::from_ibig(IBig::from(y)),
+        ),
+        None => integer_product_big(a, b, conjugate),
+    }
+}
+
+/// [`integer_product`] on `i128`, `None` when a factor does not fit or an
+/// operation would overflow.
+fn small_product(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> Option<(i128, i128)> {
+    let f = |v: &IBig| i128::try_from(v).ok();
+    let (ax, ay, bx, by) = (f(&a.0)?, f(&a.1)?, f(&b.0)?, f(&b.1)?);
+    let (xx, yy, xy, yx) = (
+        ax.checked_mul(bx)?,
+        ay.checked_mul(by)?,
+        ax.checked_mul(by)?,
+        ay.checked_mul(bx)?,
+    );
+    Some(if conjugate {
+        (xx.checked_add(yy)?, yx.checked_sub(xy)?)
+    } else {
+        (xx.checked_sub(yy)?, xy.checked_add(yx)?)
+    })
+}
+
+/// [`integer_product`] on big integers (any size).
+fn integer_product_big(a: &(IBig, IBig), b: &(IBig, IBig), conjugate: bool) -> QPoint {
     let ((ax, ay), (bx, by)) = (a, b);
     let (x, y) = if conjugate {
         (ax * bx + ay * by, ay * bx - ax * by)
@@ -115,9 +156,9 @@ pub fn rotate_enclosed(dir: &QPoint, delta: &Rational, bits: u32) -> Option<Encl
         });
     }
     let d = integer_coords(dir);
-    Some(with_cached_dir_enclosure(delta, bits, |lo, hi| Enclosed {
-        lo: integer_product(&d, &integer_coords_of(lo.x(), lo.y()), false),
-        hi: integer_product(&d, &integer_coords_of(hi.x(), hi.y()), false),
+    Some(memo::with_rotation(delta, bits, |r| Enclosed {
+        lo: integer_product(&d, &r.coords[0], false),
+        hi: integer_product(&d, &r.coords[1], false),
     }))
 }
 

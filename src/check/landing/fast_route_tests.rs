@@ -200,3 +200,61 @@ fn angle_memos_survive_clearing_when_full() {
         assert_eq!(angle_enclosure(p, 64), angle_enclosure_reference(p, 64));
     }
 }
+
+/// Integers of every size around the `i128` limits: small ones, 64-bit
+/// ones, ones just below and above `2^63` and `2^127`, and a few beyond.
+fn wide_int() -> impl Strategy<Value = IBig> {
+    prop_oneof![
+        (-1000i64..1000).prop_map(IBig::from),
+        any::<i64>().prop_map(IBig::from),
+        (any::<i64>(), 0usize..130, -3i64..4)
+            .prop_map(|(m, s, d)| (IBig::from(m) << s) + IBig::from(d)),
+        (any::<i128>()).prop_map(IBig::from),
+        (any::<i128>(), 1usize..70).prop_map(|(m, s)| IBig::from(m) << s),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    /// The `i128` route of `integer_product` gives the big-integer
+    /// products exactly, and falls back (to the same values) whenever a
+    /// factor or a product does not fit.
+    #[test]
+    fn integer_product_is_the_big_integer_product(
+        ax in wide_int(), ay in wide_int(), bx in wide_int(), by in wide_int(),
+        conjugate in any::<bool>(),
+    ) {
+        let (a, b) = ((ax, ay), (bx, by));
+        let fast = integer_product(&a, &b, conjugate);
+        let big = integer_product_big(&a, &b, conjugate);
+        prop_assert_eq!(&fast.x, &big.x);
+        prop_assert_eq!(&fast.y, &big.y);
+        if let Some((x, y)) = small_product(&a, &b, conjugate) {
+            prop_assert_eq!(Rational::from_ibig(IBig::from(x)), big.x);
+            prop_assert_eq!(Rational::from_ibig(IBig::from(y)), big.y);
+        }
+    }
+}
+
+/// The `i128` route is taken on the products a 512-vertex part's landings
+/// form (a rest on the integer grid times a 64-bit rotation enclosure), and
+/// at the exact overflow edge it falls back.
+#[test]
+fn integer_product_takes_the_small_route_when_it_fits() {
+    let rest = (IBig::from(-1_234_567i64), IBig::from(2_000_001i64));
+    let rot = (
+        (IBig::ONE << 69usize) - IBig::from(12_345u32),
+        IBig::from(987_654_321_987i64),
+    );
+    assert!(small_product(&rest, &rot, false).is_some());
+    assert!(small_product(&rest, &rot, true).is_some());
+    let max = IBig::from(i128::MAX);
+    let edge = (max.clone(), IBig::ZERO);
+    let one = (IBig::ONE, IBig::ZERO);
+    assert!(small_product(&edge, &one, false).is_some());
+    let two = (IBig::from(2u8), IBig::ZERO);
+    assert!(small_product(&edge, &two, false).is_none());
+    let p = integer_product(&edge, &two, false);
+    assert_eq!(p.x, Rational::from_ibig(max * IBig::from(2u8)));
+}
