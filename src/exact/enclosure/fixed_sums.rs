@@ -4,31 +4,49 @@
 //! allocation per operation. `tests.rs` compares it with the big-integer
 //! version on generated arguments.
 
-use dashu::base::UnsignedAbs;
-use dashu::integer::{IBig, UBig};
+use dashu::base::{BitTest, PowerOfTwo, Sign, UnsignedAbs};
+use dashu::integer::{IBig, UBig, Word};
 
 /// Largest number of limbs handled (`W < 64·LIMBS`); wider sums return `None`.
 const LIMBS: usize = 12;
 
 type Limbs = [u64; LIMBS];
 
+/// dashu words per `u64` limb (1 on 64-bit targets).
+const PER_LIMB: usize = (u64::BITS / Word::BITS) as usize;
+
+/// The limbs of `u` read off its words (no byte copy), `None` when wider
+/// than [`LIMBS`] limbs.
 fn to_limbs(u: &UBig) -> Option<Limbs> {
-    let bytes = u.to_le_bytes();
-    if bytes.len() > 8 * LIMBS {
+    let words = u.as_words();
+    if words.len() > LIMBS * PER_LIMB {
         return None;
     }
     let mut out = [0u64; LIMBS];
-    for (i, chunk) in bytes.chunks(8).enumerate() {
-        let mut b = [0u8; 8];
-        b[..chunk.len()].copy_from_slice(chunk);
-        out[i] = u64::from_le_bytes(b);
+    for (i, &w) in words.iter().enumerate() {
+        out[i / PER_LIMB] |= (w as u64) << ((i % PER_LIMB) as u32 * Word::BITS);
     }
     Some(out)
 }
 
+/// The natural number with limbs `a` (least significant first).
 fn from_limbs(a: &[u64]) -> UBig {
-    let bytes: Vec<u8> = a.iter().flat_map(|w| w.to_le_bytes()).collect();
-    UBig::from_le_bytes(&bytes)
+    let mut buf = [0 as Word; (LIMBS + 1) * PER_LIMB];
+    let n = a.len().min(LIMBS + 1);
+    for (i, &l) in a[..n].iter().enumerate() {
+        for j in 0..PER_LIMB {
+            buf[i * PER_LIMB + j] = (l >> (j as u32 * Word::BITS)) as Word;
+        }
+    }
+    UBig::from_words(&buf[..n * PER_LIMB])
+}
+
+/// `a − b` of two limb naturals as a signed integer (one allocation, no
+/// intermediate big integers).
+fn signed_difference(a: &[u64; LIMBS + 1], b: &[u64; LIMBS + 1]) -> IBig {
+    let d = limb_difference(a, b);
+    let sign = if d.neg { Sign::Negative } else { Sign::Positive };
+    IBig::from_parts(sign, from_limbs(&d.mag))
 }
 
 /// `acc += t` (`acc` has limbs to spare above `t`'s `NL`).
@@ -155,8 +173,10 @@ pub(super) fn sin_cos_fixed_sums_limbs(r: &IBig, big_w: u32) -> Option<(IBig, IB
         return None;
     }
     let neg = *r < IBig::ZERO;
-    let mag = r.clone().unsigned_abs();
-    if mag > (UBig::ONE << w) {
+    let mag = r.unsigned_abs();
+    // |R| ≤ 2^W: at most W + 1 bits, and exactly 2^W when it has W + 1.
+    let len = mag.bit_len();
+    if len > w + 1 || (len == w + 1 && !mag.is_power_of_two()) {
         return None;
     }
     let m = to_limbs(&mag)?;
@@ -182,11 +202,83 @@ pub(super) fn sin_cos_fixed_sums_limbs(r: &IBig, big_w: u32) -> Option<(IBig, IB
         _ => return None,
     };
     let [sp, sn, cp, cn] = acc;
-    let mut s = big(&sp) - big(&sn);
-    let c = big(&cp) - big(&cn);
+    let mut s = signed_difference(&sp, &sn);
+    let c = signed_difference(&cp, &cn);
     let err = IBig::from(2 * n + 2) + last;
     if neg {
         s = -s;
+    }
+    Some((s, c, err))
+}
+
+/// A signed fixed-point value `±mag` on limbs (least significant first).
+pub(super) struct Wide {
+    /// Negative?
+    pub(super) neg: bool,
+    /// The magnitude.
+    pub(super) mag: [u64; LIMBS + 1],
+}
+
+/// `a − b` of two limb naturals, as sign and magnitude limbs.
+fn limb_difference(a: &[u64; LIMBS + 1], b: &[u64; LIMBS + 1]) -> Wide {
+    let a_less = a.iter().rev().cmp(b.iter().rev()) == std::cmp::Ordering::Less;
+    let (big, small) = if a_less { (b, a) } else { (a, b) };
+    let mut mag = [0u64; LIMBS + 1];
+    let mut borrow = false;
+    for i in 0..=LIMBS {
+        let (d1, b1) = big[i].overflowing_sub(small[i]);
+        let (d2, b2) = d1.overflowing_sub(u64::from(borrow));
+        mag[i] = d2;
+        borrow = b1 || b2;
+    }
+    Wide { neg: a_less, mag }
+}
+
+/// The sums of [`sin_cos_fixed_sums_limbs`] left on limbs: `S` and `C` as
+/// [`Wide`] values and `E` as a `u64` (the same integers), or `None` when
+/// [`sin_cos_fixed_sums_limbs`] is `None` or `E` does not fit a `u64`.
+pub(super) fn sin_cos_fixed_sums_wide(r: &IBig, big_w: u32) -> Option<(Wide, Wide, u64)> {
+    let w = big_w as usize;
+    let nl = w / 64 + 1;
+    if nl >= LIMBS {
+        return None;
+    }
+    let neg = *r < IBig::ZERO;
+    let mag = r.unsigned_abs();
+    let len = mag.bit_len();
+    if len > w + 1 || (len == w + 1 && !mag.is_power_of_two()) {
+        return None;
+    }
+    let m = to_limbs(&mag)?;
+    macro_rules! run {
+        ($nl:literal) => {{
+            let (acc, t, n) = series::<$nl>(&m, w, big_w);
+            if t[1..].iter().any(|&x| x != 0) {
+                return None;
+            }
+            (acc, t[0], n)
+        }};
+    }
+    let (acc, last, n) = match nl {
+        1 => run!(1),
+        2 => run!(2),
+        3 => run!(3),
+        4 => run!(4),
+        5 => run!(5),
+        6 => run!(6),
+        7 => run!(7),
+        8 => run!(8),
+        9 => run!(9),
+        10 => run!(10),
+        11 => run!(11),
+        _ => return None,
+    };
+    let [sp, sn, cp, cn] = acc;
+    let mut s = limb_difference(&sp, &sn);
+    let c = limb_difference(&cp, &cn);
+    let err = (2 * n + 2).checked_add(last)?;
+    if neg {
+        s.neg = !s.neg;
     }
     Some((s, c, err))
 }
