@@ -17,10 +17,10 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use dashu::integer::IBig;
 
-use crate::exact::enclosure::{RInterval, dir_enclosure};
 #[cfg(test)]
 use crate::exact::Dir;
 use crate::exact::Rational;
+use crate::exact::enclosure::{RInterval, dir_enclosure};
 
 /// A multiply–rotate hasher (the `FxHash` recurrence) for the memo keys:
 /// the keys are exact numbers, hashing them with SipHash cost more than the

@@ -267,9 +267,11 @@ fn bits_at(m: &[u64], at: u32) -> u128 {
 /// The [`Split`] form of a [`Wide`] value at `sh` bits, `None` when its
 /// integer part does not fit in 125 bits.
 fn split(v: &Wide, sh: u32) -> Option<Split> {
-    let top = v.mag.iter().rposition(|&x| x != 0).map_or(0, |i| {
-        64 * i as u32 + (64 - v.mag[i].leading_zeros())
-    });
+    let top = v
+        .mag
+        .iter()
+        .rposition(|&x| x != 0)
+        .map_or(0, |i| 64 * i as u32 + (64 - v.mag[i].leading_zeros()));
     if top > sh + 125 {
         return None;
     }
@@ -443,7 +445,13 @@ mod tests {
     /// (64 bits, `|Δ|` up to a few turns), and declines beyond 114 bits.
     #[test]
     fn small_route_is_taken_at_the_landing_precision() {
-        for (n, e) in [(3i64, -2), (-7, -1), (12_345_678_901, -40), (1, -50), (-25, 0)] {
+        for (n, e) in [
+            (3i64, -2),
+            (-7, -1),
+            (12_345_678_901, -40),
+            (1, -50),
+            (-25, 0),
+        ] {
             let theta = Rational::from_dyadic(n, e);
             let small = dir_enclosure_small(&theta, 64);
             assert!(small.is_some(), "θ = {theta:?}");

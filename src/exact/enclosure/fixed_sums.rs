@@ -45,7 +45,11 @@ fn from_limbs(a: &[u64]) -> UBig {
 /// intermediate big integers).
 fn signed_difference(a: &[u64; LIMBS + 1], b: &[u64; LIMBS + 1]) -> IBig {
     let d = limb_difference(a, b);
-    let sign = if d.neg { Sign::Negative } else { Sign::Positive };
+    let sign = if d.neg {
+        Sign::Negative
+    } else {
+        Sign::Positive
+    };
     IBig::from_parts(sign, from_limbs(&d.mag))
 }
 
