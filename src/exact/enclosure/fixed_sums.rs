@@ -12,33 +12,48 @@ const LIMBS: usize = 12;
 
 type Limbs = [u64; LIMBS];
 
-/// dashu words per `u64` limb (1 on 64-bit targets).
-const PER_LIMB: usize = (u64::BITS / Word::BITS) as usize;
+/// Bytes of a dashu word (8 on 64-bit targets).
+const WORD_BYTES: usize = (Word::BITS / 8) as usize;
 
-/// The limbs of `u` read off its words (no byte copy), `None` when wider
+/// dashu words in `LIMBS + 1` limbs.
+const BUF_WORDS: usize = 8 * (LIMBS + 1) / WORD_BYTES;
+
+/// The limbs of `u` read off its words (no heap copy), `None` when wider
 /// than [`LIMBS`] limbs.
 fn to_limbs(u: &UBig) -> Option<Limbs> {
     let words = u.as_words();
-    if words.len() > LIMBS * PER_LIMB {
+    if words.len() * WORD_BYTES > 8 * LIMBS {
         return None;
     }
+    let mut bytes = [0u8; 8 * LIMBS];
+    for (chunk, w) in bytes.chunks_exact_mut(WORD_BYTES).zip(words) {
+        chunk.copy_from_slice(&w.to_le_bytes());
+    }
     let mut out = [0u64; LIMBS];
-    for (i, &w) in words.iter().enumerate() {
-        out[i / PER_LIMB] |= (w as u64) << ((i % PER_LIMB) as u32 * Word::BITS);
+    for (o, c) in out.iter_mut().zip(bytes.chunks_exact(8)) {
+        let mut b = [0u8; 8];
+        b.copy_from_slice(c);
+        *o = u64::from_le_bytes(b);
     }
     Some(out)
 }
 
-/// The natural number with limbs `a` (least significant first).
+/// The natural number with limbs `a` (least significant first; at most
+/// `LIMBS + 1` are read).
 fn from_limbs(a: &[u64]) -> UBig {
-    let mut buf = [0 as Word; (LIMBS + 1) * PER_LIMB];
     let n = a.len().min(LIMBS + 1);
-    for (i, &l) in a[..n].iter().enumerate() {
-        for j in 0..PER_LIMB {
-            buf[i * PER_LIMB + j] = (l >> (j as u32 * Word::BITS)) as Word;
-        }
+    let mut bytes = [0u8; 8 * (LIMBS + 1)];
+    for (chunk, l) in bytes.chunks_exact_mut(8).zip(&a[..n]) {
+        chunk.copy_from_slice(&l.to_le_bytes());
     }
-    UBig::from_words(&buf[..n * PER_LIMB])
+    let count = n * 8 / WORD_BYTES;
+    let mut buf = [Word::MIN; BUF_WORDS];
+    for (w, c) in buf[..count].iter_mut().zip(bytes.chunks_exact(WORD_BYTES)) {
+        let mut b = [0u8; WORD_BYTES];
+        b.copy_from_slice(c);
+        *w = Word::from_le_bytes(b);
+    }
+    UBig::from_words(&buf[..count])
 }
 
 /// `a − b` of two limb naturals as a signed integer (one allocation, no
