@@ -256,8 +256,8 @@ fn fill_margins(sf: &StepFunction<Rational>, ex: &mut Execution) {
     for (st, l) in ex.steps.iter_mut().zip(&ex.landings) {
         if let Some([(j1, e1), (j2, e2)]) = l {
             let room = Rational::min(
-                &left_room(&sf.breaks[*j1], e1, k, crate::check::REPORT_BITS),
-                &right_room(&sf.breaks[(*j2 + 1) % n], e2, k, crate::check::REPORT_BITS),
+                &left_room(&sf.breaks[*j1], e1, k),
+                &right_room(&sf.breaks[(*j2 + 1) % n], e2, k),
             );
             st.margin = Some(ev(&room.floor_dyadic(64)));
         }

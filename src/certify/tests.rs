@@ -268,3 +268,70 @@ fn shared_landings_are_the_computed_landings() {
         );
     }
 }
+
+/// Every written margin is the checker's own room (a multiple of `2^-64`,
+/// the same bound from `mech`'s vectors as from the checker's): one unit
+/// more is rejected at that step, and moving either end of a final
+/// orientation enclosure inwards by one unit is rejected.
+#[test]
+fn written_margins_and_orientations_are_the_checkers_own_bounds() {
+    use crate::check::{ViolationKind, check_certificate};
+    use crate::geom::QRegion;
+    use crate::io::part_to_json;
+    use crate::plan::{PlanOptions, Planner, plan};
+    let unit = Rational::pow2(-64);
+    let parts: [&[(i64, i64)]; 2] = [
+        &[
+            (0, 0),
+            (10, 1),
+            (17, 6),
+            (15, 14),
+            (7, 17),
+            (-2, 12),
+            (-3, 4),
+        ],
+        &[(0, 0), (9, 0), (2, 5)],
+    ];
+    let mut margins_seen = 0;
+    for pts in parts {
+        let outline: Vec<QPoint> = pts.iter().map(|&(x, y)| QPoint::from_ints(x, y)).collect();
+        let part = Part::new(QRegion::simple(outline), None, None, None).expect("valid part");
+        for action in [Action::Push, Action::Squeeze] {
+            let Ok(pl) = plan(&part, action, Planner::Goldberg, &PlanOptions::default()) else {
+                continue;
+            };
+            let c =
+                certify(&part, part_to_json(&part), action, &pl.angles, None).expect("certifies");
+            let rejects_at = |cert: &Certificate, step: usize| {
+                let r = check_certificate(cert).expect("usable");
+                r.violations
+                    .iter()
+                    .any(|v| v.step == step && v.kind == ViolationKind::Invalid)
+            };
+            for (i, st) in c.certificate.steps.iter().enumerate() {
+                let Some(m) = &st.margin else { continue };
+                let m = Rational::parse(&m.exact).expect("exact");
+                assert_eq!(Some(&m), c.report.margins[i].as_ref(), "step {}", i + 1);
+                assert!(m.is_dyadic() && (&m * &Rational::pow2(64)).denom().is_one());
+                let mut up = c.certificate.clone();
+                up.steps[i].margin = Some(ev(&(&m + &unit)));
+                assert!(rejects_at(&up, i + 1), "margin + 2^-64 at step {}", i + 1);
+                margins_seen += 1;
+            }
+            for q in 0..c.certificate.outcome.final_orientations.len() {
+                let enc = &c.certificate.outcome.final_orientations[q];
+                let (lo, hi) = (
+                    Rational::parse(&enc.lo).expect("lo"),
+                    Rational::parse(&enc.hi).expect("hi"),
+                );
+                let mut t = c.certificate.clone();
+                t.outcome.final_orientations[q].lo = (&lo + &unit).to_exact_string();
+                assert!(rejects_at(&t, 0), "lo + 2^-64");
+                let mut t = c.certificate.clone();
+                t.outcome.final_orientations[q].hi = (&hi - &unit).to_exact_string();
+                assert!(rejects_at(&t, 0), "hi - 2^-64");
+            }
+        }
+    }
+    assert!(margins_seen > 0, "some plan has a second action");
+}

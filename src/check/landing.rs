@@ -6,6 +6,7 @@
 
 use std::cmp::Ordering;
 
+use crate::exact::enclosure::angle_fixed::angle_lower_fixed;
 use crate::exact::enclosure::{RInterval, angle_of, angle_of_dir};
 use crate::exact::{Dir, Interval, Rational, Sign};
 use crate::geom::{QPoint, canonical_mod, cmp_angle};
@@ -402,7 +403,7 @@ fn angle_lower_normalized(nx: &Rational, ny: &Rational, bits: u32) -> Rational {
 /// other divided by the larger's magnitude: the same rationals), with one
 /// reduction `Y/|X|` when both coordinates are integers (positions are);
 /// `None` for the zero vector.
-fn normalized_parts(p: &QPoint) -> Option<(Rational, Rational)> {
+pub(crate) fn normalized_parts(p: &QPoint) -> Option<(Rational, Rational)> {
     if p.x.is_zero() && p.y.is_zero() {
         return None;
     }
@@ -438,15 +439,20 @@ pub fn angle_enclosure(p: &QPoint, bits: u32) -> RInterval {
 }
 
 /// Certified lower bound on the room clockwise of a landing: the angular
-/// distance from the arc's start `a` to the enclosure.
-pub fn left_room(a: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
-    angle_lower(&position(&e.lo, a, k), bits)
+/// distance from the arc's start `a` to the enclosure, a multiple of
+/// `2^-64` (`enclosure::angle_fixed`: a function of the directions only, so
+/// certify and check, holding different vectors, get the same bound).
+pub fn left_room(a: &QPoint, e: &Enclosed, k: u32) -> Rational {
+    let p = position(&e.lo, a, k);
+    angle_lower_fixed(&p.x, &p.y)
 }
 
 /// Certified lower bound on the room counter-clockwise of a landing: the
-/// angular distance from the enclosure to the arc's end `b`.
-pub fn right_room(b: &QPoint, e: &Enclosed, k: u32, bits: u32) -> Rational {
-    angle_lower(&position(b, &e.hi, k), bits)
+/// angular distance from the enclosure to the arc's end `b` (as
+/// [`left_room`]).
+pub fn right_room(b: &QPoint, e: &Enclosed, k: u32) -> Rational {
+    let p = position(b, &e.hi, k);
+    angle_lower_fixed(&p.x, &p.y)
 }
 
 #[cfg(test)]

@@ -3,23 +3,24 @@
 //! itself from the part (`super::rederive`). Nothing else in the file is
 //! trusted: hints are only used to know *which* exact comparison to make.
 
-use crate::exact::enclosure::pi;
-use crate::exact::{Dir, Rational};
+use crate::exact::Rational;
+use crate::exact::enclosure::RInterval;
+use crate::exact::enclosure::angle_fixed::{angle_fixed, pi_fixed_interval};
 use crate::geom::{Part, QPoint, same_direction};
 use crate::io::certificate_file::{
     CERTIFICATE_FORMAT, CERTIFICATE_VERSION, Certificate, Landing, RestRef,
 };
 use crate::io::part_file::parse_part_value;
 
-use super::landing::{
-    Enclosed, Verdict, angle_enclosure, lands, left_room, right_room, rotate_enclosed,
-};
+use super::landing::{Enclosed, Verdict, lands, left_room, right_room, rotate_enclosed};
 use super::rederive::{CheckedSteps, push_squeeze_steps, push_steps, squeeze_steps};
 
 /// Largest rotation-enclosure precision the checker will use.
 pub const MAX_BITS: u32 = 1024;
-/// Precision of the margin and orientation enclosures the checker reports.
-pub const REPORT_BITS: u32 = 64;
+/// Resolution (fraction bits) of the margin and orientation enclosures the
+/// checker reports: both are computed in fixed point at `2^-64`
+/// (`enclosure::angle_fixed`).
+pub const REPORT_BITS: u32 = crate::exact::enclosure::angle_fixed::FRAC_BITS;
 /// Largest plan angle magnitude (radians) the checker accepts; plan angles
 /// are f64 jaw directions, so anything larger is a malformed file (and would
 /// make the angle reduction needlessly expensive).
@@ -111,9 +112,14 @@ impl<'a, 't> Ctx<'a, 't> {
             return *verdict;
         }
         // The certificate writes each direction as its normalized vector, as
-        // the re-derivation holds it: equal coordinates are the same
-        // direction without the (exact, zero-cross) predicate.
-        let verdict = parse_dir(text).is_some_and(|d| d == *want || same_direction(&d, want));
+        // the re-derivation holds it: a text equal to the exact text of
+        // `want`'s coordinates parses back to exactly those coordinates
+        // (`Rational::parse` of `to_exact_string` is the same rational), so
+        // it names `want` without a parse; any other text is parsed, and
+        // equal coordinates are the same direction without the (exact,
+        // zero-cross) predicate.
+        let verdict = names_coordinates(text, want)
+            || parse_dir(text).is_some_and(|d| d == *want || same_direction(&d, want));
         if index < memo.len() {
             memo[index] = Some((text, verdict));
         }
@@ -165,6 +171,15 @@ impl<'a, 't> Ctx<'a, 't> {
     }
 }
 
+/// `true` when `text` is exactly `"{x},{y}"` with the exact texts
+/// (`Rational::to_exact_string`) of `want`'s coordinates.
+fn names_coordinates(text: &str, want: &QPoint) -> bool {
+    let Some((a, b)) = text.split_once(',') else {
+        return false;
+    };
+    a == want.x.to_exact_string() && b == want.y.to_exact_string()
+}
+
 /// Parse `"x,y"`.
 ///
 /// Exactly what `Dir::parse` accepts (two exact numbers split at the first
@@ -178,11 +193,19 @@ pub fn parse_dir(s: &str) -> Option<QPoint> {
     Some(QPoint::new(x, y))
 }
 
-/// Exact text of a direction.
+/// Exact text of a direction: `Dir::to_exact_string` of it (the normalized
+/// vector, larger component `±1`), written from `landing::normalized_parts`
+/// (the same rationals) without building the two `Dir`s.
 pub fn dir_text(p: &QPoint) -> String {
-    Dir::new(p.x.clone(), p.y.clone())
-        .map(|d| d.to_exact_string())
-        .unwrap_or_else(|| "0,0".into())
+    match super::landing::normalized_parts(p) {
+        Some((x, y)) => {
+            let mut s = x.to_exact_string();
+            s.push(',');
+            s.push_str(&y.to_exact_string());
+            s
+        }
+        None => "0,0".into(),
+    }
 }
 
 /// Parse a certificate's JSON text.
@@ -360,10 +383,7 @@ pub(super) fn check_with_parsed_part(
                         st.state_first.index, st.state_last.index
                     ));
                 }
-                let room = Rational::min(
-                    &left_room(a1b, e1, k, REPORT_BITS),
-                    &right_room(b2, e2, k, REPORT_BITS),
-                );
+                let room = Rational::min(&left_room(a1b, e1, k), &right_room(b2, e2, k));
                 match &st.margin {
                     Some(m) => match Rational::parse(&m.exact) {
                         Ok(claimed) if claimed <= room => {}
@@ -539,9 +559,14 @@ fn landing<'c, 't>(
 }
 
 /// Enclosures of `β − angle(rest) − q·2π/k` reduced to `[0, 2π)`.
+///
+/// The angle of the rest and `π` are the 64-bit fixed-point enclosures of
+/// `enclosure::angle_fixed` (a function of the rest's direction only, so
+/// certify and check, holding different vectors for it, compute the same
+/// enclosures).
 pub fn orientations(beta: &Rational, rest: &QPoint, k: u32) -> Vec<(Rational, Rational)> {
-    let th = angle_enclosure(rest, REPORT_BITS);
-    let p = pi(REPORT_BITS + 8);
+    let th = angle_fixed(&rest.x, &rest.y).unwrap_or_else(|| RInterval::point(Rational::ZERO));
+    let p = pi_fixed_interval();
     let two = Rational::from_int(2);
     let mut out = Vec::new();
     for q in 0..k {
@@ -564,4 +589,74 @@ pub fn orientations(beta: &Rational, rest: &QPoint, k: u32) -> Vec<(Rational, Ra
         out.push((lo, hi));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::Dir;
+    use proptest::prelude::*;
+
+    /// `Dir::to_exact_string` (the text the certificate format defines).
+    fn dir_text_via_dir(p: &QPoint) -> String {
+        Dir::new(p.x.clone(), p.y.clone())
+            .map(|d| d.to_exact_string())
+            .unwrap_or_else(|| "0,0".into())
+    }
+
+    proptest! {
+        #[test]
+        fn dir_text_is_the_text_of_the_normalized_dir(
+            x in proptest::num::i64::ANY, y in proptest::num::i64::ANY,
+            dx in 1i64..1000, dy in 1i64..1000, shift in 0i32..140, integer in proptest::bool::ANY,
+        ) {
+            let s = Rational::pow2(shift);
+            let (px, py) = if integer {
+                (&Rational::from_int(x) * &s, Rational::from_int(y))
+            } else {
+                (Rational::from_frac(x, dx).unwrap(), &Rational::from_frac(y, dy).unwrap() * &s)
+            };
+            let p = QPoint::new(px, py);
+            prop_assert_eq!(dir_text(&p), dir_text_via_dir(&p));
+        }
+    }
+
+    proptest! {
+        /// The parse-free shortcut of `Ctx::names` accepts exactly the
+        /// text of the coordinates, which parses back to those coordinates.
+        #[test]
+        fn a_text_naming_the_coordinates_parses_to_them(
+            x in proptest::num::i64::ANY, y in proptest::num::i64::ANY,
+            dx in 1i64..1000, dy in 1i64..1000, shift in -130i32..130,
+        ) {
+            prop_assume!(x != 0 || y != 0);
+            let p = QPoint::new(
+                &Rational::from_frac(x, dx).unwrap() * &Rational::pow2(shift),
+                Rational::from_frac(y, dy).unwrap(),
+            );
+            let text = format!("{},{}", p.x.to_exact_string(), p.y.to_exact_string());
+            prop_assert!(names_coordinates(&text, &p));
+            prop_assert_eq!(parse_dir(&text), Some(p.clone()));
+            let other = format!("{},{}", (&p.x + &Rational::pow2(-200)).to_exact_string(), p.y.to_exact_string());
+            prop_assert!(!names_coordinates(&other, &p));
+            prop_assert!(!names_coordinates(&format!(" {text}"), &p));
+        }
+    }
+
+    #[test]
+    fn dir_text_on_axes_diagonals_and_zero() {
+        for (x, y) in [
+            (0, 0),
+            (3, 0),
+            (0, -2),
+            (-4, 4),
+            (5, -5),
+            (-7, 0),
+            (1, 2),
+            (-9, -3),
+        ] {
+            let p = QPoint::from_ints(x, y);
+            assert_eq!(dir_text(&p), dir_text_via_dir(&p), "({x}, {y})");
+        }
+    }
 }

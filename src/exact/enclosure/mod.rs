@@ -729,6 +729,7 @@ fn dir_enclosure_rational(theta: &Rational, bits: u32) -> (Dir, Dir) {
 
 pub use super::enclosure_f64::{angle_interval, sin_cos_interval};
 
+pub mod angle_fixed;
 mod dir_fixed;
 mod fixed_sums;
 
