@@ -639,7 +639,8 @@ mod tests {
             prop_assert_eq!(parse_dir(&text), Some(p.clone()));
             let other = format!("{},{}", (&p.x + &Rational::pow2(-200)).to_exact_string(), p.y.to_exact_string());
             prop_assert!(!names_coordinates(&other, &p));
-            prop_assert!(!names_coordinates(&format!(" {text}"), &p));
+            let spaced = format!(" {}", text);
+            prop_assert!(!names_coordinates(&spaced, &p));
         }
     }
 
