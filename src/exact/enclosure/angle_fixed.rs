@@ -64,7 +64,7 @@ const DIRECT_MAX: u128 = (ONE * 2) / 5;
 
 /// `⌈a / d⌉` for `d > 0`.
 fn div_ceil(a: u128, d: u128) -> u128 {
-    a / d + u128::from(a % d != 0)
+    a.div_ceil(d)
 }
 
 /// `[⌊π·2^64⌋, ⌊π·2^64⌋ + 1]` (computed once from the rational enclosure).
