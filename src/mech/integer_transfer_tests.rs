@@ -127,7 +127,8 @@ proptest::proptest! {
     /// derivation's, field for field, at scales 1, 2^40, 2^-70 and 2^100,
     /// for asymmetric, centrally symmetric and four-fold symmetric hulls,
     /// with the centroid, an override, or a centre whose foot is a vertex;
-    /// and at scales 1, 2^40, 2^-70 the integer route always applies.
+    /// and at scales 1, 2^40, 2^-70 the integer route applies whenever the
+    /// derivation succeeds.
     #[test]
     fn integer_route_is_the_rational_derivation(
         pts in proptest::collection::vec((-60i64..60, -60i64..60), 3..24),
@@ -143,7 +144,14 @@ proptest::proptest! {
         let com = com_of(&hull, mode, over, e, &s);
         for action in ACTIONS {
             let applied = agrees(action, &hull, &com).map_err(proptest::test_runner::TestCaseError::fail)?;
-            proptest::prop_assert!(applied || scale == 3, "{action} fell back at scale {scale}");
+            // An override far outside the hull can make the derivation itself
+            // fail; the integer route then declines and the caller gets the
+            // derivation's own error (`agrees` checked both agree).
+            let derivable = oracle(action, &hull, &com).is_ok();
+            proptest::prop_assert!(
+                applied || scale == 3 || !derivable,
+                "{action} fell back at scale {scale}"
+            );
         }
     }
 
