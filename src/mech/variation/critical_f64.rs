@@ -312,18 +312,22 @@ impl ZoneF64 {
     /// found by a cursor, solve `O(1)` pieces and step `≤ 12` leaves
     /// linearly; the hits are ordered by an `O(n)` radix sort
     /// (`sort_f64.rs`); merging and the gap bookkeeping are linear. A scan
-    /// whose next root is farther than its near walk does not search a
-    /// tree (`O(log d)` each, the old `O(n + Σ log dᵢ)`): the scans are
-    /// done in three batches — the rays' `δ_E` scans, the gaps' `r_I` scans
-    /// (`B_U`, `B_L`), then the `r_E` scans of the gaps that have a `B_U` /
-    /// `B_L` — and each batch answers all its far queries offline in
-    /// `O(n + q)` ([`super::level_batch::LevelBatch`]: pieces and queries
-    /// radix-sorted by level, one sweep with deletions), with the same
-    /// leaves as the tree, so the same subdivision bit for bit (the online
-    /// route `critical_intervals_online` is the test oracle). The work
-    /// counters (`f64_work_tests.rs`) pin every term at `≤ c·n`, the tree
-    /// asked nowhere beyond the small-`n` path
-    /// ([`super::piece_table::BATCH_MIN_PIECES`] pieces, `O(1)` each).
+    /// whose next root is farther than its near walk is not answered by an
+    /// unbounded number of tree searches (`O(log d)` each, the old
+    /// `O(n + Σ log dᵢ)`): the scans are done in three batches — the rays'
+    /// `δ_E` scans, the gaps' `r_I` scans (`B_U`, `B_L`), then the `r_E`
+    /// scans of the gaps that have a `B_U` / `B_L` — and each batch asks the
+    /// tree only within a budget of
+    /// [`super::piece_table::TREE_NODES_PER_PIECE`] nodes per piece, then
+    /// answers the rest of its far queries offline in `O(n + q)`
+    /// ([`super::level_batch::LevelBatch`]: pieces and queries radix-sorted
+    /// by level, one sweep with deletions; `scan_batch.rs`). Both give the
+    /// same leaves, so the same subdivision bit for bit (the online route
+    /// `critical_intervals_online` is the test oracle, for any budget). The
+    /// work counters (`f64_work_tests.rs`) pin every term at `≤ c·n` on both
+    /// routes (the offline one forced) and the tree's nodes within the
+    /// budget; tables of at most [`super::piece_table::BATCH_MIN_PIECES`]
+    /// pieces always ask the tree (`O(1)` each at that size).
     /// Single evaluations ([`Self::kind_at`], [`Self::visibility`],
     /// `PushBoundsF64::upper` / `lower` on R-/L-type intervals) still scan
     /// online, `O(log n)` each.

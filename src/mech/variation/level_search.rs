@@ -17,13 +17,13 @@
 //! **Who asks the tree.** Single evaluations (`ZoneF64::first_hit`,
 //! `kind_at`, `visibility`, `PushBoundsF64::upper` / `lower` on R-/L-type
 //! intervals): `O(log n)` each, online. The f64 classification and the
-//! construction of `Φ_L*`, `Φ_U*` no longer do (they were
-//! `O(n + Σ log dᵢ)` with it): their scans come in batches whose queries are
-//! answered offline, with the same leaves, by
+//! construction of `Φ_L*`, `Φ_U*` ask it only within a node budget (they
+//! were `O(n + Σ log dᵢ)` with it): their scans come in batches that spend
+//! at most [`super::piece_table::TREE_NODES_PER_PIECE`] tree nodes per
+//! piece and answer the rest offline, with the same leaves, by
 //! [`super::level_batch::LevelBatch`] in `O(n + q)` (word-RAM), so they are
-//! `O(n)` — except on tables of at most
-//! [`super::piece_table::BATCH_MIN_PIECES`] pieces, where the batched scans
-//! ask this tree (a bounded size: `O(1)` per query).
+//! `O(n)`; tables of at most [`super::piece_table::BATCH_MIN_PIECES`]
+//! pieces always ask this tree (a bounded size: `O(1)` per query).
 //!
 //! The stored bounds only need to be *conservative* (never above the true
 //! minimum, never below the true maximum): a piece that is reported but

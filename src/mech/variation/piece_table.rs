@@ -30,8 +30,8 @@ pub(crate) mod work {
     /// Leaf searches handed to the [`super::LevelTree`].
     pub(crate) const TREE_QUERIES: usize = 4;
     /// Nodes the tree's finger searches climbed to or descended into:
-    /// `O(log d)` per query (only single evaluations and the small-`n` path
-    /// of the batched scans ask the tree).
+    /// `O(log d)` per query (single evaluations, the small-`n` path, and the
+    /// batched scans within their budget ask the tree).
     pub(crate) const TREE_NODES: usize = 5;
     /// Leaves deleted by the offline level searches
     /// ([`super::super::level_batch::BatchWork::deletions`]).

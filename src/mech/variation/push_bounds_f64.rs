@@ -43,11 +43,10 @@ impl PushBoundsF64 {
     /// once per R-/L-type interval and lift (an interval before and after
     /// the wrap sees `θ_m` one turn apart: at most two scans per R-type
     /// interval, memoised by the lift's bits), all `O(m)` scans in one
-    /// batch of `r_I` scans answered offline in `O(n + m)`
-    /// ([`super::scan_batch`]; the same values as one
-    /// [`ZoneF64::first_hit`] each, so `Φ_U*`, `Φ_L*` are unchanged bit for
-    /// bit — the online route is the test oracle). No level-tree search is
-    /// made beyond the small-`n` path. An evaluation [`Self::upper`] /
+    /// batch of `r_I` scans, `O(n + m)`: the tree within the batch's node
+    /// budget, the rest offline ([`super::scan_batch`]; the same values as
+    /// one [`ZoneF64::first_hit`] each, so `Φ_U*`, `Φ_L*` are unchanged bit
+    /// for bit — the online route is the test oracle). An evaluation [`Self::upper`] /
     /// [`Self::lower`] is `O(log m)` (locating `θ`) plus, on R-/L-type
     /// intervals, one online scan (`O(log n)`).
     pub fn new(zone: ZoneF64) -> PushBoundsF64 {
