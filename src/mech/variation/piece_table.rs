@@ -346,6 +346,11 @@ impl PieceTable {
         })
     }
 
+    /// Whether [`Self::batch`] is available (without building it).
+    pub(super) fn has_batch(&self) -> bool {
+        self.batch_enabled
+    }
+
     /// Upper bound on the tree nodes of one [`Self::tree_answer`].
     pub(super) fn tree_query_nodes(&self) -> usize {
         self.tree.max_nodes()

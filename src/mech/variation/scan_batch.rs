@@ -100,7 +100,9 @@ impl<'z> ScanBatch<'z> {
     /// [`ZoneF64::first_hit_within`] one by one.
     pub(crate) fn finish(mut self) -> Vec<Option<f64>> {
         let tab = self.zone.table(self.f);
-        let batch = tab.batch();
+        // Whether the table may answer offline (the batch itself is only
+        // built when some scan is left over for it).
+        let offline_ok = tab.has_batch();
         // The tree first, within the table's node budget (counted by the
         // per-query bound); what is left when it runs out goes offline.
         // The tree and the batch give the same leaves, so the split point
@@ -112,7 +114,7 @@ impl<'z> ScanBatch<'z> {
         for (id, q0) in std::mem::take(&mut self.pending) {
             let mut q = q0;
             loop {
-                if batch.is_some() && spent + per_query > tab.tree_budget {
+                if offline_ok && spent + per_query > tab.tree_budget {
                     offline.push((id, q));
                     break;
                 }
@@ -132,7 +134,10 @@ impl<'z> ScanBatch<'z> {
                 }
             }
         }
-        let Some(batch) = batch else {
+        if offline.is_empty() {
+            return self.results;
+        }
+        let Some(batch) = tab.batch() else {
             return self.results;
         };
         self.pending = offline;
