@@ -51,13 +51,7 @@ impl PushBoundsF64 {
     /// intervals, one online scan (`O(log n)`).
     pub fn new(zone: ZoneF64) -> PushBoundsF64 {
         let critical = zone.critical_intervals();
-        let (upper_const, lower_const) = constants(&zone, &critical, Route::Batched);
-        PushBoundsF64 {
-            zone,
-            critical,
-            upper_const,
-            lower_const,
-        }
+        Self::with_critical(zone, critical, Route::Batched)
     }
 
     /// [`Self::new`] by the online route (every scan finished at once with
@@ -65,7 +59,13 @@ impl PushBoundsF64 {
     #[cfg(test)]
     pub(crate) fn new_online(zone: ZoneF64) -> PushBoundsF64 {
         let critical = zone.critical_intervals_online();
-        let (upper_const, lower_const) = constants(&zone, &critical, Route::Online);
+        Self::with_critical(zone, critical, Route::Online)
+    }
+
+    /// The push bounds from the zone's critical intervals, their constants
+    /// scanned by `route`.
+    fn with_critical(zone: ZoneF64, critical: CriticalF64, route: Route) -> PushBoundsF64 {
+        let (upper_const, lower_const) = constants(&zone, &critical, route);
         PushBoundsF64 {
             zone,
             critical,

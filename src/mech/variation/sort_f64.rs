@@ -34,19 +34,43 @@ fn unkey(k: u64) -> f64 {
 
 /// Sort `v` ascending in `f64::total_cmp` order, in `O(n)`.
 pub(crate) fn sort_total(v: &mut [f64]) {
-    let n = v.len();
-    if n <= SMALL {
+    if v.len() <= SMALL {
         v.sort_unstable_by(f64::total_cmp);
         return;
     }
-    let mut keys: Vec<u64> = v.iter().map(|&x| key(x)).collect();
+    let keys = v.iter().map(|&x| key(x)).collect();
+    let (keys, _) = radix_passes(keys, vec![(); v.len()]);
+    for (x, k) in v.iter_mut().zip(keys) {
+        *x = unkey(k);
+    }
+}
+
+/// The indices of `v` in ascending `f64::total_cmp` order of their values,
+/// equal values in index order (a stable sort), in `O(n)`: the same LSD
+/// radix passes as [`sort_total`], carrying the indices. Used by the
+/// offline level searches (`level_batch.rs`) to order pieces and queries
+/// by level.
+pub(crate) fn order_total(v: &[f64]) -> Vec<u32> {
+    let n = v.len();
+    let mut idx: Vec<u32> = (0..n as u32).collect();
+    if n <= SMALL {
+        idx.sort_by(|&a, &b| v[a as usize].total_cmp(&v[b as usize]));
+        return idx;
+    }
+    radix_passes(v.iter().map(|&x| key(x)).collect(), idx).1
+}
+
+/// The stable LSD radix sort (8-bit digits) of `keys`, moving `payload[i]`
+/// with `keys[i]` (`()` when only the keys matter).
+fn radix_passes<P: Copy + Default>(mut keys: Vec<u64>, mut payload: Vec<P>) -> (Vec<u64>, Vec<P>) {
+    let n = keys.len();
     let mut hist = [[0usize; 256]; 8];
     for &k in &keys {
         for (d, h) in hist.iter_mut().enumerate() {
             h[((k >> (8 * d)) & 0xFF) as usize] += 1;
         }
     }
-    let mut buf = vec![0u64; n];
+    let (mut kbuf, mut pbuf) = (vec![0u64; n], vec![P::default(); n]);
     for (d, h) in hist.iter().enumerate() {
         if h.contains(&n) {
             // Every key has this digit: the pass would not move anything.
@@ -58,64 +82,50 @@ pub(crate) fn sort_total(v: &mut [f64]) {
             *a = sum;
             sum += c;
         }
-        for &k in &keys {
-            let b = ((k >> (8 * d)) & 0xFF) as usize;
-            buf[at[b]] = k;
-            at[b] += 1;
-        }
-        std::mem::swap(&mut keys, &mut buf);
-    }
-    for (x, k) in v.iter_mut().zip(keys) {
-        *x = unkey(k);
-    }
-}
-
-/// The indices of `v` in ascending `f64::total_cmp` order of their values,
-/// equal values in index order (a stable sort), in `O(n)`: the same LSD
-/// radix passes as [`sort_total`] on `(key, index)` pairs. Used by the
-/// offline level searches (`level_batch.rs`) to order pieces and queries
-/// by level.
-pub(crate) fn order_total(v: &[f64]) -> Vec<u32> {
-    let n = v.len();
-    let mut idx: Vec<u32> = (0..n as u32).collect();
-    if n <= SMALL {
-        idx.sort_by(|&a, &b| v[a as usize].total_cmp(&v[b as usize]));
-        return idx;
-    }
-    let mut keys: Vec<u64> = v.iter().map(|&x| key(x)).collect();
-    let mut hist = [[0usize; 256]; 8];
-    for &k in &keys {
-        for (d, h) in hist.iter_mut().enumerate() {
-            h[((k >> (8 * d)) & 0xFF) as usize] += 1;
-        }
-    }
-    let (mut kbuf, mut ibuf) = (vec![0u64; n], vec![0u32; n]);
-    for (d, h) in hist.iter().enumerate() {
-        if h.contains(&n) {
-            continue;
-        }
-        let mut at = [0usize; 256];
-        let mut sum = 0;
-        for (a, &c) in at.iter_mut().zip(h.iter()) {
-            *a = sum;
-            sum += c;
-        }
-        for (&k, &i) in keys.iter().zip(idx.iter()) {
+        for (&k, &p) in keys.iter().zip(payload.iter()) {
             let b = ((k >> (8 * d)) & 0xFF) as usize;
             kbuf[at[b]] = k;
-            ibuf[at[b]] = i;
+            pbuf[at[b]] = p;
             at[b] += 1;
         }
         std::mem::swap(&mut keys, &mut kbuf);
-        std::mem::swap(&mut idx, &mut ibuf);
+        std::mem::swap(&mut payload, &mut pbuf);
     }
-    idx
+    (keys, payload)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// Angles in `[0, 2π)` (the classification's use) with a third of them
+    /// repeated, arbitrary bit patterns (NaNs, infinities, huge and negative
+    /// values), both signed zeros (`+0` twice, for stability), the
+    /// infinities and the smallest normal.
+    fn values() -> impl Strategy<Value = Vec<f64>> {
+        (
+            proptest::collection::vec(0.0f64..std::f64::consts::TAU, 0..600),
+            proptest::collection::vec(any::<u64>(), 0..300),
+            0usize..5,
+        )
+            .prop_map(|(angles, raw, dup)| {
+                let mut v = angles.clone();
+                for _ in 0..dup {
+                    v.extend_from_slice(&angles[..angles.len() / 3]);
+                }
+                v.extend(raw.iter().map(|&b| f64::from_bits(b)));
+                v.extend([
+                    0.0,
+                    -0.0,
+                    0.0,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::MIN_POSITIVE,
+                ]);
+                v
+            })
+    }
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(400))]
@@ -124,17 +134,7 @@ mod tests {
         /// angles in `[0, 2π)` (the classification's use), repeated values,
         /// signed zeros, negative and huge values, NaNs and infinities.
         #[test]
-        fn radix_sort_is_the_total_cmp_sort(
-            angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 0..600),
-            raw in proptest::collection::vec(any::<u64>(), 0..300),
-            dup in 0usize..5,
-        ) {
-            let mut v = angles.clone();
-            for _ in 0..dup {
-                v.extend_from_slice(&angles[..angles.len() / 3]);
-            }
-            v.extend(raw.iter().map(|&b| f64::from_bits(b)));
-            v.extend([0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE]);
+        fn radix_sort_is_the_total_cmp_sort(mut v in values()) {
             let mut want = v.clone();
             want.sort_by(f64::total_cmp);
             sort_total(&mut v);
@@ -146,17 +146,7 @@ mod tests {
 
         /// The index order is the stable `total_cmp` sort of the indices.
         #[test]
-        fn radix_order_is_the_stable_total_cmp_order(
-            angles in proptest::collection::vec(0.0f64..std::f64::consts::TAU, 0..600),
-            raw in proptest::collection::vec(any::<u64>(), 0..300),
-            dup in 0usize..5,
-        ) {
-            let mut v = angles.clone();
-            for _ in 0..dup {
-                v.extend_from_slice(&angles[..angles.len() / 3]);
-            }
-            v.extend(raw.iter().map(|&b| f64::from_bits(b)));
-            v.extend([0.0, -0.0, 0.0, f64::INFINITY, f64::NEG_INFINITY]);
+        fn radix_order_is_the_stable_total_cmp_order(v in values()) {
             let mut want: Vec<u32> = (0..v.len() as u32).collect();
             want.sort_by(|&a, &b| v[a as usize].total_cmp(&v[b as usize]));
             prop_assert_eq!(order_total(&v), want);
